@@ -1,0 +1,18 @@
+# libvmtmachining: the cutting-process half of the virtual machine tool (tri-dexel workpiece,
+# exact swept-volume material removal, tool-workpiece engagement, mechanistic milling forces,
+# G-code reader, STL import/export) and the vmt-cut command-line tool. It does not depend on the
+# compiler. CGAL is confined to StlMeshFile.cpp so that only that file pays its compile time.
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(vmtmachining STATIC
+  CuttingTool.cpp
+  ToolPose.cpp
+  DexelWorkpiece.cpp
+  SweptVolumeRemoval.cpp
+)
+target_include_directories(vmtmachining PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(vmtmachining PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+
+

@@ -1,0 +1,451 @@
+// SweptVolumeRemoval: closed-form ray / swept-solid intervals (see the header for the cases).
+//
+// Notation: the tool axis is world axis m with sign sigma; the plane perpendicular to it has world
+// axes (p1, p2) = (m+1, m+2) mod 3, and 2-D vectors below are (x_p1, x_p2). A ray of the grid along
+// m ("axial ray") is a point q of that plane; a ray of another grid k ("transverse ray") is a line
+// base + s * dir in that plane, at a fixed height above the tip, with s the world coordinate x_k.
+#include "machining/SweptVolumeRemoval.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace vmt::machining {
+
+namespace {
+
+using Vector2 = Eigen::Vector2d;
+
+constexpr double kUnbounded_mm = 1e30;
+// Below this (mm) a move has no planar or no axial component.
+constexpr double kNegligibleTravel_mm = 1e-12;
+
+/// Interval [lo, hi] of a ray parameter s; empty when hi <= lo.
+struct Chord {
+  double lo = kUnbounded_mm;
+  double hi = -kUnbounded_mm;
+  bool empty() const { return !(hi > lo); }
+};
+
+Chord intersect(const Chord& a, const Chord& b) { return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)}; }
+
+/// Union of two chords known to overlap (pieces of one convex set).
+Chord unite(const Chord& a, const Chord& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)};
+}
+
+Vector2 perpendicular(const Vector2& u) { return {-u.y(), u.x()}; }
+double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Chord of the line base + s dir (|dir| = 1) inside the disc (centre, radius).
+Chord lineDiscChord(const Vector2& base, const Vector2& dir, const Vector2& centre, double radius) {
+  const Vector2 w = base - centre;
+  const double b = w.dot(dir);
+  const double discriminant = b * b - (w.squaredNorm() - radius * radius);
+  if (discriminant <= 0.0) return {};
+  const double root = std::sqrt(discriminant);
+  return {-b - root, -b + root};
+}
+
+/// Restricts a chord to the half-plane normal . (p - point) >= 0.
+Chord clipToHalfPlane(Chord chord, const Vector2& base, const Vector2& dir, const Vector2& point,
+                      const Vector2& normal) {
+  const double offset = normal.dot(base - point);
+  const double slope = normal.dot(dir);
+  if (std::abs(slope) < 1e-15) return offset >= 0.0 ? chord : Chord{};
+  const double root = -offset / slope;
+  if (slope > 0.0) chord.lo = std::max(chord.lo, root);
+  else chord.hi = std::min(chord.hi, root);
+  return chord;
+}
+
+/// Chord of the line inside the capsule of radius `radius` around segment [a, b].
+Chord lineCapsuleChord(const Vector2& base, const Vector2& dir, const Vector2& a, const Vector2& b, double radius) {
+  Chord chord = unite(lineDiscChord(base, dir, a, radius), lineDiscChord(base, dir, b, radius));
+  const Vector2 along = b - a;
+  const double length = along.norm();
+  if (length <= kNegligibleTravel_mm) return chord;
+  const Vector2 u = along / length;
+  const Vector2 n = perpendicular(u);
+  Chord band{-kUnbounded_mm, kUnbounded_mm};
+  band = clipToHalfPlane(band, base, dir, a, u);
+  band = clipToHalfPlane(band, base, dir, b, -u);
+  band = clipToHalfPlane(band, base, dir, a - radius * n, n);
+  band = clipToHalfPlane(band, base, dir, a + radius * n, -n);
+  return unite(chord, band);
+}
+
+double distanceToSegment(const Vector2& q, const Vector2& a, const Vector2& b) {
+  const Vector2 along = b - a;
+  const double lengthSquared = along.squaredNorm();
+  const double t = lengthSquared > 0.0 ? std::clamp((q - a).dot(along) / lengthSquared, 0.0, 1.0) : 0.0;
+  return (q - a - t * along).norm();
+}
+
+/// Smallest value of a convex function on [a, b] (golden-section search to 1e-12 in the argument).
+template <class Function>
+double convexMinimum(const Function& f, double a, double b) {
+  constexpr double kInverseGolden = 0.6180339887498949;
+  double best = std::min(f(a), f(b));
+  double x1 = b - kInverseGolden * (b - a);
+  double x2 = a + kInverseGolden * (b - a);
+  double f1 = f(x1);
+  double f2 = f(x2);
+  while (b - a > 1e-12) {
+    if (f1 <= f2) {
+      b = x2; x2 = x1; f2 = f1;
+      x1 = b - kInverseGolden * (b - a); f1 = f(x1);
+    } else {
+      a = x1; x1 = x2; f1 = f2;
+      x2 = a + kInverseGolden * (b - a); f2 = f(x2);
+    }
+  }
+  return std::min({best, f1, f2});
+}
+
+/// Argument of the minimum of a convex function on [a, b].
+template <class Function>
+double convexArgMinimum(const Function& f, double a, double b) {
+  constexpr double kInverseGolden = 0.6180339887498949;
+  while (b - a > 1e-12) {
+    const double x1 = b - kInverseGolden * (b - a);
+    const double x2 = a + kInverseGolden * (b - a);
+    if (f(x1) <= f(x2)) b = x2;
+    else a = x1;
+  }
+  return 0.5 * (a + b);
+}
+
+/// Root of g between `outside` (g > 0) and `inside` (g <= 0), by bisection.
+template <class Function>
+double boundaryBetween(const Function& g, double outside, double inside) {
+  for (int iteration = 0; iteration < 60 && std::abs(inside - outside) > 1e-13; ++iteration) {
+    const double middle = 0.5 * (outside + inside);
+    (g(middle) > 0.0 ? outside : inside) = middle;
+  }
+  return inside;
+}
+
+/// The tool axis as world axis index and sign, with its perpendicular plane axes.
+struct AxisFrame {
+  int axis;
+  int sign;
+  int first;
+  int second;
+  Vector2 planar(const Vector3& p) const { return {p[first], p[second]}; }
+};
+
+AxisFrame makeAxisFrame(const Vector3& axis_W) {
+  AxisFrame frame{};
+  frame.axis = gridAxisOfToolAxis(axis_W, &frame.sign);
+  frame.first = (frame.axis + 1) % 3;
+  frame.second = (frame.axis + 2) % 3;
+  return frame;
+}
+
+/// Calls visit(ray, centreFirst, centreSecond) for every non-empty ray of grid `axis` crossing the
+/// world box [boxMin, boxMax].
+template <class Visit>
+void forEachRayInBox(DexelWorkpiece& workpiece, int axis, const Vector3& boxMin, const Vector3& boxMax,
+                     const Visit& visit) {
+  DexelGrid& grid = workpiece.grid(axis);
+  const RayIndexRange firstRange = workpiece.raysBetween(grid, grid.firstAxis, boxMin[grid.firstAxis], boxMax[grid.firstAxis]);
+  const RayIndexRange secondRange =
+      workpiece.raysBetween(grid, grid.secondAxis, boxMin[grid.secondAxis], boxMax[grid.secondAxis]);
+  const double h = workpiece.resolution();
+  for (int j = secondRange.begin; j < secondRange.end; ++j) {
+    const double centreSecond = grid.secondCentre0 + j * h;
+    for (int i = firstRange.begin; i < firstRange.end; ++i) {
+      DexelRay& ray = grid.ray(i, j);
+      if (ray.empty() || ray.front().lo >= boxMax[axis] || ray.back().hi <= boxMin[axis]) continue;
+      visit(ray, grid.firstCentre0 + i * h, centreSecond);
+    }
+  }
+}
+
+/// A transverse ray as a 2-D line in the plane (p1, p2): s is the world coordinate along the ray.
+struct TransverseLine {
+  Vector2 base;
+  Vector2 dir;
+  double heightCoordinate;  ///< world coordinate x_m of the ray
+};
+
+TransverseLine transverseLine(const AxisFrame& frame, const DexelGrid& grid, double centreFirst, double centreSecond) {
+  const bool firstIsAxis = grid.firstAxis == frame.axis;
+  const double other = firstIsAxis ? centreSecond : centreFirst;
+  TransverseLine line;
+  line.heightCoordinate = firstIsAxis ? centreFirst : centreSecond;
+  if (grid.axis == frame.first) {
+    line.base = {0.0, other};
+    line.dir = {1.0, 0.0};
+  } else {
+    line.base = {other, 0.0};
+    line.dir = {0.0, 1.0};
+  }
+  return line;
+}
+
+void subtractChord(DexelRay& ray, const Chord& chord, bool* hit) {
+  if (chord.empty()) return;
+  DexelWorkpiece::subtract(ray, chord.lo, chord.hi);
+  *hit = true;
+}
+
+/// Straight planar path (possibly a single point: a stationary or plunging tool).
+struct SegmentPath {
+  Vector2 start;
+  Vector2 end;
+  double distance(const Vector2& q) const { return distanceToSegment(q, start, end); }
+  void bounds(Vector2* lo, Vector2* hi) const {
+    *lo = start.cwiseMin(end);
+    *hi = start.cwiseMax(end);
+  }
+  void subtractTransverse(DexelRay& ray, const TransverseLine& line, double radius, bool* hit) const {
+    subtractChord(ray, lineCapsuleChord(line.base, line.dir, start, end, radius), hit);
+  }
+};
+
+/// Planar arc of at most 90 degrees; the wedge from fromDirection counter-clockwise to toDirection
+/// holds it.
+struct ArcPath {
+  Vector2 centre;
+  double radius;
+  Vector2 start;
+  Vector2 end;
+  Vector2 fromDirection;
+  Vector2 toDirection;
+
+  bool inWedge(const Vector2& q) const {
+    const Vector2 w = q - centre;
+    return cross(fromDirection, w) >= 0.0 && cross(w, toDirection) >= 0.0;
+  }
+  double distance(const Vector2& q) const {
+    if (inWedge(q)) return std::abs((q - centre).norm() - radius);
+    return std::min((q - start).norm(), (q - end).norm());
+  }
+  void bounds(Vector2* lo, Vector2* hi) const {
+    *lo = start.cwiseMin(end);
+    *hi = start.cwiseMax(end);
+    for (const Vector2& direction : {Vector2(1, 0), Vector2(0, 1), Vector2(-1, 0), Vector2(0, -1)}) {
+      const Vector2 extreme = centre + radius * direction;
+      if (inWedge(extreme)) {
+        *lo = lo->cwiseMin(extreme);
+        *hi = hi->cwiseMax(extreme);
+      }
+    }
+  }
+  // Points within `tubeRadius` of the arc: the two end discs and the annular sector.
+  void subtractTransverse(DexelRay& ray, const TransverseLine& line, double tubeRadius, bool* hit) const {
+    subtractChord(ray, lineDiscChord(line.base, line.dir, start, tubeRadius), hit);
+    subtractChord(ray, lineDiscChord(line.base, line.dir, end, tubeRadius), hit);
+    const Chord outer = lineDiscChord(line.base, line.dir, centre, radius + tubeRadius);
+    if (outer.empty()) return;
+    Chord wedge{-kUnbounded_mm, kUnbounded_mm};
+    wedge = clipToHalfPlane(wedge, line.base, line.dir, centre, perpendicular(fromDirection));
+    wedge = clipToHalfPlane(wedge, line.base, line.dir, centre, -perpendicular(toDirection));
+    const Chord inner = radius > tubeRadius ? lineDiscChord(line.base, line.dir, centre, radius - tubeRadius) : Chord{};
+    if (inner.empty()) {
+      subtractChord(ray, intersect(outer, wedge), hit);
+    } else {
+      subtractChord(ray, intersect({outer.lo, inner.lo}, wedge), hit);
+      subtractChord(ray, intersect({inner.hi, outer.hi}, wedge), hit);
+    }
+  }
+};
+
+/// Removes the solid swept by the cutter (tip at world coordinate tipCoordinate along the axis,
+/// cutting length `length`) while its axis follows the planar `path`.
+template <class Path>
+void removePlanarSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, const AxisFrame& frame, const Path& path,
+                       double tipCoordinate, double length, RemovalStatistics* statistics) {
+  const double toolRadius = tool.radius();
+  Vector2 planarLo, planarHi;
+  path.bounds(&planarLo, &planarHi);
+  Vector3 boxMin, boxMax;
+  boxMin[frame.axis] = std::min(tipCoordinate, tipCoordinate + frame.sign * length);
+  boxMax[frame.axis] = std::max(tipCoordinate, tipCoordinate + frame.sign * length);
+  boxMin[frame.first] = planarLo.x() - toolRadius;
+  boxMin[frame.second] = planarLo.y() - toolRadius;
+  boxMax[frame.first] = planarHi.x() + toolRadius;
+  boxMax[frame.second] = planarHi.y() + toolRadius;
+  std::uint64_t rayUpdates = 0;
+
+  forEachRayInBox(workpiece, frame.axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+    const double distance = path.distance({centreFirst, centreSecond});
+    if (distance > toolRadius) return;
+    const double a = tipCoordinate + frame.sign * tool.lowestHeightAtRadius(distance);
+    const double b = tipCoordinate + frame.sign * length;
+    DexelWorkpiece::subtract(ray, std::min(a, b), std::max(a, b));
+    ++rayUpdates;
+  });
+  for (int axis : {frame.first, frame.second}) {
+    const DexelGrid& grid = workpiece.grid(axis);
+    forEachRayInBox(workpiece, axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+      const TransverseLine line = transverseLine(frame, grid, centreFirst, centreSecond);
+      const double height = frame.sign * (line.heightCoordinate - tipCoordinate);
+      if (height < 0.0 || height > length) return;
+      bool hit = false;
+      path.subtractTransverse(ray, line, tool.profileRadius(height), &hit);
+      rayUpdates += hit;
+    });
+  }
+  if (statistics) {
+    ++statistics->moves;
+    statistics->rayUpdates += rayUpdates;
+  }
+}
+
+/// Removes the convex solid swept by the cutter along a line with planar and axial components.
+void removeObliqueSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, const AxisFrame& frame,
+                        const Vector3& startTip_W, const Vector3& endTip_W, RemovalStatistics* statistics) {
+  const double toolRadius = tool.radius();
+  const double length = tool.fluteLength();
+  const Vector2 c0 = frame.planar(startTip_W);
+  const Vector2 planarTravel = frame.planar(endTip_W) - c0;
+  // Axial coordinates w = sign * x_m grow from the tip towards the shank.
+  const double tipStart = frame.sign * startTip_W[frame.axis];
+  const double tipTravel = frame.sign * (endTip_W[frame.axis] - startTip_W[frame.axis]);
+
+  Vector3 boxMin = startTip_W.cwiseMin(endTip_W);
+  Vector3 boxMax = startTip_W.cwiseMax(endTip_W);
+  boxMin[frame.first] -= toolRadius;
+  boxMin[frame.second] -= toolRadius;
+  boxMax[frame.first] += toolRadius;
+  boxMax[frame.second] += toolRadius;
+  (frame.sign > 0 ? boxMax : boxMin)[frame.axis] += frame.sign * length;
+  std::uint64_t rayUpdates = 0;
+
+  forEachRayInBox(workpiece, frame.axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+    // Path parameters at which the ray is within the tool radius: a quadratic in t.
+    const Vector2 fromStart = Vector2(centreFirst, centreSecond) - c0;
+    const double a = planarTravel.squaredNorm();
+    const double b = planarTravel.dot(fromStart);
+    const double discriminant = b * b - a * (fromStart.squaredNorm() - toolRadius * toolRadius);
+    if (discriminant < 0.0) return;
+    const double t1 = std::max(0.0, (b - std::sqrt(discriminant)) / a);
+    const double t2 = std::min(1.0, (b + std::sqrt(discriminant)) / a);
+    if (t1 > t2) return;
+    const double top = tipStart + std::max(t1 * tipTravel, t2 * tipTravel) + length;
+    const auto bottomAt = [&](double t) {
+      return tipStart + t * tipTravel + tool.lowestHeightAtRadius((fromStart - t * planarTravel).norm());
+    };
+    const double bottom = convexMinimum(bottomAt, t1, t2);
+    DexelWorkpiece::subtract(ray, std::min(frame.sign * bottom, frame.sign * top),
+                             std::max(frame.sign * bottom, frame.sign * top));
+    ++rayUpdates;
+  });
+  for (int axis : {frame.first, frame.second}) {
+    const DexelGrid& grid = workpiece.grid(axis);
+    forEachRayInBox(workpiece, axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+      const TransverseLine line = transverseLine(frame, grid, centreFirst, centreSecond);
+      // Height above the tip h(t) = w - tipStart - t tipTravel must lie in [0, length].
+      const double w = frame.sign * line.heightCoordinate;
+      double tA = (w - tipStart - length) / tipTravel;
+      double tB = (w - tipStart) / tipTravel;
+      if (tA > tB) std::swap(tA, tB);
+      tA = std::max(tA, 0.0);
+      tB = std::min(tB, 1.0);
+      if (tA > tB) return;
+      const Vector2 normal = perpendicular(line.dir);
+      const auto offsetAt = [&](double t) { return normal.dot(c0 + t * planarTravel - line.base); };
+      const auto radiusAt = [&](double t) { return tool.profileRadius(w - tipStart - t * tipTravel); };
+      // g <= 0 where the line meets the cutter's disc; g is convex because the profile is concave.
+      const auto gap = [&](double t) { return std::abs(offsetAt(t)) - radiusAt(t); };
+      const double closest = convexArgMinimum(gap, tA, tB);
+      if (gap(closest) > 0.0) return;
+      const double tEnter = gap(tA) > 0.0 ? boundaryBetween(gap, tA, closest) : tA;
+      const double tLeave = gap(tB) > 0.0 ? boundaryBetween(gap, tB, closest) : tB;
+      const auto halfChord = [&](double t) {
+        const double offset = offsetAt(t);
+        const double radius = radiusAt(t);
+        return std::sqrt(std::max(0.0, radius * radius - offset * offset));
+      };
+      const auto middle = [&](double t) { return line.dir.dot(c0 + t * planarTravel - line.base); };
+      const double lo = convexMinimum([&](double t) { return middle(t) - halfChord(t); }, tEnter, tLeave);
+      const double hi = -convexMinimum([&](double t) { return -middle(t) - halfChord(t); }, tEnter, tLeave);
+      DexelWorkpiece::subtract(ray, lo, hi);
+      ++rayUpdates;
+    });
+  }
+  if (statistics) {
+    ++statistics->moves;
+    statistics->rayUpdates += rayUpdates;
+  }
+}
+
+}  // namespace
+
+int gridAxisOfToolAxis(const Vector3& axis_W, int* sign) {
+  const double norm = axis_W.norm();
+  if (norm > 0.0) {
+    const Vector3 unit = axis_W / norm;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (std::abs(std::abs(unit[axis]) - 1.0) < 1e-12) {
+        *sign = unit[axis] > 0.0 ? 1 : -1;
+        return axis;
+      }
+    }
+  }
+  throw std::invalid_argument("tool axis must be parallel to a world axis (x, y or z, either sign)");
+}
+
+void removeLinearMove(DexelWorkpiece& workpiece, const CuttingTool& tool, const Vector3& axis_W,
+                      const Vector3& startTip_W, const Vector3& endTip_W, RemovalStatistics* statistics) {
+  const AxisFrame frame = makeAxisFrame(axis_W);
+  const Vector2 c0 = frame.planar(startTip_W);
+  const Vector2 c1 = frame.planar(endTip_W);
+  const double axialTravel = frame.sign * (endTip_W[frame.axis] - startTip_W[frame.axis]);
+  if ((c1 - c0).norm() <= kNegligibleTravel_mm) {
+    // Plunge or retract: the cutter at the lower tip, lengthened by the travel.
+    const double lowerTip = axialTravel >= 0.0 ? startTip_W[frame.axis] : endTip_W[frame.axis];
+    removePlanarSweep(workpiece, tool, frame, SegmentPath{c0, c0}, lowerTip,
+                      tool.fluteLength() + std::abs(axialTravel), statistics);
+  } else if (std::abs(axialTravel) <= kNegligibleTravel_mm) {
+    removePlanarSweep(workpiece, tool, frame, SegmentPath{c0, c1}, startTip_W[frame.axis], tool.fluteLength(),
+                      statistics);
+  } else {
+    removeObliqueSweep(workpiece, tool, frame, startTip_W, endTip_W, statistics);
+  }
+}
+
+void removeArcMove(DexelWorkpiece& workpiece, const CuttingTool& tool, const Vector3& axis_W, const ArcMove& arc,
+                   RemovalStatistics* statistics) {
+  const AxisFrame frame = makeAxisFrame(axis_W);
+  if (arc.planeAxis != frame.axis)
+    throw std::invalid_argument("arc plane must be perpendicular to the tool axis (select it with G17/G18/G19)");
+  const double arcRadius = arc.radius();
+  const double sweep = std::abs(arc.sweep_rad);
+  if (arcRadius <= kNegligibleTravel_mm || sweep == 0.0) {
+    removeLinearMove(workpiece, tool, axis_W, arc.startTip_W, arc.pointAt(1.0), statistics);
+    return;
+  }
+  if (std::abs(arc.axialTravel_mm) > kNegligibleTravel_mm) {
+    // Helix: chords whose sagitta r (1 - cos(step / 2)) stays below the tolerance.
+    const double tolerance = std::min(kHelixChordTolerance_mm, 0.5 * arcRadius);
+    const int chords = std::max(1, static_cast<int>(std::ceil(sweep / (2.0 * std::acos(1.0 - tolerance / arcRadius)))));
+    for (int chord = 0; chord < chords; ++chord)
+      removeLinearMove(workpiece, tool, axis_W, arc.pointAt(double(chord) / chords), arc.pointAt(double(chord + 1) / chords),
+                       statistics);
+    return;
+  }
+  const int pieces = std::max(1, static_cast<int>(std::ceil(sweep / (0.5 * std::numbers::pi) - 1e-9)));
+  const Vector2 centre = frame.planar(arc.centre_W);
+  for (int piece = 0; piece < pieces; ++piece) {
+    ArcPath path{};
+    path.centre = centre;
+    path.radius = arcRadius;
+    path.start = frame.planar(arc.pointAt(double(piece) / pieces));
+    path.end = frame.planar(arc.pointAt(double(piece + 1) / pieces));
+    const Vector2 startDirection = (path.start - centre) / arcRadius;
+    const Vector2 endDirection = (path.end - centre) / arcRadius;
+    path.fromDirection = arc.sweep_rad > 0.0 ? startDirection : endDirection;
+    path.toDirection = arc.sweep_rad > 0.0 ? endDirection : startDirection;
+    removePlanarSweep(workpiece, tool, frame, path, arc.startTip_W[frame.axis], tool.fluteLength(), statistics);
+  }
+}
+
+}  // namespace vmt::machining

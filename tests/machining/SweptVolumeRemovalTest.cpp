@@ -1,0 +1,186 @@
+// Material removal against analytic volumes. Every expected value is a closed-form volume derived in
+// the comment above its test (prism, half-cylinder, Pappus' centroid theorem for swept areas).
+#include "machining/SweptVolumeRemoval.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace vmt::machining {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+const Vector3 kUp = Vector3::UnitZ();
+
+double removedVolume(const DexelWorkpiece& before, const DexelWorkpiece& after) {
+  return before.volume() - after.volume();
+}
+
+// A 4 mm flat end mill cutting a 4 mm deep slot straight through a 10 mm cube removes the prism
+// 4 x 4 x 10 = 160 mm^3 (the reference case). Aligned with the grid, every grid is exact.
+TEST(SweptVolumeRemoval, SlotThroughCubeRemoves160) {
+  for (double resolution : {0.5, 0.25, 0.1}) {
+    const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {10, 10, 10}, resolution);
+    DexelWorkpiece workpiece = stock;
+    const CuttingTool tool(ToolShape::Flat, 4.0, 3, 30.0, 20.0);
+    removeLinearMove(workpiece, tool, kUp, {-5, 5, 6}, {15, 5, 6});
+    for (int axis = 0; axis < 3; ++axis)
+      EXPECT_NEAR(stock.gridVolume(axis) - workpiece.gridVolume(axis), 160.0, 1e-6) << "h=" << resolution << " grid " << axis;
+  }
+}
+
+// The same slot with a horizontal spindle (axis +y, cutting into the y = 10 face) and with the
+// tool pointing up (axis -z, cutting the bottom face): the code must not assume +z.
+TEST(SweptVolumeRemoval, SlotWithOtherToolAxes) {
+  const CuttingTool tool(ToolShape::Flat, 4.0, 3, 30.0, 20.0);
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {10, 10, 10}, 0.25);
+  DexelWorkpiece horizontal = stock;
+  removeLinearMove(horizontal, tool, Vector3::UnitY(), {-5, 6, 5}, {15, 6, 5});
+  EXPECT_NEAR(removedVolume(stock, horizontal), 160.0, 1e-6);
+  DexelWorkpiece upward = stock;
+  removeLinearMove(upward, tool, -Vector3::UnitZ(), {-5, 5, 4}, {15, 5, 4});
+  EXPECT_NEAR(removedVolume(stock, upward), 160.0, 1e-6);
+  EXPECT_THROW(removeLinearMove(upward, tool, Vector3(1, 0, 1), {0, 0, 0}, {1, 0, 0}), std::invalid_argument);
+}
+
+// Ball end mill of radius R = 3 with its centre on the top face, through a 10 mm cube: the groove
+// is a half cylinder, V = (pi R^2 / 2) * 10. Dexel error is first order in h times the groove's
+// surface (pi R + 2 R) * 10, so the error must shrink with h.
+TEST(SweptVolumeRemoval, BallGrooveConverges) {
+  const double radius = 3.0;
+  const double exact = 0.5 * kPi * radius * radius * 10.0;
+  double previousError = 1e9;
+  for (double resolution : {0.4, 0.2, 0.1, 0.05}) {
+    const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {10, 10, 10}, resolution);
+    DexelWorkpiece workpiece = stock;
+    const CuttingTool tool(ToolShape::Ball, 2 * radius, 2, 30.0, 20.0);
+    removeLinearMove(workpiece, tool, kUp, {-5, 5.013, 10 - radius}, {15, 5.013, 10 - radius});
+    const double error = std::abs(removedVolume(stock, workpiece) - exact);
+    EXPECT_LT(error, resolution * (kPi * radius + 2 * radius) * 10.0) << "h=" << resolution;
+    EXPECT_LT(error, previousError) << "h=" << resolution;
+    previousError = error;
+  }
+  EXPECT_LT(previousError / exact, 1e-3);
+}
+
+// Pocket: plunge 3 mm with a D = 4 flat end mill, traverse 8 mm, retract. The pocket is a stadium
+// (rectangle 8 x 4 plus a disc of radius 2) times the depth: V = (32 + 4 pi) * 3.
+TEST(SweptVolumeRemoval, PlungeTraverseRetractPocket) {
+  const CuttingTool tool(ToolShape::Flat, 4.0, 2, 0.0, 15.0);
+  const double exact = (32.0 + 4.0 * kPi) * 3.0;
+  for (double resolution : {0.2, 0.1, 0.05}) {
+    const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {20, 20, 10}, resolution);
+    DexelWorkpiece workpiece = stock;
+    removeLinearMove(workpiece, tool, kUp, {6, 10, 12}, {6, 10, 7});
+    removeLinearMove(workpiece, tool, kUp, {6, 10, 7}, {14, 10, 7});
+    removeLinearMove(workpiece, tool, kUp, {14, 10, 7}, {14, 10, 12});
+    // Only the curved ends carry discretisation error (perimeter 4 pi, depth 3).
+    EXPECT_NEAR(removedVolume(stock, workpiece), exact, resolution * 4 * kPi * 3) << "h=" << resolution;
+  }
+}
+
+// Ramp with a flat end mill of radius R = 2 through a 10 mm cube, tip height z(x) = 7 - k x with
+// k = 0.1, start and end far outside. At lateral offset y the lowest point of the swept solid is
+// left by the rear corner of the bottom disc, z = 7 - k (x + sqrt(R^2 - y^2)). Integrating the depth
+// below z = 10 over the cube: V = 20 R (10 - 7) + 100 k R + 5 pi k R^2.
+TEST(SweptVolumeRemoval, FlatRampMatchesLowerEnvelope) {
+  const double radius = 2.0;
+  const double k = 0.1;
+  const double exact = 20 * radius * 3.0 + 100 * k * radius + 5 * kPi * k * radius * radius;
+  const CuttingTool tool(ToolShape::Flat, 2 * radius, 2, 0.0, 20.0);
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {10, 10, 10}, 0.1);
+  DexelWorkpiece workpiece = stock;
+  removeLinearMove(workpiece, tool, kUp, {-20, 5, 7 + 20 * k}, {30, 5, 7 - 30 * k});
+  EXPECT_NEAR(removedVolume(stock, workpiece), exact, 0.1 * (2 * kPi * radius) * 10.0 * 0.1);
+  // The swept solid does not depend on the direction of travel.
+  DexelWorkpiece reversed = stock;
+  removeLinearMove(reversed, tool, kUp, {30, 5, 7 - 30 * k}, {-20, 5, 7 + 20 * k});
+  EXPECT_NEAR(reversed.volume(), workpiece.volume(), 1e-6);
+}
+
+// Ramp with a ball end mill: the sphere sweeps a cylinder of radius R around the line of centres
+// z_c(x) = 9 - k x, whose lower surface at lateral offset y is z_c - sqrt(1 + k^2) sqrt(R^2 - y^2).
+// V = 2 R (10 (10 - 9) + 50 k) + 5 pi R^2 sqrt(1 + k^2).
+TEST(SweptVolumeRemoval, BallRampMatchesInclinedCylinder) {
+  const double radius = 2.0;
+  const double k = 0.1;
+  const double exact = 2 * radius * (10.0 + 50 * k) + 5 * kPi * radius * radius * std::sqrt(1 + k * k);
+  const CuttingTool tool(ToolShape::Ball, 2 * radius, 2, 0.0, 20.0);
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {10, 10, 10}, 0.1);
+  DexelWorkpiece workpiece = stock;
+  removeLinearMove(workpiece, tool, kUp, {-20, 5, 7 + 20 * k}, {30, 5, 7 - 30 * k});
+  EXPECT_NEAR(removedVolume(stock, workpiece), exact, 0.1 * (kPi * radius + 2 * radius) * 10.0 * 0.2);
+}
+
+// Circular groove with a flat end mill (R = 2) on a circle of radius 10, depth 3. Full circle:
+// annulus pi ((10 + 2)^2 - (10 - 2)^2) * 3 = 240 pi. A 90 degree arc adds the two half discs at
+// its ends: (2 * (pi/2) * 10 * 2 + pi 2^2) * 3 = 72 pi, in both directions of rotation.
+TEST(SweptVolumeRemoval, FlatArcGrooves) {
+  const CuttingTool tool(ToolShape::Flat, 4.0, 2, 0.0, 15.0);
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {30, 30, 10}, 0.1);
+  const double tolerance = 0.1 * (2 * kPi * 12 + 2 * kPi * 8) * 3 * 0.1;
+  ArcMove arc;
+  arc.startTip_W = {25, 15, 7};
+  arc.centre_W = {15, 15, 7};
+  arc.sweep_rad = 2 * kPi;
+  DexelWorkpiece full = stock;
+  removeArcMove(full, tool, kUp, arc);
+  EXPECT_NEAR(removedVolume(stock, full), 240 * kPi, tolerance);
+  for (double sweep : {0.5 * kPi, -0.5 * kPi}) {
+    arc.sweep_rad = sweep;
+    DexelWorkpiece quarter = stock;
+    removeArcMove(quarter, tool, kUp, arc);
+    EXPECT_NEAR(removedVolume(stock, quarter), 72 * kPi, tolerance) << "sweep " << sweep;
+  }
+}
+
+// Ball end mill (R = 2) with its centre on the top face along a 270 degree arc of radius 8: by
+// Pappus the swept half disc gives (3 pi / 2) * 8 * (pi R^2 / 2), and each end adds a quarter
+// sphere, (1/4)(4/3) pi R^3.
+TEST(SweptVolumeRemoval, BallArcGrooveFollowsPappus) {
+  const double radius = 2.0;
+  const double exact = 1.5 * kPi * 8.0 * 0.5 * kPi * radius * radius + 2.0 * kPi * radius * radius * radius / 3.0;
+  const CuttingTool tool(ToolShape::Ball, 2 * radius, 2, 0.0, 15.0);
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {30, 30, 10}, 0.1);
+  DexelWorkpiece workpiece = stock;
+  ArcMove arc;
+  arc.startTip_W = {23, 15, 10 - radius};
+  arc.centre_W = {15, 15, 0};
+  arc.sweep_rad = -1.5 * kPi;
+  removeArcMove(workpiece, tool, kUp, arc);
+  EXPECT_NEAR(removedVolume(stock, workpiece), exact, 0.01 * exact);
+}
+
+// A bull-nose cutter (R = 3, r = 1) slotting 4 mm deep: section = rectangle 6 x 4 minus the two
+// corner fillets, each a square r^2 minus a quarter disc: A = 24 - 2 (1 - pi/4); V = A * 10.
+TEST(SweptVolumeRemoval, BullNoseSlotKeepsItsFillets) {
+  const double exact = (24.0 - 2.0 * (1.0 - kPi / 4.0)) * 10.0;
+  const CuttingTool tool(ToolShape::BullNose, 6.0, 4, 30.0, 20.0, 1.0);
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {10, 10, 10}, 0.05);
+  DexelWorkpiece workpiece = stock;
+  removeLinearMove(workpiece, tool, kUp, {-5, 5, 6}, {15, 5, 6});
+  EXPECT_NEAR(removedVolume(stock, workpiece), exact, 0.05 * 2 * (4.0 + 0.5 * kPi) * 10.0 * 0.2);
+}
+
+// A helical arc (ramp down 2 mm along a full circle, then a flat circle at the bottom) removes the
+// same annulus as the flat circle alone at the bottom depth: the helix lies entirely above it.
+TEST(SweptVolumeRemoval, HelixThenCircleEqualsAnnulus) {
+  const CuttingTool tool(ToolShape::Flat, 4.0, 2, 0.0, 15.0);
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {30, 30, 10}, 0.2);
+  DexelWorkpiece workpiece = stock;
+  ArcMove arc;
+  arc.startTip_W = {25, 15, 9};
+  arc.centre_W = {15, 15, 0};
+  arc.sweep_rad = 2 * kPi;
+  arc.axialTravel_mm = -2.0;
+  removeArcMove(workpiece, tool, kUp, arc);
+  arc.startTip_W = {25, 15, 7};
+  arc.axialTravel_mm = 0.0;
+  removeArcMove(workpiece, tool, kUp, arc);
+  EXPECT_NEAR(removedVolume(stock, workpiece), 240 * kPi, 0.2 * (2 * kPi * 20) * 3 * 0.1);
+}
+
+}  // namespace
+}  // namespace vmt::machining
