@@ -1,0 +1,85 @@
+// The flat model: the output of the front end and the input of structural analysis.
+//
+// Every variable has a fully qualified name (arm.joint[2].phi); component arrays are expanded into
+// their elements, while arrays of Real/Integer/Boolean stay array variables so that K*q with a
+// 500x500 matrix remains one equation. Structural parameters (array sizes, for ranges, if-equation
+// conditions, conditional components) are already evaluated; every other parameter stays symbolic.
+// Equations reuse the AST node types with every name resolved, and keep their source spans.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ast/Ast.h"
+
+namespace vmt::flat {
+
+struct Attribute {
+  std::string name;  // start, fixed, min, max, nominal, unit, displayUnit, quantity, stateSelect
+  ast::ExprPtr value;
+  bool each = false;
+  bool final = false;
+};
+
+struct Variable {
+  std::string name;
+  std::string typeName;  // Real, Integer, Boolean, String, or an enumeration type's name
+  std::vector<long long> dimensions;
+  std::vector<ast::ExprPtr> dimensionExpressions;  // function variables: sizes known only at call time
+  ast::Variability variability = ast::Variability::Continuous;
+  ast::Causality causality = ast::Causality::None;  // kept only for top-level inputs/outputs
+  bool flow = false;
+  bool isProtected = false;
+  bool final = false;
+  ast::ExprPtr binding;  // declaration equation, may be null
+  std::vector<Attribute> attributes;
+  std::string description;
+  Span span;
+
+  long long scalarCount() const;
+  const Attribute* attribute(std::string_view name) const;
+};
+
+struct EnumerationType {
+  std::string name;
+  std::vector<ast::EnumerationLiteral> literals;
+};
+
+// A function used by the model, with its name resolved to the defining class path.
+struct Function {
+  std::string name;
+  std::vector<Variable> inputs;      // in declaration order, with default bindings
+  std::vector<Variable> outputs;
+  std::vector<Variable> locals;      // protected components
+  std::vector<std::vector<ast::Statement>> algorithms;
+  std::optional<ast::ExternalDecl> external;
+  ast::ModificationPtr annotation;   // derivative, Inline, Library, Include, ... kept as written
+  bool pure = true;
+  std::string description;
+  Span span;
+};
+
+// A class extending ExternalObject: an opaque handle made by constructor, freed by destructor.
+struct ExternalObjectType {
+  std::string name;
+  Function constructor;
+  Function destructor;
+};
+
+struct FlatModel {
+  std::string name;
+  std::string description;
+  std::vector<EnumerationType> enumerations;
+  std::vector<ExternalObjectType> externalObjects;
+  std::vector<Function> functions;
+  std::vector<Variable> variables;
+  std::vector<ast::Equation> equations;
+  std::vector<ast::Equation> initialEquations;
+  std::vector<std::vector<ast::Statement>> algorithms;
+  std::vector<std::vector<ast::Statement>> initialAlgorithms;
+  ast::ModificationPtr experiment;  // the experiment(...) annotation of the top class, may be null
+};
+
+}  // namespace vmt::flat

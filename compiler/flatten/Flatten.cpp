@@ -1,0 +1,894 @@
+#include "flatten/Flatten.h"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "flat/Printer.h"
+
+namespace vmt::flatten {
+
+using ast::Expr;
+using ast::ExprKind;
+using ast::ExprPtr;
+using instantiate::Element;
+using instantiate::Env;
+using instantiate::Instance;
+using instantiate::IteratorScope;
+using instantiate::LeafKind;
+using instantiate::Resolved;
+using instantiate::UserError;
+using instantiate::Value;
+
+namespace {
+
+const std::set<std::string>& builtinFunctions() {
+  static const std::set<std::string> names = {
+      "der", "pre", "edge", "change", "initial", "terminal", "sample", "noEvent", "smooth", "abs", "sign", "sqrt",
+      "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "log10", "min",
+      "max", "sum", "product", "size", "ndims", "zeros", "ones", "fill", "identity", "diagonal", "transpose", "cross",
+      "cat", "scalar", "vector", "matrix", "integer", "floor", "ceil", "mod", "rem", "div", "assert", "terminate",
+      "reinit", "delay", "homotopy", "linspace", "outerProduct", "symmetric", "skew", "String", "Integer",
+      "semiLinear", "array",
+  };
+  return names;
+}
+
+const std::vector<std::string>& attributeOrder() {
+  static const std::vector<std::string> order = {"quantity", "unit", "displayUnit", "min", "max", "start", "fixed",
+                                                 "nominal", "unbounded", "stateSelect"};
+  return order;
+}
+
+ExprPtr integerLiteral(long long value, const Span& span) {
+  auto e = std::make_shared<Expr>();
+  e->kind = ExprKind::Integer;
+  e->intValue = value;
+  e->span = span;
+  return e;
+}
+
+ExprPtr flatRef(const std::string& name, std::vector<ExprPtr> subscripts, const Span& span) {
+  auto e = std::make_shared<Expr>();
+  e->kind = ExprKind::Ref;
+  e->path.push_back({name, std::move(subscripts)});
+  e->span = span;
+  return e;
+}
+
+bool containsStructuralEquations(const std::vector<ast::Equation>& body) {
+  for (const ast::Equation& eq : body) {
+    if (eq.kind == ast::EquationKind::Connect || eq.kind == ast::EquationKind::If) return true;
+    if (eq.kind == ast::EquationKind::For && containsStructuralEquations(eq.body)) return true;
+  }
+  return false;
+}
+
+// One primitive element of a connector, as it takes part in a connection set.
+struct ConnectorLeaf {
+  std::string name;      // flat name, with the array index of a primitive array element
+  std::string relative;  // name relative to the connector, for compatibility checks
+  bool flow = false;
+  ast::Causality causality = ast::Causality::None;
+};
+
+class Flattener {
+ public:
+  Flattener(instantiate::Instantiator& instantiator, flat::FlatModel& model)
+      : in_(instantiator), sink_(instantiator.sink()), model_(model) {}
+
+  void run(Instance& top) {
+    variables(top, false);
+    equationsOf(top);
+    generateConnectionEquations();
+    unconnectedFlows(top, true);
+  }
+
+ private:
+  // ---- variables ----------------------------------------------------------------------------
+
+  void variables(Instance& instance, bool protectedScope) {
+    for (auto& element : instance.elements) {
+      Element& e = *element;
+      if (!e.enabled || e.decl->outer || e.state != Element::State::Done) continue;
+      bool isProtected = protectedScope || e.decl->visibility == ast::Visibility::Protected;
+      if (e.leaf == LeafKind::None) {
+        for (auto& child : e.children) variables(*child, isProtected);
+        continue;
+      }
+      try {
+        model_.variables.push_back(variable(e, instance, isProtected));
+      } catch (const UserError& err) {
+        in_.report(err);
+      }
+    }
+  }
+
+  flat::Variable variable(Element& e, Instance& owner, bool isProtected) {
+    flat::Variable v;
+    v.name = owner.childPath(e.name);
+    v.typeName = e.typeName;
+    v.dimensions = e.dims;
+    v.variability = e.prefix.variability;
+    if (!owner.owner) v.causality = e.prefix.causality;
+    v.flow = e.prefix.flow;
+    v.isProtected = isProtected;
+    v.final = e.decl->final;
+    v.description = e.decl->description;
+    v.span = e.decl->span;
+    if (e.leaf == LeafKind::Enumeration) registerEnumeration(e.typeClass);
+    if (e.leaf == LeafKind::ExternalObject) registerExternalObject(e.typeClass);
+    if (e.mod.binding) v.binding = expression(*e.mod.binding, e.mod.env, {});
+    for (const std::string& name : attributeOrder()) {
+      const instantiate::ModNode* attr = e.mod.find(name);
+      if (!attr || !attr->binding) continue;
+      v.attributes.push_back({name, expression(*attr->binding, attr->env, {}), attr->each, attr->final});
+    }
+    if (e.prefix.variability == ast::Variability::Constant && !v.binding) {
+      sink_.error("T009", e.decl->span, "constant '" + v.name + "' has no value", "constants need a declaration equation (MLS 4.4.4)");
+    }
+    return v;
+  }
+
+  void registerEnumeration(const ast::ClassDef* cls) {
+    std::string name = in_.classPath(cls);
+    if (!registered_.insert("enum " + name).second || in_.isBuiltinClass(cls)) return;
+    model_.enumerations.push_back({name, cls->literals});
+  }
+
+  void registerExternalObject(const ast::ClassDef* cls) {
+    std::string name = in_.classPath(cls);
+    if (!registered_.insert("object " + name).second) return;
+    flat::ExternalObjectType object;
+    object.name = name;
+    const ast::ClassDef* constructor = nullptr;
+    const ast::ClassDef* destructor = nullptr;
+    for (const auto& member : cls->classes) {
+      if (member->name == "constructor") constructor = member.get();
+      if (member->name == "destructor") destructor = member.get();
+    }
+    if (!constructor || !destructor) {
+      sink_.error("F010", cls->span, "external object '" + name + "' needs both a constructor and a destructor function",
+                  "declare 'function constructor' and 'function destructor' inside it (MLS 12.9.7)");
+      return;
+    }
+    object.constructor = function(constructor, "constructor");
+    object.destructor = function(destructor, "destructor");
+    model_.externalObjects.push_back(std::move(object));
+  }
+
+  // ---- functions ----------------------------------------------------------------------------
+
+  std::string functionName(const ast::ClassDef* cls) {
+    std::string name = in_.classPath(cls);
+    if (registered_.insert("function " + name).second) {
+      // Register first so that recursive functions terminate.
+      flat::Function f = function(cls, name);
+      model_.functions.push_back(std::move(f));
+    }
+    return name;
+  }
+
+  flat::Function function(const ast::ClassDef* cls, const std::string& name) {
+    flat::Function f;
+    f.name = name;
+    f.pure = cls->pure;
+    f.description = cls->description;
+    f.span = cls->span;
+    f.annotation = cls->annotation;
+    auto scope = std::make_unique<Instance>();
+    scope->cls = cls;
+    Instance& instance = *scope;
+    functionScopes_.push_back(std::move(scope));
+    try {
+      collectFunction(instance, cls);
+    } catch (const UserError& err) {
+      in_.report(err);
+      return f;
+    }
+    Env env{&instance, cls};
+    for (auto& element : instance.elements) {
+      Element& e = *element;
+      try {
+        e.typeClass = in_.resolveShortClass(in_.requireClass(e.decl->typeName, e.lexical));
+        e.leaf = in_.leafKindOf(e.typeClass);
+        e.typeName = e.leaf == LeafKind::None || e.leaf == LeafKind::Enumeration || e.leaf == LeafKind::ExternalObject
+                         ? in_.classPath(e.typeClass) : e.typeClass->name;
+        e.state = Element::State::Done;
+        flat::Variable v;
+        v.name = e.name;
+        v.typeName = e.typeName;
+        v.variability = e.prefix.variability;
+        v.causality = e.prefix.causality;
+        v.span = e.decl->span;
+        v.description = e.decl->description;
+        std::vector<ExprPtr> dims;
+        for (const auto& d : e.decl->dimensions) dims.push_back(d->kind == ExprKind::Colon ? d : expression(*d, env, {}));
+        v.dimensionExpressions = std::move(dims);
+        if (e.mod.binding) v.binding = expression(*e.mod.binding, env, {});
+        if (e.leaf == LeafKind::None && e.typeClass->restriction != ast::Restriction::Record)
+          throw UserError{"T002", e.decl->span, "function component '" + e.name + "' must have a type or record class", ""};
+        if (e.decl->visibility == ast::Visibility::Protected) f.locals.push_back(std::move(v));
+        else if (e.prefix.causality == ast::Causality::Input) f.inputs.push_back(std::move(v));
+        else if (e.prefix.causality == ast::Causality::Output) f.outputs.push_back(std::move(v));
+        else
+          throw UserError{"T014", e.decl->span, "public function component '" + e.name + "' must be input or output",
+                          "declare it 'input' or 'output', or move it to a protected section (MLS 12.2)"};
+      } catch (const UserError& err) {
+        in_.report(err);
+      }
+    }
+    for (const auto& algorithm : instance.algorithms) {
+      std::vector<ast::Statement> body;
+      for (const ast::Statement& st : *algorithm.item) statement(st, Env{&instance, algorithm.lexical}, {}, body);
+      f.algorithms.push_back(std::move(body));
+    }
+    if (cls->external) {
+      ast::ExternalDecl ext = *cls->external;
+      if (ext.output) ext.output = expression(*ext.output, env, {});
+      for (auto& arg : ext.arguments) arg = expression(*arg, env, {});
+      f.external = std::move(ext);
+    }
+    return f;
+  }
+
+  void collectFunction(Instance& instance, const ast::ClassDef* cls) {
+    for (const auto& ext : cls->extends) {
+      collectFunction(instance, in_.resolveShortClass(in_.requireClass(ext.baseName, cls->parent)));
+    }
+    for (const auto& decl : cls->components) {
+      auto element = std::make_unique<Element>();
+      element->name = decl.name;
+      element->decl = &decl;
+      element->lexical = cls;
+      element->prefix = decl.prefix;
+      element->mod = in_.buildModification(decl.modification.get(), Env{&instance, cls});
+      instance.byName[decl.name] = element.get();
+      instance.elements.push_back(std::move(element));
+    }
+    for (const auto& al : cls->algorithms) instance.algorithms.push_back({&al, cls});
+  }
+
+  // ---- expressions --------------------------------------------------------------------------
+
+  ExprPtr expression(const Expr& e, const Env& env, const IteratorScope& iterators) {
+    switch (e.kind) {
+      case ExprKind::Real: case ExprKind::Integer: case ExprKind::Boolean: case ExprKind::String:
+      case ExprKind::Colon: case ExprKind::End:
+        return std::make_shared<Expr>(e);
+      case ExprKind::Ref: return reference(e, env, iterators);
+      case ExprKind::Call: return call(e, env, iterators);
+      default: break;
+    }
+    auto copy = std::make_shared<Expr>(e);
+    IteratorScope inner = iterators;
+    for (auto& it : copy->iterators) {
+      it.range = expression(*it.range, env, inner);
+      inner.emplace_back(it.name, std::nullopt);
+    }
+    for (auto& child : copy->children) {
+      if (child) child = expression(*child, env, inner);
+    }
+    for (auto& row : copy->rows) {
+      for (auto& item : row) item = expression(*item, env, inner);
+    }
+    return copy;
+  }
+
+  std::vector<ExprPtr> subscripts(const std::vector<ExprPtr>& subs, const std::vector<long long>& dims, const Env& env,
+                                  const IteratorScope& iterators) {
+    std::vector<ExprPtr> out;
+    for (std::size_t k = 0; k < subs.size(); ++k) {
+      const Expr& s = *subs[k];
+      if (s.kind == ExprKind::End) {
+        if (k >= dims.size()) throw UserError{"T005", s.span, "'end' used beyond the dimensions of the array", ""};
+        out.push_back(integerLiteral(dims[k], s.span));
+      } else if (s.kind == ExprKind::Colon) {
+        out.push_back(subs[k]);
+      } else {
+        out.push_back(expression(s, env, iterators));
+      }
+    }
+    return out;
+  }
+
+  ExprPtr reference(const Expr& e, const Env& env, const IteratorScope& iterators) {
+    Resolved r = in_.resolve(e, env, iterators);
+    switch (r.kind) {
+      case Resolved::Kind::Variable: {
+        if (r.subscripts.size() > r.element->dims.size())
+          throw UserError{"T005", e.span, "'" + r.flatName + "' has " + std::to_string(r.element->dims.size()) +
+                          " dimensions but is given " + std::to_string(r.subscripts.size()) + " subscripts", ""};
+        return flatRef(r.flatName, subscripts(r.subscripts, r.element->dims, env, iterators), e.span);
+      }
+      case Resolved::Kind::Value: return instantiate::toExpr(r.value, e.span);
+      case Resolved::Kind::Iterator: return std::make_shared<Expr>(e);
+      case Resolved::Kind::Time: return flatRef("time", {}, e.span);
+      case Resolved::Kind::Structured:
+        throw UserError{"T011", e.span, "'" + flat::toString(e.path) + "' is a component of class '" +
+                        in_.classPath(r.instances.empty() ? nullptr : r.instances[0]->cls) + "', not a value",
+                        "use one of its variables, e.g. " + flat::toString(e.path) + "." +
+                            (r.instances.empty() || r.instances[0]->elements.empty() ? "x" : r.instances[0]->elements[0]->name)};
+      case Resolved::Kind::Class:
+        throw UserError{"T011", e.span, "'" + flat::toString(e.path) + "' is a class, not a value", ""};
+    }
+    VMT_INTERNAL_ERROR("unknown resolution");
+  }
+
+  ExprPtr call(const Expr& e, const Env& env, const IteratorScope& iterators) {
+    auto copy = std::make_shared<Expr>(e);
+    IteratorScope inner = iterators;
+    for (auto& it : copy->iterators) {
+      it.range = expression(*it.range, env, inner);
+      inner.emplace_back(it.name, std::nullopt);
+    }
+    for (auto& child : copy->children) child = expression(*child, env, inner);
+    for (auto& arg : copy->namedArgs) arg.value = expression(*arg.value, env, inner);
+
+    std::string simple = e.path.size() == 1 ? e.path[0].name : "";
+    if (!simple.empty() && builtinFunctions().count(simple) && !userDefinedFirst(simple, env)) {
+      checkBuiltinCall(*copy);
+      return copy;
+    }
+    ast::Name name;
+    for (const auto& part : e.path) name.parts.push_back(part.name);
+    name.global = e.global;
+    name.span = e.span;
+    const ast::ClassDef* cls = nullptr;
+    try {
+      cls = in_.resolveShortClass(in_.requireClass(name, env.lexical));
+    } catch (const UserError& err) {
+      std::vector<std::string> candidates(builtinFunctions().begin(), builtinFunctions().end());
+      std::string suggestion = closestName(name.str(), candidates);
+      throw UserError{"N001", e.span, "undefined function '" + name.str() + "'",
+                      suggestion.empty() ? err.help : "did you mean '" + suggestion + "'?"};
+    }
+    if (in_.isExternalObject(cls)) {
+      registerExternalObject(cls);
+      copy->path = {ast::RefPart{in_.classPath(cls), {}}};
+      copy->global = false;
+      return copy;
+    }
+    if (cls->restriction != ast::Restriction::Function) {
+      throw UserError{cls->restriction == ast::Restriction::Record ? "U001" : "T015", e.span,
+                      cls->restriction == ast::Restriction::Record
+                          ? "not supported: record constructor '" + name.str() + "' inside an expression"
+                          : "'" + name.str() + "' is a " + ast::restrictionName(cls->restriction) + ", not a function",
+                      cls->restriction == ast::Restriction::Record ? "use it as the value of a record component declaration" : ""};
+    }
+    checkArguments(*copy, cls, name.str());
+    copy->path = {ast::RefPart{functionName(cls), {}}};
+    copy->global = false;
+    return copy;
+  }
+
+  // A user class named like a built-in function shadows it only when declared in an enclosing scope.
+  bool userDefinedFirst(const std::string& name, const Env& env) {
+    for (const ast::ClassDef* s = env.lexical; s; s = s->parent) {
+      for (const auto& c : s->classes) {
+        if (c->name == name) return true;
+      }
+    }
+    return false;
+  }
+
+  void checkBuiltinCall(const Expr& e) {
+    const std::string& name = e.path[0].name;
+    static const std::map<std::string, std::pair<std::size_t, std::size_t>> arity = {
+        {"der", {1, 1}}, {"pre", {1, 1}}, {"edge", {1, 1}}, {"change", {1, 1}}, {"initial", {0, 0}},
+        {"terminal", {0, 0}}, {"sample", {2, 2}}, {"noEvent", {1, 1}}, {"smooth", {2, 2}}, {"abs", {1, 1}},
+        {"sign", {1, 1}}, {"sqrt", {1, 1}}, {"sin", {1, 1}}, {"cos", {1, 1}}, {"tan", {1, 1}}, {"asin", {1, 1}},
+        {"acos", {1, 1}}, {"atan", {1, 1}}, {"atan2", {2, 2}}, {"sinh", {1, 1}}, {"cosh", {1, 1}}, {"tanh", {1, 1}},
+        {"exp", {1, 1}}, {"log", {1, 1}}, {"log10", {1, 1}}, {"size", {1, 2}}, {"ndims", {1, 1}},
+        {"identity", {1, 1}}, {"diagonal", {1, 1}}, {"transpose", {1, 1}}, {"cross", {2, 2}}, {"scalar", {1, 1}},
+        {"vector", {1, 1}}, {"matrix", {1, 1}}, {"integer", {1, 1}}, {"floor", {1, 1}}, {"ceil", {1, 1}},
+        {"mod", {2, 2}}, {"rem", {2, 2}}, {"div", {2, 2}}, {"reinit", {2, 2}}, {"assert", {2, 3}},
+        {"terminate", {1, 1}}, {"delay", {2, 3}}, {"homotopy", {2, 2}}, {"linspace", {3, 3}},
+        {"outerProduct", {2, 2}}, {"symmetric", {1, 1}}, {"skew", {1, 1}}, {"semiLinear", {3, 3}},
+    };
+    auto it = arity.find(name);
+    if (it == arity.end() || !e.iterators.empty()) return;
+    std::size_t count = e.children.size() + e.namedArgs.size();
+    if (count < it->second.first || count > it->second.second) {
+      std::string expected = it->second.first == it->second.second
+                                 ? std::to_string(it->second.first)
+                                 : std::to_string(it->second.first) + " to " + std::to_string(it->second.second);
+      throw UserError{"T016", e.span, "'" + name + "' takes " + expected + " argument" + (it->second.second == 1 ? "" : "s") +
+                      ", but " + std::to_string(count) + " " + (count == 1 ? "is" : "are") + " given", ""};
+    }
+    if (name == "der" && e.children.size() == 1 && e.children[0]->kind != ExprKind::Ref && e.children[0]->kind != ExprKind::Call &&
+        e.children[0]->kind != ExprKind::Binary && e.children[0]->kind != ExprKind::Unary) {
+      throw UserError{"T017", e.span, "der() needs a variable or an expression of variables", ""};
+    }
+  }
+
+  void checkArguments(const Expr& e, const ast::ClassDef* cls, const std::string& name) {
+    std::vector<std::string> inputs;
+    std::function<void(const ast::ClassDef*)> gather = [&](const ast::ClassDef* c) {
+      for (const auto& ext : c->extends) gather(in_.resolveShortClass(in_.requireClass(ext.baseName, c->parent)));
+      for (const auto& decl : c->components) {
+        if (decl.prefix.causality == ast::Causality::Input) inputs.push_back(decl.name);
+      }
+    };
+    gather(cls);
+    if (e.children.size() > inputs.size()) {
+      throw UserError{"T016", e.span, "function '" + name + "' takes " + std::to_string(inputs.size()) + " input" +
+                      (inputs.size() == 1 ? "" : "s") + ", but " + std::to_string(e.children.size()) + " are given", ""};
+    }
+    for (const ast::NamedArg& arg : e.namedArgs) {
+      if (std::find(inputs.begin(), inputs.end(), arg.name) == inputs.end()) {
+        std::string suggestion = closestName(arg.name, inputs);
+        throw UserError{"N003", arg.span, "function '" + name + "' has no input named '" + arg.name + "'",
+                        suggestion.empty() ? "its inputs are: " + join(inputs) : "did you mean '" + suggestion + "'?"};
+      }
+    }
+  }
+
+  static std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+    return out;
+  }
+
+  // ---- equations ----------------------------------------------------------------------------
+
+  void equationsOf(Instance& instance) {
+    for (const auto& eq : instance.equations) {
+      flattenEquationReported(*eq.item, Env{&instance, eq.lexical}, {}, model_.equations);
+    }
+    for (const auto& eq : instance.initialEquations) {
+      flattenEquationReported(*eq.item, Env{&instance, eq.lexical}, {}, model_.initialEquations);
+    }
+    for (const auto& algorithm : instance.algorithms) {
+      std::vector<ast::Statement> body;
+      for (const ast::Statement& st : *algorithm.item) statementReported(st, Env{&instance, algorithm.lexical}, body);
+      model_.algorithms.push_back(std::move(body));
+    }
+    for (const auto& algorithm : instance.initialAlgorithms) {
+      std::vector<ast::Statement> body;
+      for (const ast::Statement& st : *algorithm.item) statementReported(st, Env{&instance, algorithm.lexical}, body);
+      model_.initialAlgorithms.push_back(std::move(body));
+    }
+    for (auto& element : instance.elements) {
+      if (!element->enabled || element->decl->outer || element->leaf != LeafKind::None) continue;
+      for (auto& child : element->children) equationsOf(*child);
+    }
+  }
+
+  void flattenEquationReported(const ast::Equation& eq, const Env& env, const IteratorScope& iterators,
+                               std::vector<ast::Equation>& out) {
+    try {
+      equation(eq, env, iterators, out);
+    } catch (const UserError& err) {
+      in_.report(err);
+    }
+  }
+
+  void statementReported(const ast::Statement& st, const Env& env, std::vector<ast::Statement>& out) {
+    try {
+      statement(st, env, {}, out);
+    } catch (const UserError& err) {
+      in_.report(err);
+    }
+  }
+
+  std::vector<Value> rangeValues(const ast::ForIterator& it, const Env& env, const IteratorScope& iterators) {
+    Value range = in_.evaluate(*it.range, env, iterators);
+    if (range.kind != Value::Kind::Array)
+      throw UserError{"T018", it.range->span, "the range of for-loop iterator '" + it.name + "' is not an array", ""};
+    return range.elements;
+  }
+
+  static ExprPtr rangeExpression(const std::vector<Value>& values, const Span& span) {
+    bool consecutive = !values.empty() && std::all_of(values.begin(), values.end(), [](const Value& v) {
+      return v.kind == Value::Kind::Integer;
+    });
+    for (std::size_t i = 1; consecutive && i < values.size(); ++i) consecutive = values[i].integer == values[i - 1].integer + 1;
+    if (!consecutive) return instantiate::toExpr(Value::ofArray(values), span);
+    auto range = std::make_shared<Expr>();
+    range->kind = ExprKind::Range;
+    range->span = span;
+    range->children = {integerLiteral(values.front().integer, span), integerLiteral(values.back().integer, span)};
+    return range;
+  }
+
+  void unrollFor(const ast::Equation& eq, std::size_t level, const Env& env, IteratorScope& iterators,
+                 std::vector<ast::Equation>& out) {
+    if (level == eq.iterators.size()) {
+      for (const ast::Equation& body : eq.body) flattenEquationReported(body, env, iterators, out);
+      return;
+    }
+    for (const Value& v : rangeValues(eq.iterators[level], env, iterators)) {
+      iterators.emplace_back(eq.iterators[level].name, v);
+      unrollFor(eq, level + 1, env, iterators, out);
+      iterators.pop_back();
+    }
+  }
+
+  void equation(const ast::Equation& eq, const Env& env, const IteratorScope& iterators, std::vector<ast::Equation>& out) {
+    switch (eq.kind) {
+      case ast::EquationKind::Simple: {
+        ast::Equation flatEq = eq;
+        flatEq.lhs = expression(*eq.lhs, env, iterators);
+        flatEq.rhs = expression(*eq.rhs, env, iterators);
+        out.push_back(std::move(flatEq));
+        return;
+      }
+      case ast::EquationKind::Connect:
+        connect(eq, env, iterators);
+        return;
+      case ast::EquationKind::Call: {
+        ast::Equation flatEq = eq;
+        flatEq.call = expression(*eq.call, env, iterators);
+        out.push_back(std::move(flatEq));
+        return;
+      }
+      case ast::EquationKind::For: {
+        if (!containsStructuralEquations(eq.body)) {
+          // Keep the loop: flatten the body once with symbolic iterators.
+          try {
+            ast::Equation loop = eq;
+            loop.body.clear();
+            IteratorScope inner = iterators;
+            for (auto& it : loop.iterators) {
+              it.range = rangeExpression(rangeValues(it, env, inner), it.range->span);
+              inner.emplace_back(it.name, std::nullopt);
+            }
+            for (const ast::Equation& body : eq.body) equation(body, env, inner, loop.body);
+            out.push_back(std::move(loop));
+            return;
+          } catch (const UserError& err) {
+            if (err.code != "F100") throw;  // the body needs iterator values: unroll it
+          }
+        }
+        IteratorScope inner = iterators;
+        unrollFor(eq, 0, env, inner, out);
+        return;
+      }
+      case ast::EquationKind::If: {
+        ast::Equation kept = eq;
+        kept.branches.clear();
+        for (const auto& branch : eq.branches) {
+          if (!branch.condition) {
+            if (kept.branches.empty()) {
+              for (const ast::Equation& body : branch.body) equation(body, env, iterators, out);
+              return;
+            }
+            ast::Equation::Branch flatBranch{nullptr, {}, branch.span};
+            for (const ast::Equation& body : branch.body) equation(body, env, iterators, flatBranch.body);
+            kept.branches.push_back(std::move(flatBranch));
+            break;
+          }
+          std::optional<bool> known;
+          if (kept.branches.empty()) known = structuralCondition(*branch.condition, env, iterators);
+          if (known) {
+            if (*known) {
+              for (const ast::Equation& body : branch.body) equation(body, env, iterators, out);
+              return;
+            }
+            continue;
+          }
+          ast::Equation::Branch flatBranch{expression(*branch.condition, env, iterators), {}, branch.span};
+          for (const ast::Equation& body : branch.body) equation(body, env, iterators, flatBranch.body);
+          kept.branches.push_back(std::move(flatBranch));
+        }
+        if (!kept.branches.empty()) out.push_back(std::move(kept));
+        return;
+      }
+      case ast::EquationKind::When: {
+        ast::Equation flatEq = eq;
+        for (auto& branch : flatEq.branches) {
+          branch.condition = expression(*branch.condition, env, iterators);
+          std::vector<ast::Equation> body;
+          for (const ast::Equation& inner : branch.body) {
+            if (inner.kind == ast::EquationKind::Connect)
+              throw UserError{"F011", inner.span, "connect() is not allowed inside a when-equation", "move it out of the when-equation (MLS 8.3.5)"};
+            equation(inner, env, iterators, body);
+          }
+          branch.body = std::move(body);
+        }
+        out.push_back(std::move(flatEq));
+        return;
+      }
+    }
+  }
+
+  // The value of an if-equation condition when it is a parameter expression; nullopt otherwise.
+  std::optional<bool> structuralCondition(const Expr& condition, const Env& env, const IteratorScope& iterators) {
+    try {
+      Value v = in_.evaluate(condition, env, iterators);
+      if (v.kind != Value::Kind::Boolean)
+        throw UserError{"T004", condition.span, "if-equation condition must be a Boolean, got " + instantiate::describe(v), ""};
+      return v.boolean;
+    } catch (const UserError& err) {
+      if (err.code == "T007" || err.code == "T009") return std::nullopt;
+      throw;
+    }
+  }
+
+  void statement(const ast::Statement& st, const Env& env, const IteratorScope& iterators, std::vector<ast::Statement>& out) {
+    ast::Statement flatSt = st;
+    auto flattenBody = [&](const std::vector<ast::Statement>& body, const IteratorScope& scope) {
+      std::vector<ast::Statement> result;
+      for (const ast::Statement& s : body) statement(s, env, scope, result);
+      return result;
+    };
+    switch (st.kind) {
+      case ast::StatementKind::Assign:
+        flatSt.lhs = expression(*st.lhs, env, iterators);
+        flatSt.rhs = expression(*st.rhs, env, iterators);
+        break;
+      case ast::StatementKind::Call:
+        flatSt.call = expression(*st.call, env, iterators);
+        break;
+      case ast::StatementKind::For: {
+        IteratorScope inner = iterators;
+        for (auto& it : flatSt.iterators) {
+          it.range = expression(*it.range, env, inner);
+          inner.emplace_back(it.name, std::nullopt);
+        }
+        flatSt.body = flattenBody(st.body, inner);
+        break;
+      }
+      case ast::StatementKind::If: case ast::StatementKind::When: case ast::StatementKind::While:
+        for (auto& branch : flatSt.branches) {
+          if (branch.condition) branch.condition = expression(*branch.condition, env, iterators);
+          branch.body = flattenBody(branch.body, iterators);
+        }
+        break;
+      case ast::StatementKind::Return: case ast::StatementKind::Break: break;
+    }
+    out.push_back(std::move(flatSt));
+  }
+
+  // ---- connections (MLS 9) ------------------------------------------------------------------
+
+  struct SetElement {
+    std::string name;
+    bool inside = true;
+    bool flow = false;
+    Span span;
+  };
+
+  std::size_t setIndex(const ConnectorLeaf& leaf, bool inside, const Span& span) {
+    std::string key = leaf.name + (inside ? "|i" : "|o");
+    auto [it, fresh] = elementIndex_.emplace(key, elements_.size());
+    if (fresh) {
+      elements_.push_back({leaf.name, inside, leaf.flow, span});
+      parent_.push_back(parent_.size());
+    }
+    if (inside) connectedInside_.insert(leaf.name);
+    return it->second;
+  }
+
+  std::size_t findSet(std::size_t i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+
+  void leavesOf(Instance& instance, const std::string& prefix, std::vector<ConnectorLeaf>& out) {
+    for (auto& element : instance.elements) {
+      Element& e = *element;
+      if (!e.enabled || e.decl->outer) continue;
+      std::string relative = prefix.empty() ? e.name : prefix + "." + e.name;
+      if (e.leaf == LeafKind::None) {
+        for (std::size_t k = 0; k < e.children.size(); ++k) {
+          std::string childRelative = relative + e.children[k]->path.substr(e.children[k]->path.rfind(e.name) + e.name.size());
+          leavesOf(*e.children[k], childRelative, out);
+        }
+        continue;
+      }
+      leafElements(e, instance.childPath(e.name), relative, out);
+    }
+  }
+
+  static void leafElements(const Element& e, const std::string& name, const std::string& relative, std::vector<ConnectorLeaf>& out) {
+    if (e.dims.empty()) {
+      out.push_back({name, relative, e.prefix.flow, e.prefix.causality});
+      return;
+    }
+    long long total = 1;
+    for (long long d : e.dims) total *= d;
+    std::vector<long long> index(e.dims.size(), 1);
+    for (long long n = 0; n < total; ++n) {
+      std::string suffix = "[";
+      for (std::size_t k = 0; k < index.size(); ++k) suffix += (k ? "," : "") + std::to_string(index[k]);
+      suffix += "]";
+      out.push_back({name + suffix, relative + suffix, e.prefix.flow, e.prefix.causality});
+      for (std::size_t k = e.dims.size(); k-- > 0;) {
+        if (++index[k] <= e.dims[k]) break;
+        index[k] = 1;
+      }
+    }
+  }
+
+  // The connector leaves a connect() argument names, plus whether it is an outside connector.
+  std::vector<std::vector<ConnectorLeaf>> connectorSide(const Expr& ref, const Env& env, const IteratorScope& iterators, bool& outside) {
+    Resolved r = in_.resolve(ref, env, iterators);
+    Element* first = env.instance ? env.instance->find(ref.path[0].name) : nullptr;
+    // A connector declared in the instance holding connect() is outside; one of a sub-component is inside.
+    outside = first && first->connector;
+    std::vector<std::vector<ConnectorLeaf>> sides;
+    if (r.kind == Resolved::Kind::Structured) {
+      if (!r.element || !r.element->connector)
+        throw UserError{"C004", ref.span, "'" + flat::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
+      for (Instance* instance : r.instances) {
+        std::vector<ConnectorLeaf> leaves;
+        leavesOf(*instance, "", leaves);
+        sides.push_back(std::move(leaves));
+      }
+      return sides;
+    }
+    if (r.kind == Resolved::Kind::Variable) {
+      if (!r.element->connector)
+        throw UserError{"C004", ref.span, "'" + flat::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
+      std::vector<ConnectorLeaf> leaves;
+      if (r.subscripts.empty()) {
+        leafElements(*r.element, r.flatName, "", leaves);
+      } else {
+        std::string suffix = "[";
+        for (std::size_t k = 0; k < r.subscripts.size(); ++k) {
+          long long index = in_.evaluateInteger(*r.subscripts[k], env, iterators, "a connector subscript");
+          suffix += (k ? "," : "") + std::to_string(index);
+        }
+        suffix += "]";
+        leaves.push_back({r.flatName + suffix, "", r.element->prefix.flow, r.element->prefix.causality});
+      }
+      for (auto& leaf : leaves) sides.push_back({leaf});
+      return sides;
+    }
+    throw UserError{"C004", ref.span, "'" + flat::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
+  }
+
+  void connect(const ast::Equation& eq, const Env& env, const IteratorScope& iterators) {
+    bool outsideA = false, outsideB = false;
+    auto a = connectorSide(*eq.lhs, env, iterators, outsideA);
+    auto b = connectorSide(*eq.rhs, env, iterators, outsideB);
+    std::string nameA = flat::toString(eq.lhs), nameB = flat::toString(eq.rhs);
+    if (a.size() != b.size()) {
+      throw UserError{"C001", eq.span, "connect(" + nameA + ", " + nameB + ") joins " + std::to_string(a.size()) + " connector" +
+                      (a.size() == 1 ? "" : "s") + " with " + std::to_string(b.size()), "connect arrays of the same size"};
+    }
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const auto& leavesA = a[k];
+      const auto& leavesB = b[k];
+      auto names = [](const std::vector<ConnectorLeaf>& leaves) {
+        std::vector<std::string> out;
+        for (const auto& l : leaves) out.push_back(l.relative.empty() ? "(value)" : l.relative);
+        return out;
+      };
+      if (leavesA.size() != leavesB.size() || names(leavesA) != names(leavesB)) {
+        throw UserError{"C001", eq.span, "incompatible connectors in connect(" + nameA + ", " + nameB + "): {" + join(names(leavesA)) +
+                        "} vs {" + join(names(leavesB)) + "}", "connected connectors need the same components (MLS 9.3)"};
+      }
+      for (std::size_t i = 0; i < leavesA.size(); ++i) {
+        if (leavesA[i].flow != leavesB[i].flow) {
+          throw UserError{"C002", eq.span, "'" + leavesA[i].name + "' is " + (leavesA[i].flow ? "a flow" : "a potential") + " variable but '" +
+                          leavesB[i].name + "' is " + (leavesB[i].flow ? "a flow" : "a potential") + " variable",
+                          "flow variables can only be connected to flow variables (MLS 9.3)"};
+        }
+        bool outputA = leavesA[i].causality == ast::Causality::Output && !outsideA;
+        bool outputB = leavesB[i].causality == ast::Causality::Output && !outsideB;
+        if (outputA && outputB) {
+          throw UserError{"C003", eq.span, "connect(" + nameA + ", " + nameB + ") connects two outputs ('" + leavesA[i].name + "' and '" +
+                          leavesB[i].name + "')", "an output can drive inputs only; connect one output to inputs (MLS 9.3)"};
+        }
+        std::size_t x = setIndex(leavesA[i], !outsideA, eq.span);
+        std::size_t y = setIndex(leavesB[i], !outsideB, eq.span);
+        x = findSet(x);
+        y = findSet(y);
+        if (x != y) parent_[std::max(x, y)] = std::min(x, y);
+      }
+    }
+  }
+
+  void generateConnectionEquations() {
+    std::map<std::size_t, std::vector<std::size_t>> sets;  // root -> members in first-seen order
+    for (std::size_t i = 0; i < elements_.size(); ++i) sets[findSet(i)].push_back(i);
+    for (const auto& [root, members] : sets) {
+      if (members.size() < 2) continue;
+      const SetElement& first = elements_[members[0]];
+      if (!first.flow) {
+        for (std::size_t k = 1; k < members.size(); ++k) {
+          ast::Equation eq;
+          eq.kind = ast::EquationKind::Simple;
+          eq.span = elements_[members[k]].span;
+          eq.lhs = flatRef(first.name, {}, first.span);
+          eq.rhs = flatRef(elements_[members[k]].name, {}, elements_[members[k]].span);
+          model_.equations.push_back(std::move(eq));
+        }
+        continue;
+      }
+      ExprPtr sum;
+      for (std::size_t index : members) {
+        const SetElement& m = elements_[index];
+        ExprPtr term = flatRef(m.name, {}, m.span);
+        if (!sum) {
+          if (m.inside) {
+            sum = term;
+          } else {
+            auto neg = std::make_shared<Expr>();
+            neg->kind = ExprKind::Unary;
+            neg->op = ast::Op::Neg;
+            neg->children = {term};
+            sum = neg;
+          }
+          continue;
+        }
+        auto add = std::make_shared<Expr>();
+        add->kind = ExprKind::Binary;
+        add->op = m.inside ? ast::Op::Add : ast::Op::Sub;
+        add->children = {sum, term};
+        sum = add;
+      }
+      ast::Equation eq;
+      eq.kind = ast::EquationKind::Simple;
+      eq.span = first.span;
+      eq.lhs = sum;
+      auto zero = std::make_shared<Expr>();
+      zero->kind = ExprKind::Real;
+      eq.rhs = zero;
+      model_.equations.push_back(std::move(eq));
+    }
+  }
+
+  // Flow variables of inside connectors that take part in no connection: f = 0 (MLS 9.2).
+  void unconnectedFlows(Instance& instance, bool top) {
+    for (auto& element : instance.elements) {
+      Element& e = *element;
+      if (!e.enabled || e.decl->outer || e.state != Element::State::Done) continue;
+      if (e.connector && !top) {
+        std::vector<ConnectorLeaf> leaves;
+        if (e.leaf == LeafKind::None) {
+          for (auto& child : e.children) leavesOf(*child, "", leaves);
+        } else {
+          leafElements(e, instance.childPath(e.name), "", leaves);
+        }
+        for (const ConnectorLeaf& leaf : leaves) {
+          if (!leaf.flow || connectedInside_.count(leaf.name)) continue;
+          ast::Equation eq;
+          eq.kind = ast::EquationKind::Simple;
+          eq.span = e.decl->span;
+          eq.lhs = flatRef(leaf.name, {}, e.decl->span);
+          auto zero = std::make_shared<Expr>();
+          zero->kind = ExprKind::Real;
+          eq.rhs = zero;
+          model_.equations.push_back(std::move(eq));
+        }
+        continue;
+      }
+      if (e.leaf == LeafKind::None && !e.connector) {
+        for (auto& child : e.children) unconnectedFlows(*child, false);
+      }
+    }
+  }
+
+  instantiate::Instantiator& in_;
+  DiagnosticSink& sink_;
+  flat::FlatModel& model_;
+  std::set<std::string> registered_;
+  std::vector<std::unique_ptr<Instance>> functionScopes_;
+  std::vector<SetElement> elements_;
+  std::vector<std::size_t> parent_;
+  std::map<std::string, std::size_t> elementIndex_;
+  std::set<std::string> connectedInside_;
+};
+
+}  // namespace
+
+flat::FlatModel flatten(instantiate::Instantiator& instantiator, Instance& top, const std::string& modelName) {
+  flat::FlatModel model;
+  model.name = modelName;
+  model.description = top.cls->description;
+  if (top.cls->annotation) {
+    for (const ast::ElementModification& arg : top.cls->annotation->arguments) {
+      if (arg.path.str() == "experiment" && arg.modification) model.experiment = arg.modification;
+    }
+  }
+  Flattener(instantiator, model).run(top);
+  return model;
+}
+
+}  // namespace vmt::flatten
