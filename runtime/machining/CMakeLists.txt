@@ -11,6 +11,10 @@ add_library(vmtmachining STATIC
   ToolPose.cpp
   DexelWorkpiece.cpp
   SweptVolumeRemoval.cpp
+  CuttingCoefficients.cpp
+  EngagementCalculator.cpp
+  MillingForceModel.cpp
+  CuttingProcess.cpp
 )
 target_include_directories(vmtmachining PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vmtmachining PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)

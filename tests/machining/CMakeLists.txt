@@ -2,6 +2,9 @@ add_executable(machining_tests
   CuttingToolTest.cpp
   SweptVolumeRemovalTest.cpp
   DexelWorkpieceTest.cpp
+  MillingForceModelTest.cpp
+  EngagementCalculatorTest.cpp
+  CuttingProcessTest.cpp
 )
 target_link_libraries(machining_tests PRIVATE vmtmachining GTest::gtest_main)
 target_compile_definitions(machining_tests PRIVATE

@@ -1,0 +1,110 @@
+// Tool-workpiece engagement from the dexel model against the analytic immersion angles of
+// Altintas, Manufacturing Automation (2nd ed.), section 2.3: up milling of radial depth ae engages
+// [0, acos(1 - 2 ae / D)], down milling [pi - acos(1 - 2 ae / D), pi], a slot [0, pi].
+#include "machining/EngagementCalculator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "machining/SweptVolumeRemoval.h"
+
+namespace vmt::machining {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// Engaged arcs of one slice as (entry, exit) with an arc across phi = 0 given a negative entry.
+std::vector<AngleInterval> unwrapped(const EngagementSlice& slice) {
+  std::vector<AngleInterval> arcs(slice.intervals.begin(), slice.intervals.begin() + slice.intervalCount);
+  std::sort(arcs.begin(), arcs.end(), [](const AngleInterval& a, const AngleInterval& b) { return a.entry < b.entry; });
+  if (arcs.size() >= 2 && arcs.front().entry == 0.0 && arcs.back().exit == 2 * kPi) {
+    arcs.front().entry = arcs.back().entry - 2 * kPi;
+    arcs.pop_back();
+  }
+  return arcs;
+}
+
+/// Cuts from outside the stock to x = 30 along +x at y = 20, tip at z = 2 (8 mm below the top).
+ToolEngagement engagementAfterCut(const CuttingTool& tool, const Vector3& stockMin, const Vector3& stockMax,
+                                  double resolution) {
+  DexelWorkpiece workpiece = DexelWorkpiece::box(stockMin, stockMax, resolution);
+  const Vector3 end(30, 20, 2);
+  removeLinearMove(workpiece, tool, Vector3::UnitZ(), {-10, 20, 2}, end);
+  const EngagementCalculator calculator(tool, EngagementSettings{});
+  ToolEngagement engagement = calculator.makeEngagement();
+  calculator.compute(workpiece, ToolPose{end, Vector3::UnitZ()}, Vector3::UnitX(), engagement);
+  return engagement;
+}
+
+void expectSingleArc(const ToolEngagement& engagement, double entry, double exit, double tolerance,
+                     const std::string& label) {
+  for (const EngagementSlice& slice : engagement.slices) {
+    const std::vector<AngleInterval> arcs = unwrapped(slice);
+    if (slice.height_mm > 8.0) {
+      EXPECT_TRUE(arcs.empty()) << label << " above the stock at h=" << slice.height_mm;
+      continue;
+    }
+    ASSERT_EQ(arcs.size(), 1u) << label << " h=" << slice.height_mm;
+    EXPECT_NEAR(arcs[0].entry, entry, tolerance) << label << " entry, h=" << slice.height_mm;
+    EXPECT_NEAR(arcs[0].exit, exit, tolerance) << label << " exit, h=" << slice.height_mm;
+  }
+}
+
+TEST(EngagementCalculator, UpAndDownMillingImmersionAngles) {
+  const double resolution = 0.1;
+  const double radius = 5.0;
+  // A sample may fall on the wrong side of a wall by up to half a cell: h / (2 R) rad, and the same
+  // again for the probe ray's offset; 1.5 h / R covers both.
+  const double tolerance = 1.5 * resolution / radius;
+  for (double helix : {0.0, 30.0}) {
+    const CuttingTool tool(ToolShape::Flat, 2 * radius, 3, helix, 20.0);
+    for (double fraction : {0.25, 0.5, 0.75}) {
+      const double ae = fraction * 2 * radius;
+      const double swept = std::acos(1.0 - 2.0 * ae / (2 * radius));
+      const std::string label = "ae/D=" + std::to_string(fraction) + " helix=" + std::to_string(helix);
+      // Up milling: the material is on the +y side (phi = 0 points along axis x feed = +y).
+      expectSingleArc(engagementAfterCut(tool, {0, 20 + radius - ae, 0}, {60, 40, 10}, resolution), 0.0, swept,
+                      tolerance, "up " + label);
+      expectSingleArc(engagementAfterCut(tool, {0, 0, 0}, {60, 20 - radius + ae, 10}, resolution), kPi - swept, kPi,
+                      tolerance, "down " + label);
+    }
+  }
+}
+
+TEST(EngagementCalculator, SlotEngagesHalfTheCircle) {
+  const CuttingTool tool(ToolShape::Flat, 10.0, 4, 45.0, 20.0);
+  expectSingleArc(engagementAfterCut(tool, {0, 0, 0}, {60, 40, 10}, 0.1), 0.0, kPi, 1.5 * 0.1 / 5.0, "slot");
+}
+
+// Cutting across an existing 4 mm slot with a 10 mm cutter: two walls at y = 20 +- 2 give two arcs,
+// [0, acos(2/5)] and [pi - acos(2/5), pi].
+TEST(EngagementCalculator, SeveralArcsPerSlice) {
+  const CuttingTool tool(ToolShape::Flat, 10.0, 2, 30.0, 20.0);
+  DexelWorkpiece workpiece = DexelWorkpiece::box({0, 0, 0}, {60, 40, 10}, 0.1);
+  const CuttingTool slotter(ToolShape::Flat, 4.0, 2, 30.0, 20.0);
+  removeLinearMove(workpiece, slotter, Vector3::UnitZ(), {-10, 20, 2}, {70, 20, 2});
+  const Vector3 end(30, 20, 2);
+  removeLinearMove(workpiece, tool, Vector3::UnitZ(), {-10, 20, 2}, end);
+  const EngagementCalculator calculator(tool, EngagementSettings{});
+  ToolEngagement engagement = calculator.makeEngagement();
+  calculator.compute(workpiece, ToolPose{end, Vector3::UnitZ()}, Vector3::UnitX(), engagement);
+  const double wall = std::acos(2.0 / 5.0);
+  const double tolerance = 1.5 * 0.1 / 5.0;
+  const std::vector<AngleInterval> arcs = unwrapped(engagement.slices[5]);
+  ASSERT_EQ(arcs.size(), 2u);
+  EXPECT_NEAR(arcs[0].entry, 0.0, tolerance);
+  EXPECT_NEAR(arcs[0].exit, wall, tolerance);
+  EXPECT_NEAR(arcs[1].entry, kPi - wall, tolerance);
+  EXPECT_NEAR(arcs[1].exit, kPi, tolerance);
+}
+
+TEST(EngagementCalculator, RejectsBadSettings) {
+  const CuttingTool tool(ToolShape::Flat, 10.0, 2, 30.0, 20.0);
+  EXPECT_THROW(EngagementCalculator(tool, EngagementSettings{0, 360, 8}), std::invalid_argument);
+  EXPECT_THROW(EngagementCalculator(tool, EngagementSettings{10, 2, 8}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vmt::machining
