@@ -238,7 +238,7 @@ class ModelWriter {
   void variable(const Variable& v, const std::string& indent) {
     std::string line = indent;
     if (v.final) line += "final ";
-    if (v.flow) line += "flow ";
+    // flow is a connector prefix; the flat class is no connector (OpenModelica prints it the same way).
     line += variabilityPrefix(v.variability);
     line += causalityPrefix(v.causality);
     line += v.typeName;
