@@ -15,6 +15,7 @@ add_library(vmtmachining STATIC
   EngagementCalculator.cpp
   MillingForceModel.cpp
   CuttingProcess.cpp
+  GCodeReader.cpp
 )
 target_include_directories(vmtmachining PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vmtmachining PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)

@@ -5,6 +5,7 @@ add_executable(machining_tests
   MillingForceModelTest.cpp
   EngagementCalculatorTest.cpp
   CuttingProcessTest.cpp
+  GCodeReaderTest.cpp
 )
 target_link_libraries(machining_tests PRIVATE vmtmachining GTest::gtest_main)
 target_compile_definitions(machining_tests PRIVATE
