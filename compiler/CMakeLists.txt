@@ -17,7 +17,7 @@ add_library(vmtfrontend STATIC
   instantiate/Instantiate.cpp
   flatten/Flatten.cpp
   flat/Printer.cpp
-  flat/Count.cpp
+  flat/Check.cpp
   ${BISON_ModelicaParser_OUTPUTS}
   ${FLEX_ModelicaLexer_OUTPUTS}
 )

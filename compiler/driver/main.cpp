@@ -6,7 +6,7 @@
 #include <iostream>
 #include <optional>
 
-#include "flat/Count.h"
+#include "flat/Check.h"
 #include "flat/Printer.h"
 #include "flatten/Flatten.h"
 #include "instantiate/Instantiate.h"
@@ -21,7 +21,8 @@ struct Options {
 };
 
 // Runs the front end; returns the flat model, or nullopt when errors were reported.
-std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::SourceManager& sources, vmt::DiagnosticSink& sink) {
+std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::SourceManager& sources, vmt::DiagnosticSink& sink,
+                                             vmt::flat::ModelCounts& counts) {
   vmt::load::Loader loader(sources, sink, vmt::load::Loader::defaultSearchPath(options.libraryDirectories));
   for (const std::string& file : options.files) loader.loadFile(file);
   if (sink.hasErrors()) return std::nullopt;
@@ -29,6 +30,8 @@ std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::Source
   vmt::instantiate::Instance* top = instantiator.instantiateModel(options.model);
   if (!top || sink.hasErrors()) return std::nullopt;
   vmt::flat::FlatModel model = vmt::flatten::flatten(instantiator, *top, options.model);
+  if (sink.hasErrors()) return std::nullopt;
+  counts = vmt::flat::checkModel(model, sink);
   if (sink.hasErrors()) return std::nullopt;
   return model;
 }
@@ -44,7 +47,8 @@ int report(const vmt::DiagnosticSink& sink, const vmt::SourceManager& sources, i
 int runFlatten(const Options& options) {
   vmt::SourceManager sources;
   vmt::DiagnosticSink sink;
-  auto model = frontEnd(options, sources, sink);
+  vmt::flat::ModelCounts counts;
+  auto model = frontEnd(options, sources, sink, counts);
   if (!model) return report(sink, sources, 1);
   vmt::flat::printModel(std::cout, *model);
   return report(sink, sources, 0);
@@ -53,10 +57,9 @@ int runFlatten(const Options& options) {
 int runCheck(const Options& options) {
   vmt::SourceManager sources;
   vmt::DiagnosticSink sink;
-  auto model = frontEnd(options, sources, sink);
+  vmt::flat::ModelCounts counts;
+  auto model = frontEnd(options, sources, sink, counts);
   if (!model) return report(sink, sources, 1);
-  vmt::flat::ModelCounts counts = vmt::flat::countModel(*model, sink);
-  if (sink.hasErrors()) return report(sink, sources, 1);
   long long determined = counts.equations + counts.algorithmOutputs;
   std::cout << "model " << model->name << '\n'
             << "  variables:        " << counts.variables << " scalars (" << counts.unknowns << " unknowns, "

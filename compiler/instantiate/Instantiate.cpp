@@ -206,11 +206,13 @@ const ClassDef* Instantiator::requireClass(const ast::Name& name, const ClassDef
   if (const ClassDef* cls = lookupClass(name, scope)) return cls;
   // Find how far the name resolves, to name the missing part.
   ast::Name prefix = name;
+  prefix.global = false;  // messages name the class as the user wrote it, without the leading dot
+  const std::string written = prefix.str();
   std::string missing = name.str();
   std::vector<std::string> candidates;
   for (std::size_t n = name.parts.size(); n-- > 1;) {
     prefix.parts.resize(n);
-    if (const ClassDef* found = lookupClass(prefix, scope)) {
+    if (const ClassDef* found = lookupClass(ast::Name{prefix.parts, name.global, name.span}, scope)) {
       missing = name.parts[n];
       const ClassDef* content = resolveShortClass(found);
       if (content) {
@@ -230,7 +232,7 @@ const ClassDef* Instantiator::requireClass(const ast::Name& name, const ClassDef
   std::string help = suggestion.empty()
                          ? "no class or library of this name is loaded; add the file, or the library with -L DIR or MODELICAPATH"
                          : "did you mean '" + suggestion + "'?";
-  throw UserError{"N001", name.span, "undefined class '" + name.str() + "'", help};
+  throw UserError{"N001", name.span, "undefined class '" + written + "'", help};
 }
 
 const ClassDef* Instantiator::resolveShortClass(const ClassDef* cls) {
@@ -417,6 +419,46 @@ ModNode Instantiator::recordBindingAsFields(const ModNode& mod, const ClassDef* 
 
 // ---- instance building -------------------------------------------------------------------------
 
+// Reports imports whose library or member does not exist, once per import clause.
+void Instantiator::validateImports(const ClassDef* cls) {
+  for (const ast::ImportClause& import : cls->imports) {
+    if (!validatedImports_.insert(&import).second) continue;
+    ast::Name root;
+    root.parts = {import.path.parts[0]};
+    root.global = true;
+    if (!lookupClass(root, nullptr)) {
+      std::string searched;
+      for (const std::string& dir : loader_.searchPath()) searched += (searched.empty() ? "" : ", ") + dir;
+      sink_.error("L002", import.path.span, "library '" + root.parts[0] + "' not found",
+                  "searched " + searched + "; add its directory with -L DIR or to MODELICAPATH");
+      continue;
+    }
+    std::vector<ast::Name> targets;
+    ast::Name path = import.path;
+    path.global = true;
+    if (import.kind == ast::ImportKind::Multiple) {
+      for (const std::string& name : import.names) {
+        targets.push_back(path);
+        targets.back().parts.push_back(name);
+      }
+    } else {
+      targets.push_back(path);
+    }
+    for (const ast::Name& target : targets) {
+      if (lookupClass(target, nullptr)) continue;
+      ast::Name package = target;
+      package.parts.pop_back();
+      const ClassDef* owner = package.parts.empty() || import.kind == ast::ImportKind::Unqualified ? nullptr : lookupClass(package, nullptr);
+      if (owner && classScopeInstance(resolveShortClass(owner)).find(target.parts.back())) continue;
+      try {
+        requireClass(target, nullptr);
+      } catch (const UserError& e) {
+        report(e);
+      }
+    }
+  }
+}
+
 void Instantiator::collect(Instance& instance, const ClassDef* cls, const ModNode& outer, int depth) {
   if (depth > kMaxDepth) throw UserError{"I001", cls->span, "class '" + cls->name + "' extends itself", ""};
   if (cls->form == ast::ClassForm::Short) {
@@ -424,6 +466,7 @@ void Instantiator::collect(Instance& instance, const ClassDef* cls, const ModNod
     collect(instance, requireClass(cls->shortBase, cls->parent), mergeModifications(outer, shortMod, sink_), depth + 1);
     return;
   }
+  validateImports(cls);
   for (const ast::ExtendsClause& ext : cls->extends) {
     const ClassDef* base = nullptr;
     try {

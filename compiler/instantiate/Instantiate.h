@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,7 @@ class Instantiator {
   bool resolveImportedComponent(const ast::ClassDef* scope, const std::string& name, Resolved& out);
   std::vector<std::string> visibleNames(const Env& env) const;
 
+  void validateImports(const ast::ClassDef* cls);
   void collect(Instance& instance, const ast::ClassDef* cls, const ModNode& outer, int depth);
   void instantiateChildren(Instance& instance, const ModNode& mod, int depth);
   void checkModificationTargets(const Instance& instance, const ModNode& mod);
@@ -113,6 +115,7 @@ class Instantiator {
   std::map<std::string, const ast::ClassDef*> builtinByName_;
   std::unique_ptr<Instance> top_;
   std::map<const ast::ClassDef*, std::unique_ptr<Instance>> classScopes_;
+  std::set<const ast::ImportClause*> validatedImports_;
   int depth_ = 0;
 };
 

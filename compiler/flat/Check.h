@@ -1,5 +1,9 @@
-// Counting a flat model for `vmtc check`: scalar unknowns and equations, balance (MLS 4.7).
+// Checking a flat model: types and sizes of equations and bindings, and the counts of `vmtc check`:
+// scalar unknowns and equations, balance (MLS 4.7).
 //
+// Types: both sides of an equation, and a declaration equation and its variable, must agree in
+// kind (numeric, Boolean, String, one enumeration; Integer widens to Real, MLS 10.6.13), and
+// conditions of if/when/assert must be Boolean (T020).
 // Equations count as scalars: an array equation counts its elements, a for-equation its range
 // times its body, an if-equation its branches (which must agree), a when-equation the equations it
 // contains, assert/terminate/reinit nothing. Sizes come from a small shape inference over the flat
@@ -26,6 +30,7 @@ struct ModelCounts {
   bool balanced() const { return equations + algorithmOutputs == unknowns; }
 };
 
-ModelCounts countModel(const FlatModel& model, DiagnosticSink& sink);
+// Reports type and size errors into `sink` and returns the counts.
+ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink);
 
 }  // namespace vmt::flat

@@ -1,4 +1,4 @@
-#include "flat/Count.h"
+#include "flat/Check.h"
 
 #include <map>
 #include <optional>
@@ -166,6 +166,127 @@ class ShapeInference {
   std::map<std::string, Shape> outputs_;
 };
 
+// The kind of value an expression has; Unknown where the flat model alone cannot tell.
+enum class Kind { Unknown, Integer, Real, Boolean, String, Enumeration };
+
+class TypeInference {
+ public:
+  explicit TypeInference(const FlatModel& model) {
+    for (const Variable& v : model.variables) variables_[v.name] = kindOfType(v.typeName);
+    for (const EnumerationType& e : model.enumerations) enumerations_.insert(e.name);
+    for (const Function& f : model.functions) {
+      if (!f.outputs.empty()) outputs_[f.name] = kindOfType(f.outputs[0].typeName);
+    }
+  }
+
+  static Kind kindOfType(const std::string& typeName) {
+    if (typeName == "Real") return Kind::Real;
+    if (typeName == "Integer") return Kind::Integer;
+    if (typeName == "Boolean") return Kind::Boolean;
+    if (typeName == "String") return Kind::String;
+    return typeName.empty() ? Kind::Unknown : Kind::Enumeration;
+  }
+
+  static const char* name(Kind kind) {
+    switch (kind) {
+      case Kind::Integer: return "Integer";
+      case Kind::Real: return "Real";
+      case Kind::Boolean: return "Boolean";
+      case Kind::String: return "String";
+      case Kind::Enumeration: return "an enumeration";
+      case Kind::Unknown: return "unknown";
+    }
+    return "unknown";
+  }
+
+  // Whether a value of kind `value` may stand where `target` is expected.
+  static bool compatible(Kind target, Kind value) {
+    if (target == Kind::Unknown || value == Kind::Unknown || target == value) return true;
+    return target == Kind::Real && value == Kind::Integer;
+  }
+
+  Kind of(const Expr& e) const {
+    switch (e.kind) {
+      case ExprKind::Real: return Kind::Real;
+      case ExprKind::Integer: return Kind::Integer;
+      case ExprKind::Boolean: return Kind::Boolean;
+      case ExprKind::String: return Kind::String;
+      case ExprKind::Ref: {
+        if (auto it = variables_.find(e.path[0].name); it != variables_.end()) return it->second;
+        if (e.path[0].name == "time") return Kind::Real;
+        return Kind::Unknown;  // iterators, enumeration literals
+      }
+      case ExprKind::Unary: return e.op == ast::Op::Not ? Kind::Boolean : of(*e.children[0]);
+      case ExprKind::Binary:
+        switch (e.op) {
+          case ast::Op::And: case ast::Op::Or: case ast::Op::Less: case ast::Op::LessEq: case ast::Op::Greater:
+          case ast::Op::GreaterEq: case ast::Op::Equal: case ast::Op::NotEqual:
+            return Kind::Boolean;
+          case ast::Op::Div: case ast::Op::ElemDiv: case ast::Op::Pow: case ast::Op::ElemPow: return Kind::Real;
+          default: {
+            Kind a = of(*e.children[0]), b = of(*e.children[1]);
+            if (a == Kind::String && b == Kind::String) return Kind::String;
+            if (a == Kind::Real || b == Kind::Real) return Kind::Real;
+            if (a == Kind::Integer && b == Kind::Integer) return Kind::Integer;
+            return Kind::Unknown;
+          }
+        }
+      case ExprKind::If: {
+        Kind k = of(*e.children[1]);
+        for (std::size_t i = 1; i < e.children.size(); i += 2) {
+          if (of(*e.children[i]) == Kind::Real) k = Kind::Real;
+        }
+        return of(*e.children.back()) == Kind::Real ? Kind::Real : k;
+      }
+      case ExprKind::Array:
+        if (!e.iterators.empty()) return Kind::Unknown;
+        for (const auto& c : e.children) {
+          if (of(*c) == Kind::Real) return Kind::Real;
+        }
+        return e.children.empty() ? Kind::Unknown : of(*e.children[0]);
+      case ExprKind::Matrix:
+        for (const auto& row : e.rows) {
+          for (const auto& c : row) {
+            if (of(*c) == Kind::Real) return Kind::Real;
+          }
+        }
+        return e.rows.empty() || e.rows[0].empty() ? Kind::Unknown : of(*e.rows[0][0]);
+      case ExprKind::Range: return of(*e.children[0]);
+      case ExprKind::Call: return call(e);
+      default: return Kind::Unknown;
+    }
+  }
+
+ private:
+  Kind call(const Expr& e) const {
+    const std::string& name = e.path[0].name;
+    static const std::set<std::string> real = {"der", "sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh",
+                                               "cosh", "tanh", "exp", "log", "log10", "floor", "ceil", "delay", "linspace"};
+    static const std::set<std::string> integer = {"size", "ndims", "integer", "Integer", "sign"};
+    static const std::set<std::string> boolean = {"initial", "terminal", "sample", "edge", "change"};
+    static const std::set<std::string> sameAsArgument = {"pre", "noEvent", "abs", "min", "max", "sum", "product",
+                                                         "transpose", "scalar", "vector", "matrix", "homotopy"};
+    if (real.count(name)) return Kind::Real;
+    if (integer.count(name)) return Kind::Integer;
+    if (boolean.count(name)) return Kind::Boolean;
+    if (name == "String") return Kind::String;
+    if (name == "smooth") return e.children.size() > 1 ? of(*e.children[1]) : Kind::Unknown;
+    if (sameAsArgument.count(name)) return e.children.empty() ? Kind::Unknown : of(*e.children[0]);
+    if (name == "div" || name == "mod" || name == "rem") {
+      if (e.children.size() != 2) return Kind::Unknown;
+      return of(*e.children[0]) == Kind::Integer && of(*e.children[1]) == Kind::Integer ? Kind::Integer : Kind::Real;
+    }
+    if (name == "zeros" || name == "ones" || name == "identity") return Kind::Integer;
+    if (name == "fill") return e.children.empty() ? Kind::Unknown : of(*e.children[0]);
+    if (auto it = outputs_.find(name); it != outputs_.end()) return it->second;
+    return Kind::Unknown;
+  }
+
+  std::map<std::string, Kind> variables_;
+  std::set<std::string> enumerations_;
+  std::map<std::string, Kind> outputs_;
+};
+
 long long product(const Shape& shape) {
   long long n = 1;
   for (long long d : shape) n *= d;
@@ -174,7 +295,16 @@ long long product(const Shape& shape) {
 
 class EquationCounter {
  public:
-  EquationCounter(const ShapeInference& shapes, DiagnosticSink& sink) : shapes_(shapes), sink_(sink) {}
+  EquationCounter(const ShapeInference& shapes, const TypeInference& types, DiagnosticSink& sink)
+      : shapes_(shapes), types_(types), sink_(sink) {}
+
+  void requireBoolean(const Expr& condition, const char* what) {
+    Kind kind = types_.of(condition);
+    if (kind != Kind::Boolean && kind != Kind::Unknown) {
+      sink_.error("T020", condition.span, std::string("the condition of ") + what + " must be Boolean, not " + TypeInference::name(kind),
+                  "write a relation such as x > 0");
+    }
+  }
 
   long long count(const std::vector<ast::Equation>& equations) {
     long long total = 0;
@@ -193,6 +323,12 @@ class EquationCounter {
           for (const auto& c : eq.lhs->children) n += c ? product(shapes_.of(*c).value_or(Shape{})) : 0;
           return n;
         }
+        Kind leftKind = types_.of(*eq.lhs), rightKind = types_.of(*eq.rhs);
+        if (!TypeInference::compatible(leftKind, rightKind) && !TypeInference::compatible(rightKind, leftKind)) {
+          sink_.error("T020", eq.span, std::string("the two sides of this equation have different types: ") +
+                      TypeInference::name(leftKind) + " and " + TypeInference::name(rightKind),
+                      "both sides of an equation must have the same type (MLS 8.3.1)");
+        }
         if (left && right && *left != *right && !(left->empty() && right->empty())) {
           sink_.error("T012", eq.span, "the two sides of this equation have different sizes: " + describe(*left) + " and " + describe(*right),
                       "both sides of an equation must have the same dimensions (MLS 10.6)");
@@ -202,7 +338,9 @@ class EquationCounter {
         return 1;
       }
       case ast::EquationKind::Connect: return 0;
-      case ast::EquationKind::Call: return 0;
+      case ast::EquationKind::Call:
+        if (eq.call->path[0].name == "assert" && !eq.call->children.empty()) requireBoolean(*eq.call->children[0], "assert");
+        return 0;
       case ast::EquationKind::For: {
         long long iterations = 1;
         for (const auto& it : eq.iterators) {
@@ -214,6 +352,7 @@ class EquationCounter {
       case ast::EquationKind::If: {
         std::optional<long long> size;
         for (const auto& branch : eq.branches) {
+          if (branch.condition) requireBoolean(*branch.condition, "an if-equation");
           long long n = count(branch.body);
           if (size && *size != n) {
             sink_.error("T019", branch.span, "the branches of this if-equation have different numbers of equations (" +
@@ -228,7 +367,11 @@ class EquationCounter {
         }
         return size.value_or(0);
       }
-      case ast::EquationKind::When: return eq.branches.empty() ? 0 : count(eq.branches[0].body);
+      case ast::EquationKind::When:
+        for (const auto& branch : eq.branches) {
+          if (branch.condition && branch.condition->kind != ExprKind::Array) requireBoolean(*branch.condition, "a when-equation");
+        }
+        return eq.branches.empty() ? 0 : count(eq.branches[0].body);
     }
     return 0;
   }
@@ -241,8 +384,32 @@ class EquationCounter {
   }
 
   const ShapeInference& shapes_;
+  const TypeInference& types_;
   DiagnosticSink& sink_;
 };
+
+void checkBindings(const FlatModel& model, const TypeInference& types, DiagnosticSink& sink) {
+  for (const Variable& v : model.variables) {
+    Kind target = TypeInference::kindOfType(v.typeName);
+    if (v.binding && !TypeInference::compatible(target, types.of(*v.binding))) {
+      sink.error("T020", v.binding->span.valid() ? v.binding->span : v.span,
+                 "'" + v.name + "' is " + TypeInference::name(target) + " but is given a value of type " +
+                     TypeInference::name(types.of(*v.binding)),
+                 "give it a value of its own type (MLS 10.6.13 allows Integer where Real is expected, not the reverse)");
+    }
+    for (const Attribute& a : v.attributes) {
+      Kind expected = a.name == "fixed" ? Kind::Boolean
+                    : a.name == "unit" || a.name == "displayUnit" || a.name == "quantity" ? Kind::String
+                    : a.name == "stateSelect" ? Kind::Enumeration : target;
+      Kind actual = types.of(*a.value);
+      if (!TypeInference::compatible(expected, actual)) {
+        sink.error("T020", a.value->span.valid() ? a.value->span : v.span,
+                   "attribute '" + a.name + "' of '" + v.name + "' must be " + TypeInference::name(expected) + ", not " +
+                       TypeInference::name(actual), "");
+      }
+    }
+  }
+}
 
 void collectDerivatives(const Expr& e, std::set<std::string>& out) {
   if (e.kind == ExprKind::Call && e.path.size() == 1 && e.path[0].name == "der" && e.children.size() == 1 &&
@@ -283,7 +450,7 @@ void collectAssigned(const std::vector<ast::Statement>& statements, std::set<std
 
 }  // namespace
 
-ModelCounts countModel(const FlatModel& model, DiagnosticSink& sink) {
+ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink) {
   ModelCounts counts;
   std::set<std::string> derivatives;
   collectDerivatives(model.equations, derivatives);
@@ -299,7 +466,9 @@ ModelCounts countModel(const FlatModel& model, DiagnosticSink& sink) {
     if (derivatives.count(v.name)) counts.stateCandidates += n;
   }
   ShapeInference shapes(model);
-  EquationCounter counter(shapes, sink);
+  TypeInference types(model);
+  checkBindings(model, types, sink);
+  EquationCounter counter(shapes, types, sink);
   counts.equations = counter.count(model.equations);
   counts.initialEquations = counter.count(model.initialEquations);
   for (const auto& algorithm : model.algorithms) {
