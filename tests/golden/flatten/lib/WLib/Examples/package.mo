@@ -1,0 +1,3 @@
+within WLib;
+package Examples
+end Examples;
