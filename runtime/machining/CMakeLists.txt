@@ -16,6 +16,8 @@ add_library(vmtmachining STATIC
   MillingForceModel.cpp
   CuttingProcess.cpp
   GCodeReader.cpp
+  DexelMesher.cpp
+  StlMeshFile.cpp
 )
 target_include_directories(vmtmachining PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vmtmachining PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)

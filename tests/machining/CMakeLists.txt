@@ -6,6 +6,7 @@ add_executable(machining_tests
   EngagementCalculatorTest.cpp
   CuttingProcessTest.cpp
   GCodeReaderTest.cpp
+  StlMeshFileTest.cpp
 )
 target_link_libraries(machining_tests PRIVATE vmtmachining GTest::gtest_main)
 target_compile_definitions(machining_tests PRIVATE
