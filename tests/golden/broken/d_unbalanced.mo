@@ -1,0 +1,22 @@
+// vmtc: check -m Unbalanced
+// 'vmtc check' of a model with 2 unknowns (x, y) and 1 equation: under-determined (MLS 4.7).
+model Unbalanced
+  Real x;
+  Real y;
+equation
+  x = time;
+end Unbalanced;
+
+// Result:
+// model Unbalanced
+//   variables:        2 scalars (2 unknowns, 0 top-level inputs, 0 parameters, 0 constants)
+//   state candidates: 0
+//   equations:        1 (0 initial)
+//   balanced:         no
+// broken/d_unbalanced.mo:4:8: error[D010]: model 'Unbalanced' is not balanced: 1 equations for 2 unknowns
+//  4 |   Real x;
+//    |        ^
+// help: add equations or bind variables (MLS 4.7)
+// 1 error found
+// exit: 1
+// endResult

@@ -1,0 +1,25 @@
+// vmtc: check -m DiscreteWhen
+// Hand count: unknowns x, d, n, b = 4 (discrete variables are unknowns too); equations: der(x) = d,
+// b = x > 1 and the 2 equations of the when-equation = 4; 1 state candidate (x). Balanced.
+model DiscreteWhen
+  Real x(start = 0);
+  discrete Real d(start = 0);
+  Integer n(start = 0);
+  Boolean b;
+equation
+  der(x) = d;
+  b = x > 1;
+  when sample(0, 0.5) then
+    d = pre(d) + 1;
+    n = pre(n) + 1;
+  end when;
+end DiscreteWhen;
+
+// Result:
+// model DiscreteWhen
+//   variables:        4 scalars (4 unknowns, 0 top-level inputs, 0 parameters, 0 constants)
+//   state candidates: 1
+//   equations:        4 (0 initial)
+//   balanced:         yes
+// exit: 0
+// endResult

@@ -1,0 +1,34 @@
+// vmtc: check -m ForIfInitial
+// Hand count: unknowns x[4], y, z = 6; parameter n. Equations: the for-loop 4 x 1 = 4, the
+// if-equation with a time condition 2 (both branches have 2) = 6; initial equations: the loop
+// 4. State candidates x[4] = 4. Balanced.
+model ForIfInitial
+  parameter Integer n = 4;
+  Real x[n];
+  Real y;
+  Real z;
+initial equation
+  for i in 1:n loop
+    x[i] = i;
+  end for;
+equation
+  for i in 1:n loop
+    der(x[i]) = -i * x[i];
+  end for;
+  if time < 1 then
+    y = 0;
+    z = 1;
+  else
+    y = 1;
+    z = time;
+  end if;
+end ForIfInitial;
+
+// Result:
+// model ForIfInitial
+//   variables:        7 scalars (6 unknowns, 0 top-level inputs, 1 parameters, 0 constants)
+//   state candidates: 4
+//   equations:        6 (4 initial)
+//   balanced:         yes
+// exit: 0
+// endResult
