@@ -1,0 +1,4 @@
+model Broken "unterminated
+  Real x;
+/* never closed
+end Broken;
