@@ -1,12 +1,9 @@
-// vmtc: flatten -m MissingEnd
-// A class whose 'end' is missing at the end of the file.
-model MissingEnd
-  Real x;
-equation
-  x = 1;
+// vmtc: flatten -m MissingEnd broken/input/missing_end.mo
+// A class whose 'end' is missing at the end of the file. The broken text is in broken/input/ so
+// that the end of file is not after this file's Result block.
 
 // Result:
-// broken/p_missing_end.mo:7:1: error[P001]: syntax error: unexpected end of file, expected '(', '[', '{', '.', identifier, ...
+// broken/input/missing_end.mo:5:1: error[P001]: syntax error: unexpected end of file, expected '(', '[', '{', '.', identifier, ...
 // 1 error found
 // exit: 1
 // endResult

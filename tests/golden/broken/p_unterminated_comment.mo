@@ -1,16 +1,12 @@
-// vmtc: flatten -m UnterminatedComment
-// A block comment that is never closed.
-model UnterminatedComment
-  Real x; /* this comment
-  goes on
-end UnterminatedComment;
+// vmtc: flatten -m UnterminatedComment broken/input/unterminated_comment.mo
+// A block comment that is never closed. The broken text is in broken/input/ because here it would
+// swallow this file's Result block (whose help line contains '*/').
 
 // Result:
-// broken/p_unterminated_comment.mo:10:45: error[P003]: unterminated quoted identifier
-//  10 | //  12 | // help: close the comment with '*/'
-//     |                                             ^
-// help: close the identifier with "'" on the same line
-// broken/p_unterminated_comment.mo:17:1: error[P001]: syntax error: unexpected end of file, expected '[', '.' or identifier
-// 2 errors found
+// broken/input/unterminated_comment.mo:2:11: error[P003]: unterminated comment
+//  2 |   Real x; /* this comment
+//    |           ^
+// help: close the comment with '*/'
+// 1 error found
 // exit: 1
 // endResult

@@ -1,15 +1,12 @@
-// vmtc: flatten -m UnterminatedString
-// A string literal that is never closed.
-model UnterminatedString
-  parameter String s = "no end;
-  Real x;
-end UnterminatedString;
+// vmtc: flatten -m UnterminatedString broken/input/unterminated_string.mo
+// A string literal that is never closed. The broken text is in broken/input/ because here the
+// string would run on into this file's Result block.
 
 // Result:
-// broken/p_unterminated_string.mo:10:42: error[P001]: syntax error: unexpected identifier 'no', expected ';', ',', ':', string, 'and', ...
-//  10 | //  10 | //  4 |   parameter String s = "no end;
-//     |                                          ^~
-// broken/p_unterminated_string.mo:16:1: error[P001]: syntax error: unexpected end of file, expected '.', identifier, 'algorithm', 'annotation', 'block', ...
-// 2 errors found
+// broken/input/unterminated_string.mo:2:24: error[P003]: unterminated string
+//  2 |   parameter String s = "no end;
+//    |                        ^
+// help: close the string with '"'
+// 1 error found
 // exit: 1
 // endResult

@@ -1,0 +1,4 @@
+model UnterminatedComment
+  Real x; /* this comment
+  goes on
+end UnterminatedComment;

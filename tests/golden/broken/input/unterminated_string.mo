@@ -1,0 +1,4 @@
+model UnterminatedString
+  parameter String s = "no end;
+  Real x;
+end UnterminatedString;
