@@ -1,0 +1,2 @@
+within VMT.Control;
+connector RealInput = input Real "Connector of a real input signal";

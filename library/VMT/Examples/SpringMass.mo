@@ -1,0 +1,13 @@
+within VMT.Examples;
+model SpringMass "Damped free oscillation of a mass on a spring, released from a displaced position"
+  Mechanics.Translational.Fixed ground "inertial frame";
+  Mechanics.Translational.SpringDamper suspension(c = 1e4, d = 20) "spring and damper between ground and mass";
+  Mechanics.Translational.Mass body(m = 1, s(start = 0.01, fixed = true), v(start = 0, fixed = true)) "mass, released 10 mm from equilibrium";
+  Mechanics.Translational.PositionSensor positionSensor "position of the mass";
+equation
+  connect(ground.flange, suspension.flange_a);
+  connect(suspension.flange_b, body.flange_a);
+  connect(body.flange_b, positionSensor.flange);
+  annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-4),
+    Documentation(info = "<html><p>Natural frequency <code>sqrt(c/m)/(2*pi) = 15.9 Hz</code>, damping ratio <code>d/(2*sqrt(c*m)) = 0.1</code>: the amplitude decays to 1/e within about 0.1 s.</p></html>"));
+end SpringMass;

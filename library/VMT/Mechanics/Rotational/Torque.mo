@@ -1,0 +1,8 @@
+within VMT.Mechanics.Rotational;
+model Torque "Torque source driven by a signal, acting in the positive direction of rotation"
+  Flange_b flange "flange on which the torque acts";
+  Control.RealInput tau(unit = "N.m") "torque on the flange, positive in the direction of positive phi";
+equation
+  flange.tau = -tau;
+  annotation(Documentation(info = "<html><p><code>flange.tau = -tau</code>: the source drives the connected component with <code>tau</code>; the reaction acts on the inertial frame.</p></html>"));
+end Torque;
