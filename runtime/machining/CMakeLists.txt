@@ -22,4 +22,7 @@ add_library(vmtmachining STATIC
 target_include_directories(vmtmachining PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(vmtmachining PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 
+add_executable(vmt-cut vmt-cut.cpp)
+target_link_libraries(vmt-cut PRIVATE vmtmachining CLI11::CLI11)
+
 

@@ -12,3 +12,24 @@ target_link_libraries(machining_tests PRIVATE vmtmachining GTest::gtest_main)
 target_compile_definitions(machining_tests PRIVATE
   VMT_MACHINING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(machining_tests)
+
+# vmt-cut end to end: the example pocket program, and the diagnostics of a broken program and bad
+# arguments (the message, not just the failure).
+set(VMT_CUT_COMMON --tool flat:D=10,flutes=3,helix=30 --material Al7075-T6 --resolution 0.2 --quiet)
+add_test(NAME vmt_cut_pocket
+  COMMAND vmt-cut --stock box:0,0,-20,60,50,0 ${VMT_CUT_COMMON}
+          --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/pocket.nc
+          --forces ${CMAKE_CURRENT_BINARY_DIR}/pocket.csv --stl ${CMAKE_CURRENT_BINARY_DIR}/pocket.stl)
+set_tests_properties(vmt_cut_pocket PROPERTIES PASS_REGULAR_EXPRESSION "machining time 24\\.6[0-9]* s, removed")
+add_test(NAME vmt_cut_broken_program
+  COMMAND vmt-cut --stock box:0,0,-20,60,50,0 ${VMT_CUT_COMMON} --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/broken.nc)
+set_tests_properties(vmt_cut_broken_program PROPERTIES PASS_REGULAR_EXPRESSION
+  "broken.nc:3: error: unsupported G code G28\n.*broken.nc:4: error: unsupported word 'Q'")
+add_test(NAME vmt_cut_bad_tool
+  COMMAND vmt-cut --stock box:0,0,-20,60,50,0 --tool flat:D=10,flutez=3 --material Al7075-T6
+          --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/pocket.nc)
+set_tests_properties(vmt_cut_bad_tool PROPERTIES PASS_REGULAR_EXPRESSION "vmt-cut: error: --tool: unknown key 'flutez'")
+add_test(NAME vmt_cut_open_stock
+  COMMAND vmt-cut --stock stl:${CMAKE_CURRENT_SOURCE_DIR}/data/open_box.stl ${VMT_CUT_COMMON}
+          --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/pocket.nc)
+set_tests_properties(vmt_cut_open_stock PROPERTIES PASS_REGULAR_EXPRESSION "is not closed \\(4 border edges\\)")

@@ -1,0 +1,41 @@
+%
+(vmt-cut example: 40 x 30 mm pocket, 6 mm deep in two levels, in a 60 x 50 x 20 mm block)
+(tool: 10 mm 3-flute flat end mill, Al7075-T6, 8000 rpm)
+N10 G21 G90 G94 G17 G40 G49 G80
+N20 G54
+N30 T1 M6
+N40 S8000 M3 M8
+N50 G0 X30 Y25 Z5
+(helical entry to Z-3)
+N60 G1 Z0.5 F300
+N70 G2 X30 Y25 Z-3 I5 J0 F600
+(zig-zag at 3 mm, 6 mm stepover)
+N80 G1 X15 Y15 F1200
+N90 X45
+N100 Y21
+N110 X15
+N120 Y27
+N130 X45
+N140 Y33
+N150 X15
+N160 Y35
+N170 X45
+(finish contour with corner arcs)
+N180 G1 X45 Y15
+N190 G0 Z5
+(second level)
+N200 G0 X30 Y25
+N210 G1 Z-3 F300
+N220 G1 Z-6
+N230 G1 X15 Y15 F1000
+N240 X45
+N250 G3 X50 Y20 R5
+N260 G1 Y30
+N270 G3 X45 Y35 I-5 J0
+N280 G1 X15
+N290 G3 X10 Y30 R5
+N300 G1 Y20
+N310 G3 X15 Y15 I5 J0
+N320 G0 Z5
+N330 M5 M9
+N340 M30
