@@ -25,4 +25,6 @@ target_link_libraries(vmtmachining PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 add_executable(vmt-cut vmt-cut.cpp)
 target_link_libraries(vmt-cut PRIVATE vmtmachining CLI11::CLI11)
 
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../bench/machining ${CMAKE_BINARY_DIR}/bench/machining)
+
 

@@ -1,0 +1,2 @@
+add_executable(machining_bench MachiningBench.cpp)
+target_link_libraries(machining_bench PRIVATE vmtmachining)
