@@ -13,6 +13,7 @@
  * - All keywords are reserved. Two context decisions the LALR(1) grammar cannot make are made
  *   here: `end` inside '[' ... ']' is END_SUBSCRIPT (the End expression), and `initial` directly
  *   followed by '(' is INITIAL_CALL (the initial() call) rather than an `initial equation`.
+ * - Brackets nested over 1000 deep stop the scan (P003) so that no later recursive walk overflows.
  * - An unsigned integer too large for long long becomes a Real, as MLS 2.4.1 allows.
  * - Bad bytes are reported (P003) and skipped so that parsing continues.
  */
@@ -95,7 +96,7 @@ SCHAR     [^"\\]|\\(.|\n)
 "elseif"        { return Parser::make_ELSEIF(at); }
 "elsewhen"      { return Parser::make_ELSEWHEN(at); }
 "encapsulated"  { return Parser::make_ENCAPSULATED(at); }
-"end"           { return state.bracketDepth > 0 ? Parser::make_END_SUBSCRIPT(at) : Parser::make_END(at); }
+"end"           { return state.endIsSubscript() ? Parser::make_END_SUBSCRIPT(at) : Parser::make_END(at); }
 "enumeration"   { return Parser::make_ENUMERATION(at); }
 "equation"      { return Parser::make_EQUATION(at); }
 "expandable"    { return Parser::make_EXPANDABLE(at); }
@@ -143,12 +144,12 @@ SCHAR     [^"\\]|\\(.|\n)
 
 {IDENT}         { return Parser::make_IDENT(std::string(yytext, yyleng), at); }
 
-"("             { return Parser::make_LPAREN(at); }
-")"             { return Parser::make_RPAREN(at); }
-"["             { ++state.bracketDepth; return Parser::make_LBRACKET(at); }
-"]"             { if (state.bracketDepth > 0) --state.bracketDepth; return Parser::make_RBRACKET(at); }
-"{"             { return Parser::make_LBRACE(at); }
-"}"             { return Parser::make_RBRACE(at); }
+"("             { return state.openBracket(false) ? Parser::make_LPAREN(at) : Parser::make_END_OF_FILE(at); }
+"["             { return state.openBracket(true) ? Parser::make_LBRACKET(at) : Parser::make_END_OF_FILE(at); }
+"{"             { return state.openBracket(false) ? Parser::make_LBRACE(at) : Parser::make_END_OF_FILE(at); }
+")"             { state.closeBracket(false); return Parser::make_RPAREN(at); }
+"]"             { state.closeBracket(true); return Parser::make_RBRACKET(at); }
+"}"             { state.closeBracket(false); return Parser::make_RBRACE(at); }
 ";"             { return Parser::make_SEMICOLON(at); }
 ","             { return Parser::make_COMMA(at); }
 "."             { return Parser::make_DOT(at); }

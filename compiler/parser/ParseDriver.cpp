@@ -8,6 +8,7 @@
 // help line. After kMaxSyntaxErrors errors the scanner is told to stop.
 #include "parser/ParseDriver.h"
 
+#include <cctype>
 #include <cstdlib>
 
 #include "parser.tab.hpp"
@@ -18,6 +19,8 @@ namespace {
 
 constexpr int kMaxSyntaxErrors = 50;
 constexpr int kMaxExpectedShown = 5;
+// Deeper nesting is surely not a hand-written model, and later phases walk expressions recursively.
+constexpr int kMaxNesting = 1000;
 
 std::shared_ptr<ast::Expr> node(ast::ExprKind kind, const Span& span) {
   auto expr = std::make_shared<ast::Expr>();
@@ -51,8 +54,8 @@ void ParserState::advance(const char* lexeme, std::size_t length) {
   offset += length;
 }
 
-char ParserState::nextSignificantChar() const {
-  std::size_t i = offset;
+// The offset of the first byte at or after `i` that is neither white space nor part of a comment.
+static std::size_t skipBlanks(std::string_view text, std::size_t i) {
   while (i < text.size()) {
     char c = text[i];
     if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') {
@@ -63,10 +66,49 @@ char ParserState::nextSignificantChar() const {
       i = text.find("*/", i + 2);
       if (i != std::string_view::npos) i += 2;
     } else {
-      return c;
+      return i;
     }
   }
-  return '\0';
+  return text.size();
+}
+
+char ParserState::nextSignificantChar() const {
+  std::size_t i = skipBlanks(text, offset);
+  return i < text.size() ? text[i] : '\0';
+}
+
+// Inside '[...]' `end` is the End expression, unless what follows can only end a block (`end;`,
+// `end Name;`, `end if`, `end when`, `end while`): then a '[' was left open by a syntax error, and
+// forgetting it keeps one mistake from turning every later `end` into an expression.
+bool ParserState::endIsSubscript() {
+  if (squareDepth == 0) return false;
+  std::size_t i = skipBlanks(text, offset);
+  std::size_t stop = i;
+  while (stop < text.size() && (std::isalnum(static_cast<unsigned char>(text[stop])) || text[stop] == '_')) ++stop;
+  std::string_view word = text.substr(i, stop - i);
+  bool blockEnd = (i < text.size() && (text[i] == ';' || text[i] == '\'')) ||
+                  (!word.empty() && !std::isdigit(static_cast<unsigned char>(word[0])) && word != "then" &&
+                   word != "else" && word != "elseif" && word != "and" && word != "or" && word != "for");
+  if (!blockEnd) return true;
+  squareDepth = 0;
+  nestingDepth = 0;
+  return false;
+}
+
+bool ParserState::openBracket(bool square) {
+  if (++nestingDepth > kMaxNesting) {
+    lexError(token, "brackets nested more than " + std::to_string(kMaxNesting) + " levels deep",
+             "split the expression with intermediate variables");
+    stopped = true;
+    return false;
+  }
+  if (square) ++squareDepth;
+  return true;
+}
+
+void ParserState::closeBracket(bool square) {
+  if (nestingDepth > 0) --nestingDepth;
+  if (square && squareDepth > 0) --squareDepth;
 }
 
 void ParserState::lexError(const Span& span, std::string message, std::string help) {

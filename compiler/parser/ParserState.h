@@ -68,7 +68,8 @@ struct ParserState {
   Span token;
   Span lookahead;      // the last token handed to the parser
   Span previousToken;  // the one before it, for "missing ';'" hints
-  int bracketDepth = 0;  // open '[': 'end' inside is the End expression
+  int squareDepth = 0;   // open '[': 'end' inside is the End expression
+  int nestingDepth = 0;  // open '(', '[' and '{'
   bool startSent = false;
   void* scanner = nullptr;
 
@@ -82,6 +83,11 @@ struct ParserState {
   void advance(const char* lexeme, std::size_t length);
   // The first byte after the current token that is neither white space nor part of a comment.
   char nextSignificantChar() const;
+  // Whether the `end` just read is the End expression of a subscript (see lexer.l).
+  bool endIsSubscript();
+  // Track bracket nesting; openBracket reports and stops the scan beyond kMaxNesting levels.
+  bool openBracket(bool square);
+  void closeBracket(bool square);
   void lexError(const Span& span, std::string message, std::string help = {});
   // Unescapes the body of a string literal (without its quotes), reporting invalid escapes.
   std::string unescape(std::string_view body, const Span& span);

@@ -12,21 +12,23 @@ namespace {
 
 using namespace ast;
 
+// "line:col: CODE message" per diagnostic, one per line.
+std::string describe(const DiagnosticSink& sink) {
+  std::string out;
+  for (const Diagnostic& d : sink.diagnostics()) {
+    out += std::to_string(d.span.begin.line) + ':' + std::to_string(d.span.begin.column) + ": " + d.code + ' ' +
+           d.message + '\n';
+  }
+  return out;
+}
+
 struct Parsed {
   SourceManager sources;
   DiagnosticSink sink;
   std::optional<StoredDefinition> definition;
 
   const ClassDef& cls(std::size_t i = 0) const { return *definition->classes.at(i); }
-  // "line:col: CODE message" per diagnostic, one per line.
-  std::string diagnostics() const {
-    std::string out;
-    for (const Diagnostic& d : sink.diagnostics()) {
-      out += std::to_string(d.span.begin.line) + ':' + std::to_string(d.span.begin.column) + ": " + d.code + ' ' +
-             d.message + '\n';
-    }
-    return out;
-  }
+  std::string diagnostics() const { return describe(sink); }
   const Diagnostic& first() const { return sink.diagnostics().at(0); }
 };
 
@@ -134,15 +136,13 @@ std::string expr(const std::string& text) {
   SourceManager sources;
   DiagnosticSink sink;
   ExprPtr e = parser::parseExpression(sources, sources.addFile("<expr>", text), sink);
-  if (sink.hasErrors()) {
-    std::string out;
-    for (const Diagnostic& d : sink.diagnostics()) {
-      out += std::to_string(d.span.begin.line) + ':' + std::to_string(d.span.begin.column) + ": " + d.code + ' ' +
-             d.message + '\n';
-    }
-    return out;
-  }
-  return show(e);
+  return sink.hasErrors() ? describe(sink) : show(e);
+}
+
+// Checks `function(input) == expected` for each pair.
+void expectEach(std::string (*function)(const std::string&),
+                std::initializer_list<std::pair<const char*, const char*>> cases) {
+  for (const auto& [input, expected] : cases) EXPECT_EQ(function(input), expected) << input;
 }
 
 std::string spanText(const Span& s) {
@@ -154,14 +154,16 @@ std::string spanText(const Span& s) {
 // ---- lexing ----------------------------------------------------------------------------------
 
 TEST(Lexer, Numbers) {
-  EXPECT_EQ(expr("42"), "42");
-  EXPECT_EQ(expr("1.5"), "real:1.5");
-  EXPECT_EQ(expr("1e-3"), "real:1e-3");
-  EXPECT_EQ(expr("1.E3"), "real:1.E3");
-  EXPECT_EQ(expr(".5"), "real:.5");
-  EXPECT_EQ(expr("2."), "real:2.");
-  EXPECT_EQ(expr("9223372036854775807"), "9223372036854775807");
-  EXPECT_EQ(expr("9223372036854775808"), "real:9223372036854775808");
+  expectEach(expr, {
+      {"42", "42"},
+      {"1.5", "real:1.5"},
+      {"1e-3", "real:1e-3"},
+      {"1.E3", "real:1.E3"},
+      {".5", "real:.5"},
+      {"2.", "real:2."},
+      {"9223372036854775807", "9223372036854775807"},
+      {"9223372036854775808", "real:9223372036854775808"},
+  });
 }
 
 TEST(Lexer, RealValueIsConverted) {
@@ -171,28 +173,36 @@ TEST(Lexer, RealValueIsConverted) {
 }
 
 TEST(Lexer, Identifiers) {
-  EXPECT_EQ(expr("'a b'.c_1 + _x"), "(+ 'a b'.c_1 _x)");
-  EXPECT_EQ(expr("'it\\'s'"), "'it\\'s'");
+  expectEach(expr, {
+      {"'a b'.c_1 + _x", "(+ 'a b'.c_1 _x)"},
+      {"'it\\'s'", "'it\\'s'"},
+  });
 }
 
 TEST(Lexer, StringsWithEscapes) {
-  EXPECT_EQ(expr(R"("a\"b\\c\n\td")"), "\"a\"b\\c\n\td\"");
-  EXPECT_EQ(expr("\"two\nlines\" + \"x\""), "(+ \"two\nlines\" \"x\")");
+  expectEach(expr, {
+      {R"("a\"b\\c\n\td")", "\"a\"b\\c\n\td\""},
+      {"\"two\nlines\" + \"x\"", "(+ \"two\nlines\" \"x\")"},
+  });
 }
 
 TEST(Lexer, CommentsAreSkipped) {
-  EXPECT_EQ(expr("1 /* one\n two */ + // rest\n 2"), "(+ 1 2)");
-  EXPECT_EQ(expr("/**/ 3 /* ** / */"), "3");
+  expectEach(expr, {
+      {"1 /* one\n two */ + // rest\n 2", "(+ 1 2)"},
+      {"/**/ 3 /* ** / */", "3"},
+  });
 }
 
 TEST(Lexer, ElementwiseOperators) {
-  EXPECT_EQ(expr("a .+ b .- c"), "(.- (.+ a b) c)");
-  EXPECT_EQ(expr("a .* b ./ c"), "(./ (.* a b) c)");
-  EXPECT_EQ(expr("a .^ 2"), "(.^ a 2)");
-  EXPECT_EQ(expr("a == b"), "(== a b)");
-  EXPECT_EQ(expr("a <> b"), "(<> a b)");
-  EXPECT_EQ(expr("a <= b"), "(<= a b)");
-  EXPECT_EQ(expr("a >= b"), "(>= a b)");
+  expectEach(expr, {
+      {"a .+ b .- c", "(.- (.+ a b) c)"},
+      {"a .* b ./ c", "(./ (.* a b) c)"},
+      {"a .^ 2", "(.^ a 2)"},
+      {"a == b", "(== a b)"},
+      {"a <> b", "(<> a b)"},
+      {"a <= b", "(<= a b)"},
+      {"a >= b", "(>= a b)"},
+  });
 }
 
 TEST(Lexer, KeywordsAreReserved) {
@@ -201,17 +211,33 @@ TEST(Lexer, KeywordsAreReserved) {
 }
 
 TEST(Lexer, InitialAndDerAreCalls) {
-  EXPECT_EQ(expr("initial()"), "initial()");
-  EXPECT_EQ(expr("initial /* c */ ()"), "initial()");
-  EXPECT_EQ(expr("der(x) + der(y.z)"), "(+ der(x) der(y.z))");
+  expectEach(expr, {
+      {"initial()", "initial()"},
+      {"initial /* c */ ()", "initial()"},
+      {"der(x) + der(y.z)", "(+ der(x) der(y.z))"},
+  });
   Parsed p = model("Real x;\ninitial equation\n  x = 1;\nequation\n  when initial() then reinit(x, 2); end when;");
   EXPECT_EQ(p.cls().initialEquations.size(), 1u);
   EXPECT_EQ(show(p.cls().equations[0].branches[0].condition), "initial()");
 }
 
 TEST(Lexer, EndInSubscripts) {
-  EXPECT_EQ(expr("a[end, end - 1]"), "a[end, (- end 1)]");
-  EXPECT_EQ(expr("a[size(b, 1):end]"), "a[(: size(b, 1), end)]");
+  expectEach(expr, {
+      {"a[end, end - 1]", "a[end, (- end 1)]"},
+      {"a[size(b, 1):end]", "a[(: size(b, 1), end)]"},
+  });
+}
+
+TEST(Lexer, UnclosedBracketDoesNotSwallowEnd) {
+  Parsed p = parse("model M\nequation\n  x = a[1;\n  y = b[end];\nend M;\n");
+  EXPECT_EQ(p.diagnostics(), "3:10: P001 syntax error: unexpected ';', expected ',', ']', ':', 'and', 'or', ...\n");
+  EXPECT_EQ(p.cls().equations.size(), 1u);
+}
+
+TEST(Lexer, NestingIsLimited) {
+  Parsed p = parse("model M\n  Real x = " + std::string(1001, '(') + "1" + std::string(1001, ')') + ";\nend M;\n");
+  EXPECT_EQ(p.diagnostics(), "2:1012: P003 brackets nested more than 1000 levels deep\n");
+  EXPECT_EQ(expr(std::string(1000, '{') + "1" + std::string(1000, '}')).substr(0, 3), "{{{");
 }
 
 TEST(Lexer, UnterminatedString) {
@@ -520,17 +546,19 @@ TEST(Statements, SeveralAlgorithmSections) {
 // ---- expressions -----------------------------------------------------------------------------
 
 TEST(Expressions, Precedence) {
-  EXPECT_EQ(expr("-a^2"), "(neg (^ a 2))");
-  EXPECT_EQ(expr("-a*b + c"), "(+ (neg (* a b)) c)");
-  EXPECT_EQ(expr("+a"), "(plus a)");
-  EXPECT_EQ(expr("1 + 2 * 3 - 4 / 5"), "(- (+ 1 (* 2 3)) (/ 4 5))");
-  EXPECT_EQ(expr("a or b and not c"), "(or a (and b (not c)))");
-  EXPECT_EQ(expr("a + 1 < b or c"), "(or (< (+ a 1) b) c)");
-  EXPECT_EQ(expr("1:2:n"), "(: 1, 2, n)");
-  EXPECT_EQ(expr("a:b + 1"), "(: a, (+ b 1))");
-  EXPECT_EQ(expr("if a then 1 elseif b then 2 else 3 + 4"), "(if a, 1, b, 2, (+ 3 4))");
-  EXPECT_EQ(expr("(a + b) * c"), "(* (+ a b) c)");
-  EXPECT_EQ(expr("2 ^ (-1)"), "(^ 2 (neg 1))");
+  expectEach(expr, {
+      {"-a^2", "(neg (^ a 2))"},
+      {"-a*b + c", "(+ (neg (* a b)) c)"},
+      {"+a", "(plus a)"},
+      {"1 + 2 * 3 - 4 / 5", "(- (+ 1 (* 2 3)) (/ 4 5))"},
+      {"a or b and not c", "(or a (and b (not c)))"},
+      {"a + 1 < b or c", "(or (< (+ a 1) b) c)"},
+      {"1:2:n", "(: 1, 2, n)"},
+      {"a:b + 1", "(: a, (+ b 1))"},
+      {"if a then 1 elseif b then 2 else 3 + 4", "(if a, 1, b, 2, (+ 3 4))"},
+      {"(a + b) * c", "(* (+ a b) c)"},
+      {"2 ^ (-1)", "(^ 2 (neg 1))"},
+  });
 }
 
 TEST(Expressions, InvalidOperatorChains) {
@@ -543,20 +571,24 @@ TEST(Expressions, InvalidOperatorChains) {
 }
 
 TEST(Expressions, ReferencesAndCalls) {
-  EXPECT_EQ(expr("a.b[1, :].c"), "a.b[1, :].c");
-  EXPECT_EQ(expr(".A.b"), ".A.b");
-  EXPECT_EQ(expr("f(x, n = 2)"), "f(x, n=2)");
-  EXPECT_EQ(expr("f(n = 2, m = g())"), "f(n=2, m=g())");
-  EXPECT_EQ(expr("sum(x[i] for i in 1:n)"), "sum(x[i] for i in (: 1, n))");
-  EXPECT_EQ(expr("Modelica.Math.sin(x)"), "Modelica.Math.sin(x)");
-  EXPECT_EQ(expr("true and false"), "(and true false)");
+  expectEach(expr, {
+      {"a.b[1, :].c", "a.b[1, :].c"},
+      {".A.b", ".A.b"},
+      {"f(x, n = 2)", "f(x, n=2)"},
+      {"f(n = 2, m = g())", "f(n=2, m=g())"},
+      {"sum(x[i] for i in 1:n)", "sum(x[i] for i in (: 1, n))"},
+      {"Modelica.Math.sin(x)", "Modelica.Math.sin(x)"},
+      {"true and false", "(and true false)"},
+  });
 }
 
 TEST(Expressions, ArraysAndMatrices) {
-  EXPECT_EQ(expr("{a, b}"), "{a, b}");
-  EXPECT_EQ(expr("{i * 2 for i in 1:3, j in v}"), "{(* i 2) for i in (: 1, 3), j in v}");
-  EXPECT_EQ(expr("[a, b; c, d]"), "[a, b; c, d]");
-  EXPECT_EQ(expr("[1; 2]"), "[1; 2]");
+  expectEach(expr, {
+      {"{a, b}", "{a, b}"},
+      {"{i * 2 for i in 1:3, j in v}", "{(* i 2) for i in (: 1, 3), j in v}"},
+      {"[a, b; c, d]", "[a, b; c, d]"},
+      {"[1; 2]", "[1; 2]"},
+  });
 }
 
 TEST(Expressions, TupleOnlyOnTheLeft) {
@@ -575,21 +607,15 @@ TEST(Expressions, Spans) {
 }
 
 TEST(Expressions, ParseExpressionRejectsTrailingText) {
-  EXPECT_EQ(expr("1 2"), "1:3: P001 syntax error: unexpected integer, expected end of file, ':', 'and', 'or', '+', ...\n");
-  EXPECT_EQ(expr(""), "1:1: P001 syntax error: unexpected end of file, expected '(', '[', '{', '.', identifier, ...\n");
+  expectEach(expr, {
+      {"1 2", "1:3: P001 syntax error: unexpected integer, expected end of file, ':', 'and', 'or', '+', ...\n"},
+      {"", "1:1: P001 syntax error: unexpected end of file, expected '(', '[', '{', '.', identifier, ...\n"},
+  });
 }
 
 // ---- unsupported constructs ------------------------------------------------------------------
 
-std::string unsupported(const std::string& text) {
-  Parsed p = parse(text);
-  std::string out;
-  for (const Diagnostic& d : p.sink.diagnostics()) {
-    out += std::to_string(d.span.begin.line) + ':' + std::to_string(d.span.begin.column) + ": " + d.code + ' ' +
-           d.message + '\n';
-  }
-  return out;
-}
+std::string unsupported(const std::string& text) { return parse(text).diagnostics(); }
 
 TEST(Unsupported, ReportedAtTheirLocation) {
   EXPECT_EQ(unsupported("model M\n  redeclare Real x;\nend M;"), "2:3: U001 not supported: redeclare\n");
@@ -597,14 +623,16 @@ TEST(Unsupported, ReportedAtTheirLocation) {
             "2:3: U001 not supported: replaceable\n2:27: U001 not supported: constrainedby\n");
   EXPECT_EQ(unsupported("model M\n  M2 m(redeclare Real x = 1, replaceable Real y);\nend M;"),
             "2:8: U001 not supported: redeclare\n2:30: U001 not supported: replaceable\n");
-  EXPECT_EQ(unsupported("connector C\n  stream Real h;\nend C;"), "2:3: U001 not supported: stream\n");
-  EXPECT_EQ(unsupported("expandable connector C\nend C;"), "1:1: U001 not supported: expandable connector\n");
-  EXPECT_EQ(unsupported("operator record C\nend C;"), "1:1: U001 not supported: operator record\n");
-  EXPECT_EQ(unsupported("operator function C\nend C;"), "1:1: U001 not supported: operator function\n");
-  EXPECT_EQ(unsupported("operator C\nend C;"), "1:1: U001 not supported: operator\n");
-  EXPECT_EQ(unsupported("model extends M(x = 1)\nend M;"), "1:7: U001 not supported: class extends\n");
-  EXPECT_EQ(unsupported("type D = der(f, x);"), "1:10: U001 not supported: der(...) short class definition\n");
-  EXPECT_EQ(unsupported("type E = enumeration(:);"), "1:10: U001 not supported: enumeration(:)\n");
+  expectEach(unsupported, {
+      {"connector C\n  stream Real h;\nend C;", "2:3: U001 not supported: stream\n"},
+      {"expandable connector C\nend C;", "1:1: U001 not supported: expandable connector\n"},
+      {"operator record C\nend C;", "1:1: U001 not supported: operator record\n"},
+      {"operator function C\nend C;", "1:1: U001 not supported: operator function\n"},
+      {"operator C\nend C;", "1:1: U001 not supported: operator\n"},
+      {"model extends M(x = 1)\nend M;", "1:7: U001 not supported: class extends\n"},
+      {"type D = der(f, x);", "1:10: U001 not supported: der(...) short class definition\n"},
+      {"type E = enumeration(:);", "1:10: U001 not supported: enumeration(:)\n"},
+  });
   EXPECT_EQ(unsupported("model M\nequation\n  for i loop x[i] = 0; end for;\nend M;"),
             "3:7: U001 not supported: implicit iteration range\n");
   EXPECT_EQ(unsupported("model M\n  Real x = f(function g(a = 1));\nend M;"),
