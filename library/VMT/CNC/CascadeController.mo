@@ -18,8 +18,6 @@ block CascadeController "Axis controller: sampled position P loop, continuous ve
   Control.RealOutput e(unit = "m") "following error, s_set - s_meas";
   Control.Feedback followingError "following error s_set - s_meas";
   Control.Discrete.P positionController(final k = Kv_SI, final Ts = Ts) "position loop, sampled";
-  Control.Discrete.ZeroOrderHold velocitySetpointHold(final Ts = Ts) "velocity setpoint, sampled with the position loop";
-  Control.Discrete.ZeroOrderHold accelerationSetpointHold(final Ts = Ts) "acceleration setpoint, sampled with the position loop";
   Control.Add velocityCommand(final k1 = 1, final k2 = velocityFeedforward) "speed command: position loop output plus velocity feedforward";
   Control.Feedback velocityError "speed error";
   Control.Gain forceFeedforward(final k = accelerationFeedforward*m_ff) "acceleration feedforward force m_ff*a_set";
@@ -29,20 +27,21 @@ equation
   connect(s_meas, followingError.u2);
   connect(followingError.y, e);
   connect(followingError.y, positionController.u);
-  connect(v_set, velocitySetpointHold.u);
-  connect(a_set, accelerationSetpointHold.u);
   connect(positionController.y, velocityCommand.u1);
-  connect(velocitySetpointHold.y, velocityCommand.u2);
+  connect(v_set, velocityCommand.u2);
   connect(velocityCommand.y, velocityError.u1);
   connect(v_meas, velocityError.u2);
-  connect(accelerationSetpointHold.y, forceFeedforward.u);
+  connect(a_set, forceFeedforward.u);
   connect(velocityError.y, velocityController.u);
   connect(forceFeedforward.y, velocityController.u_ff);
   connect(velocityController.y, F_ref);
   annotation(Documentation(info = "<html>
-<p>Position loop, sampled every <code>Ts</code>: <code>v_cmd = Kv_SI*e + velocityFeedforward*v_set</code>
-with <code>e = s_set - s_meas</code>, held between samples. Velocity loop (continuous, since its cycle of
-125-250 us is far shorter than the position cycle): <code>F_ref = limit(Kp_v*(ev + x) + accelerationFeedforward*m_ff*a_set)</code>,
+<p>Position loop, sampled every <code>Ts</code>: <code>Kv_SI*e</code> with <code>e = s_set - s_meas</code>,
+held between samples. Speed command <code>v_cmd = Kv_SI*e + velocityFeedforward*v_set</code>. The velocity
+loop and the feedforward paths are continuous: the drive closes the speed loop every 125-250 us and
+interpolates the feedforward finely (Siemens 840D), far faster than the position cycle. A feedforward
+held over the whole position cycle would lag by <code>Ts/2</code> and leave a following error of about
+<code>a*Ts/(2*Kv_SI)</code> (0.1 mm at 10 m/s2, Ts = 1 ms, Kv_SI = 50 1/s). Velocity loop: <code>F_ref = limit(Kp_v*(ev + x) + accelerationFeedforward*m_ff*a_set)</code>,
 <code>ev = v_cmd - v_meas</code>, <code>der(x) = ev/Ti_v</code> plus back-calculation anti-windup
 (<code>Control.LimitedPI</code>). Without feedforward the following error at constant speed is
 <code>v/Kv_SI</code> (1 mm at 1 m/min for Kv = 1 (m/min)/mm); with full velocity feedforward it is

@@ -1,0 +1,16 @@
+// vmtc: check -m VMT.CNC.CascadeController
+// Hand count (MLS 4.7): unknowns 25: the 7 interface signals, followingError 3, positionController 2,
+// velocityCommand 3, velocityError 3, forceFeedforward 2, velocityController 5 (y, u, u_ff, x,
+// yUnlimited); the 5 inputs are top-level inputs, so 20 unknowns. Equations: followingError 1, the
+// when-equation of positionController 1, velocityCommand 1, velocityError 1, forceFeedforward 1,
+// velocityController 3 (yUnlimited, y, der(x)); 12 connection equations (11 sets, the following-error
+// set {followingError.y, e, positionController.u} has 3 members) = 20. Balanced.
+
+// Result:
+// model VMT.CNC.CascadeController
+//   variables:        47 scalars (20 unknowns, 5 top-level inputs, 22 parameters, 0 constants)
+//   state candidates: 1
+//   equations:        20 (1 initial)
+//   balanced:         yes
+// exit: 0
+// endResult

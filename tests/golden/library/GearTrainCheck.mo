@@ -1,0 +1,16 @@
+// vmtc: check -m VMT.Examples.GearTrain
+// Hand count (MLS 4.7): unknowns current 1; motor 18 (u, i, limiter u/y, flange 2, tau, w, rotor 7,
+// airGap 3); gearbox 22 (flanges 4, inputInertia 7, gear 4, outputCompliance 7); load 7; bearingFriction
+// 7; housing 2; loadSpeed 3 = 60. Equations: current 1; motor 16; gearbox 20 (5 + 2 + 5 + four
+// connections of 2); load 5; bearingFriction 5; housing 1; loadSpeed 2; connections: current/motor 1,
+// motor/gearbox 2, gearbox/load 2, {load.flange_b, bearingFriction.flange_a, loadSpeed.flange} 3,
+// bearingFriction/housing 2 = 60. Balanced.
+
+// Result:
+// model VMT.Examples.GearTrain
+//   variables:        87 scalars (60 unknowns, 0 top-level inputs, 27 parameters, 0 constants)
+//   state candidates: 9
+//   equations:        60 (0 initial)
+//   balanced:         yes
+// exit: 0
+// endResult
