@@ -1,0 +1,4 @@
+within BadLib;
+model Other
+  Real x = 1;
+end Other;

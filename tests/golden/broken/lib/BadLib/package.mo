@@ -1,0 +1,2 @@
+package BadLib
+end BadLib;
