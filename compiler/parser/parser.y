@@ -548,6 +548,12 @@ statement
         $$.lhs = std::move($1);
         $$.rhs = call(std::move($3), std::move($4), joinSpans(@3, @4));
       }
+  | "'('" opt_expression "')'" "':='" component_reference function_call_args comment
+      {
+        $$ = statement(StatementKind::Assign, state, @$, std::move($7));
+        $$.lhs = withChildren(ExprKind::Tuple, {std::move($2)}, joinSpans(@1, @3));
+        $$.rhs = call(std::move($5), std::move($6), joinSpans(@5, @6));
+      }
   | component_reference function_call_args comment
       {
         $$ = statement(StatementKind::Call, state, @$, std::move($3));

@@ -507,20 +507,23 @@ TEST(Equations, BranchAndEquationSpans) {
 }
 
 TEST(Statements, Kinds) {
-  Parsed p = model("algorithm\n  x := 1;\n  (a, b) := f(x);\n  print(\"s\");\n"
+  Parsed p = model("algorithm\n  x := 1;\n  (a, b) := f(x);\n  print(\"s\");\n  (c) := g();\n  () := h();\n"
                    "  if c then x := 2; elseif d then x := 3; else x := 4; end if;\n"
                    "  for i in 1:3 loop y[i] := i; end for;\n  while x < 10 loop x := x + 1; if x > 5 then break; end if; "
                    "end while;\n  when s then y := 0; elsewhen t then y := 1; end when;\n  return;\n"
                    "initial algorithm\n  z := 0;");
   ASSERT_EQ(p.cls().algorithms.size(), 1u);
-  const auto& st = p.cls().algorithms[0];
-  ASSERT_EQ(st.size(), 8u);
+  std::vector<Statement> st = p.cls().algorithms[0];
+  ASSERT_EQ(st.size(), 10u);
   EXPECT_EQ(st[0].kind, StatementKind::Assign);
   EXPECT_EQ(show(st[0].lhs) + " := " + show(st[0].rhs), "x := 1");
   EXPECT_EQ(st[1].kind, StatementKind::Assign);
   EXPECT_EQ(show(st[1].lhs) + " := " + show(st[1].rhs), "(tuple a, b) := f(x)");
   EXPECT_EQ(st[2].kind, StatementKind::Call);
   EXPECT_EQ(show(st[2].call), "print(\"s\")");
+  EXPECT_EQ(show(st[3].lhs) + " := " + show(st[3].rhs), "(tuple c) := g()");
+  EXPECT_EQ(show(st[4].lhs) + " := " + show(st[4].rhs), "(tuple _) := h()");
+  st.erase(st.begin() + 3, st.begin() + 5);
   EXPECT_EQ(st[3].kind, StatementKind::If);
   EXPECT_EQ(st[3].branches.size(), 3u);
   EXPECT_EQ(st[3].branches[2].condition, nullptr);
