@@ -25,7 +25,8 @@ model FeedDriveAxis "Linear-motor feed axis: S-curve setpoint, cascade CNC contr
   parameter Units.TranslationalDampingConstant d_guide = 300 "viscous friction of the linear guides";
 
   // Motors: two linear motors in parallel on one slide, as the Y axis of the Comau machine in the VMT
-  // paper (sect. 2.2, 5.1.2); force constant and peak force of the order of mid-size iron-core linear motors.
+  // paper (sect. 2.2, 5.1.2); force constant and peak force assumed, of the order of mid-size iron-core
+  // linear motors (no datasheet values at hand).
   parameter Units.ForceConstant kF = 120 "force constant of each motor";
   parameter Units.Force F_motor_max = 3000 "peak force of each motor";
 
