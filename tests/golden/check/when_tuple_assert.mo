@@ -1,0 +1,51 @@
+// vmtc: check -m CK
+// Hand count: unknowns h, v, bounces, r, phi, q[3], loss = 9 (useLoss is a parameter).
+// Equations: der(h), der(v) 2; the when-equation 1 (bounces; reinit is not an equation, and the
+// elsewhen branch has the same count); (r, phi) = polar(..) 2; der(q) = -q 3; assert 0; the
+// if-equation with the parameter condition false keeps loss = 0: 1. Total 9. State candidates:
+// h, v, q[3] = 5. Balanced.
+function polar
+  input Real x;
+  input Real y;
+  output Real r;
+  output Real phi;
+algorithm
+  r := sqrt(x ^ 2 + y ^ 2);
+  phi := atan2(y, x);
+end polar;
+model CK
+  parameter Boolean useLoss = false;
+  Real h(start = 1, fixed = true);
+  Real v(start = 0, fixed = true);
+  Integer bounces(start = 0);
+  Real r;
+  Real phi;
+  Real q[3];
+  Real loss;
+equation
+  der(h) = v;
+  der(v) = -9.81;
+  when h < 0 then
+    reinit(v, -0.8 * pre(v));
+    bounces = pre(bounces) + 1;
+  elsewhen time > 10 then
+    bounces = 0;
+  end when;
+  (r, phi) = polar(h, v);
+  der(q) = -q;
+  assert(h > -1, "fell through");
+  if useLoss then
+    loss = v ^ 2;
+  else
+    loss = 0;
+  end if;
+end CK;
+
+// Result:
+// model CK
+//   variables:        10 scalars (9 unknowns, 0 top-level inputs, 1 parameters, 0 constants)
+//   state candidates: 5
+//   equations:        9 (0 initial)
+//   balanced:         yes
+// exit: 0
+// endResult
