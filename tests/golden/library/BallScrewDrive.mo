@@ -1,15 +1,15 @@
 // vmtc: check -m BallScrewDrive
 // Servo motor -> coupling -> ball screw (with screw inertia) -> table. Hand count (MLS 4.7):
-// unknowns: current source y 1; motor u, i, limiter u/y, flange 2, tau, w, rotor (4 flange + phi, w, a),
-// airGap (flange 2 + tau) = 1+1+2+2+1+1+7+3 = 18; coupling 4 + phi_rel, tau, w_rel = 7; screwInertia 7;
-// ball screw: flangeR 2, flangeT 2, shaftTorsion 7, screw 4, axialCompliance 7 = 22; table 7 = 62.
-// Equations: source 1; motor: limiter input, i, tau, airGap.tau binding eq, w, limiter 1, rotor 5,
-// airGap 1, connects {airGap.flange, rotor.flange_a} 2, {rotor.flange_b, flange} 2 = 16 (the flange
-// flow sum with its outside connector closes at the parent); coupling 5, screwInertia 5; ball screw:
-// shaftTorsion 5, screw 2, axialCompliance 5, its three inner connections 2 each, and the two to the
-// outside connectors 2 each = 22; table 5; top connections: {source, motor.u} 1, motor/coupling 2,
-// coupling/screwInertia/ballScrew.flangeR 3 (2 potential + 1 flow), ballScrew/table 2 = 8; total
-// 1 + 16 + 5 + 5 + 22 + 5 + 8 = 62. Balanced.
+// unknowns: current 1; motor 18 (u, i, limiter u/y, flange 2, tau, w, rotor 4 flange + phi, w, a,
+// airGap flange 2 + tau); coupling 7 (flanges 4, phi_rel, tau, w_rel); screwInertia 7; ball screw 22
+// (flangeR 2, flangeT 2, shaftTorsion 7, screw 4, axialCompliance 7); table 7 = 62.
+// Equations: current 1; motor 16 (limiter input, i, tau, airGap.tau, w, limiter output, rotor 5,
+// airGap 1, {airGap.flange, rotor.flange_a} 2, {rotor.flange_b, flange} 2); coupling 5;
+// screwInertia 5; ball screw 20 (shaftTorsion 5, screw 2, axialCompliance 5, four connection sets of
+// two flanges 8); table 5; top connections: {current.y, motor.u} 1, motor/coupling 2,
+// {coupling.flange_b, screwInertia.flange_a, ballScrew.flangeR} 3, ballScrew/table 2 = 8; the
+// unconnected screwInertia.flange_b and table.flange_b get tau = 0 and f = 0 (MLS 9.2) 2; total 62.
+// Balanced.
 model BallScrewDrive "Servo motor driving a table through a coupling and a ball screw"
   VMT.Control.Constant current(k = 2);
   VMT.Drives.ServoMotor motor(currentCommand = true, kT = 1.1, tau_max = 15, J_rotor = 1.2e-3);
