@@ -13,9 +13,12 @@
 //   primary) instead of %left/%right, so `-a^2` is -(a^2), `a - -b` and `a < b < c` are syntax
 //   errors, and `^` does not associate. There are no precedence declarations and no conflicts
 //   (%expect 0).
-// - Three MLS ambiguities are settled in the scanner instead: `end` inside `[...]` is its own token
+// - Two MLS ambiguities are settled in the scanner instead: `end` inside `[...]` is its own token
 //   (END_SUBSCRIPT), and `initial` followed by '(' is the call token INITIAL_CALL, so neither
 //   collides with `end A;` or `initial equation`.
+// - Tuples exist only where MLS gives them meaning: `(a, , b) = f(x)` in equations (at least one
+//   ',' so that `(e)` stays a parenthesized primary) and `(a) := f(x)` in algorithms. A tuple
+//   anywhere else is a syntax error.
 // - A class body is a flat sequence of element, equation and algorithm sections carried in one
 //   ClassBody value; elements are appended to the class as they are reduced.
 // - Constructs outside the subset are parsed to their end, reported with sink.unsupported at their
