@@ -1,7 +1,9 @@
 // vmtc: check -m Unconnected
-// Hand count: two resistors r1, r2 with p.v, p.i, n.v, n.i = 8 unknowns; equations: 2 per resistor
-// (4), connect(r1.n, r2.p) 1 + 1, and unconnected inside flows r1.p.i = 0, r2.n.i = 0: 8.
-// Balanced (the potentials r1.p.v and r2.n.v are then determined through the resistors).
+// Hand count: two resistors r1, r2 with p.v, p.i, n.v, n.i (8) and a ground g.p.v, g.p.i (2): 10
+// unknowns. Equations: 2 per resistor (4), the ground 1, connect(g.p, r1.p) 1 + 1,
+// connect(r1.n, r2.p) 1 + 1, and the unconnected inside flow r2.n.i = 0: 10. Balanced. (The
+// ground matters: without it the count is still balanced, but no equation fixes the absolute
+// potential, so the system is structurally singular.)
 connector Pin
   Real v;
   flow Real i;
@@ -16,18 +18,26 @@ equation
   p.i + n.i = 0;
 end Resistor;
 
+model Ground
+  Pin p;
+equation
+  p.v = 0;
+end Ground;
+
 model Unconnected
   Resistor r1;
   Resistor r2;
+  Ground g;
 equation
+  connect(g.p, r1.p);
   connect(r1.n, r2.p);
 end Unconnected;
 
 // Result:
 // model Unconnected
-//   variables:        10 scalars (8 unknowns, 0 top-level inputs, 2 parameters, 0 constants)
+//   variables:        12 scalars (10 unknowns, 0 top-level inputs, 2 parameters, 0 constants)
 //   state candidates: 0
-//   equations:        8 (0 initial)
+//   equations:        10 (0 initial)
 //   balanced:         yes
 // exit: 0
 // endResult
