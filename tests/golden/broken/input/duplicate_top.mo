@@ -1,0 +1,3 @@
+model Twice
+  Real y = 2;
+end Twice;
