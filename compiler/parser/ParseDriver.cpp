@@ -3,9 +3,10 @@
 //
 // The grammar actions call the node builders below, so the rules stay one line of intent each;
 // the checks that span several rules (the name after `end`, merging class annotations, keeping the
-// visibility of a section) are made here. Syntax errors are worded here too: bison's detailed
-// context gives the unexpected token and the expected ones, and a few well-known mistakes get a
-// help line. After kMaxSyntaxErrors errors the scanner is told to stop.
+// visibility of a section) are made here. Syntax errors are worded here too (parse.error custom):
+// bison's error context gives the unexpected token and, thanks to LAC, exactly the tokens that
+// could follow; a few well-known mistakes get a help line. After kMaxSyntaxErrors errors the
+// scanner is told to stop.
 #include "parser/ParseDriver.h"
 
 #include <cctype>

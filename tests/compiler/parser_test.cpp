@@ -667,7 +667,10 @@ TEST(SyntaxErrors, MissingSemicolonBeforeKeyword) {
 
 TEST(SyntaxErrors, MissingSemicolonOnTheSameLine) {
   Parsed p = parse("model M\nequation\n  x = 1 end M;\n");
-  EXPECT_EQ(p.first().message.substr(0, 34), "syntax error: unexpected 'end', ex");
+  // Recovery skips to the ';' after `end M`, so the end of the file comes as a second surprise.
+  EXPECT_EQ(p.diagnostics(),
+            "3:9: P001 syntax error: unexpected 'end', expected ';', ':', string, 'and', 'annotation', ...\n"
+            "4:1: P001 syntax error: unexpected end of file, expected '(', '[', '{', '.', identifier, ...\n");
   EXPECT_EQ(p.first().help, "add ';' before 'end'");
 }
 
