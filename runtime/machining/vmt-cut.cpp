@@ -234,18 +234,23 @@ int run(const Options& options) {
     for (int k = 1; k <= steps; ++k) {
       const double u0 = double(k - 1) / steps, u1 = double(k) / steps;
       Vector3 from, to;
-      if (move.kind == MoveKind::Arc) {
-        ArcMove piece = move.arc;
-        piece.startTip_W = move.arc.pointAt(u0);
-        piece.sweep_rad = move.arc.sweep_rad / steps;
-        piece.axialTravel_mm = move.arc.axialTravel_mm / steps;
-        from = piece.startTip_W;
-        to = piece.pointAt(1.0);
-        process.updateEngagementAlongArc(piece);
-      } else {
-        from = move.start_mm + u0 * (move.end_mm - move.start_mm);
-        to = move.start_mm + u1 * (move.end_mm - move.start_mm);
-        process.updateEngagement(ToolPose{to, axis});
+      try {
+        if (move.kind == MoveKind::Arc) {
+          ArcMove piece = move.arc;
+          piece.startTip_W = move.arc.pointAt(u0);
+          piece.sweep_rad = move.arc.sweep_rad / steps;
+          piece.axialTravel_mm = move.arc.axialTravel_mm / steps;
+          from = piece.startTip_W;
+          to = piece.pointAt(1.0);
+          process.updateEngagementAlongArc(piece);
+        } else {
+          from = move.start_mm + u0 * (move.end_mm - move.start_mm);
+          to = move.start_mm + u1 * (move.end_mm - move.start_mm);
+          process.updateEngagement(ToolPose{to, axis});
+        }
+      } catch (const std::invalid_argument& error) {
+        std::cerr << options.gcode << ":" << move.line << ": error: " << error.what() << '\n';
+        return 1;
       }
       time += length / steps / speed;
       recorder.record(process, time, move, (to - from).normalized(), speed);

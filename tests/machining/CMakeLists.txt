@@ -33,3 +33,7 @@ add_test(NAME vmt_cut_open_stock
   COMMAND vmt-cut --stock stl:${CMAKE_CURRENT_SOURCE_DIR}/data/open_box.stl ${VMT_CUT_COMMON}
           --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/pocket.nc)
 set_tests_properties(vmt_cut_open_stock PROPERTIES PASS_REGULAR_EXPRESSION "is not closed \\(4 border edges\\)")
+add_test(NAME vmt_cut_arc_plane
+  COMMAND vmt-cut --stock box:0,0,-20,60,50,0 ${VMT_CUT_COMMON} --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/zx_arc.nc)
+set_tests_properties(vmt_cut_arc_plane PROPERTIES PASS_REGULAR_EXPRESSION
+  "zx_arc.nc:4: error: arc plane must be perpendicular to the tool axis")

@@ -78,6 +78,32 @@ TEST(EngagementCalculator, SlotEngagesHalfTheCircle) {
   expectSingleArc(engagementAfterCut(tool, {0, 0, 0}, {60, 40, 10}, 0.1), 0.0, kPi, 1.5 * 0.1 / 5.0, "slot");
 }
 
+// Ball and bull-nose cutters slotting 3 mm deep: on every slice below the top face the slot
+// engages [0, pi] at the slice's own radius; slices above it see nothing.
+TEST(EngagementCalculator, RoundedCuttersSlot) {
+  const CuttingTool ball(ToolShape::Ball, 10.0, 2, 30.0, 20.0);
+  const CuttingTool bull(ToolShape::BullNose, 10.0, 4, 30.0, 20.0, 2.0);
+  for (const CuttingTool& tool : {ball, bull}) {
+    DexelWorkpiece workpiece = DexelWorkpiece::box({0, 0, 0}, {60, 40, 10}, 0.1);
+    const Vector3 end(30, 20, 7);
+    removeLinearMove(workpiece, tool, Vector3::UnitZ(), {-10, 20, 7}, end);
+    const EngagementCalculator calculator(tool, EngagementSettings{});
+    ToolEngagement engagement = calculator.makeEngagement();
+    calculator.compute(workpiece, ToolPose{end, Vector3::UnitZ()}, Vector3::UnitX(), engagement);
+    for (const EngagementSlice& slice : engagement.slices) {
+      const std::vector<AngleInterval> arcs = unwrapped(slice);
+      if (slice.height_mm > 3.0) {
+        EXPECT_TRUE(arcs.empty()) << tool.describe() << " h=" << slice.height_mm;
+        continue;
+      }
+      const double tolerance = 1.5 * 0.1 / slice.radius_mm;
+      ASSERT_EQ(arcs.size(), 1u) << tool.describe() << " h=" << slice.height_mm;
+      EXPECT_NEAR(arcs[0].entry, 0.0, tolerance) << tool.describe() << " h=" << slice.height_mm;
+      EXPECT_NEAR(arcs[0].exit, kPi, tolerance) << tool.describe() << " h=" << slice.height_mm;
+    }
+  }
+}
+
 // Cutting across an existing 4 mm slot with a 10 mm cutter: two walls at y = 20 +- 2 give two arcs,
 // [0, acos(2/5)] and [pi - acos(2/5), pi].
 TEST(EngagementCalculator, SeveralArcsPerSlice) {
