@@ -459,6 +459,10 @@ argument
       { $$ = std::nullopt; state.sink.unsupported(@1, "redeclare"); }
   | REDECLARE opt_each opt_final REPLACEABLE redeclared_element constraining_clause
       { $$ = std::nullopt; state.sink.unsupported(@1, "redeclare"); }
+  | BREAK IDENT
+      { $$ = std::nullopt; state.sink.unsupported(@1, "break in extends modifications"); }
+  | BREAK CONNECT "'('" component_reference "','" component_reference "')'"
+      { $$ = std::nullopt; state.sink.unsupported(@1, "break in extends modifications"); }
   ;
 
 redeclared_element

@@ -646,6 +646,9 @@ TEST(Unsupported, ReportedAtTheirLocation) {
   EXPECT_EQ(unsupported("model M\n  inner model K end K;\nend M;"), "2:9: U001 not supported: inner/outer classes\n");
   EXPECT_EQ(unsupported("model M\n  Real x(start = break);\nend M;"),
             "2:18: U001 not supported: break in modifications\n");
+  EXPECT_EQ(unsupported("model M\n  extends B(break x, break connect(a, b));\nend M;"),
+            "2:13: U001 not supported: break in extends modifications\n"
+            "2:22: U001 not supported: break in extends modifications\n");
   EXPECT_EQ(unsupported("model M\n  Real x = (y)[1];\nend M;"),
             "2:15: U001 not supported: subscripts on a parenthesized expression\n");
 }
