@@ -18,6 +18,14 @@ add_library(vmtfrontend STATIC
   flatten/Flatten.cpp
   flat/Printer.cpp
   flat/Check.cpp
+  flat/Shapes.cpp
+  symbolic/ExpressionGraph.cpp
+  dae/Lower.cpp
+  alias/Alias.cpp
+  match/Matching.cpp
+  index_reduce/IndexReduction.cpp
+  blt/Blt.cpp
+  structure/StructuralAnalysis.cpp
   ${BISON_ModelicaParser_OUTPUTS}
   ${FLEX_ModelicaLexer_OUTPUTS}
 )

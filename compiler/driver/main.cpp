@@ -11,10 +11,12 @@
 #include "flatten/Flatten.h"
 #include "instantiate/Instantiate.h"
 #include "load/Loader.h"
+#include "structure/StructuralAnalysis.h"
 
 namespace {
 
 struct Options {
+  bool timings = false;
   std::vector<std::string> files;
   std::vector<std::string> libraryDirectories;
   std::string model;
@@ -76,6 +78,26 @@ int runCheck(const Options& options) {
                                             : "add equations or bind variables (MLS 4.7)");
     return report(sink, sources, 1);
   }
+  auto analysis = vmt::structure::analyze(*model, sink);
+  if (!analysis) return report(sink, sources, 1);
+  vmt::structure::printSummary(std::cout, *analysis);
+  if (options.timings) vmt::structure::printTimings(std::cout, *analysis);
+  return report(sink, sources, 0);
+}
+
+int runDump(const Options& options, const std::string& what) {
+  vmt::SourceManager sources;
+  vmt::DiagnosticSink sink;
+  vmt::flat::ModelCounts counts;
+  auto model = frontEnd(options, sources, sink, counts);
+  if (!model) return report(sink, sources, 1);
+  if (what == "flat") {
+    vmt::flat::printModel(std::cout, *model);
+    return report(sink, sources, 0);
+  }
+  auto analysis = vmt::structure::analyze(*model, sink, what);
+  if (!analysis) return report(sink, sources, 1);
+  vmt::structure::dump(std::cout, *analysis, what);
   return report(sink, sources, 0);
 }
 
@@ -94,9 +116,11 @@ int main(int argc, char** argv) {
   };
   CLI::App* flatten = app.add_subcommand("flatten", "print the flat model as Modelica text");
   addModelOptions(flatten);
-  CLI::App* check = app.add_subcommand("check", "report counts and whether the model is balanced");
+  CLI::App* check = app.add_subcommand("check", "report counts, balance, index, states and system sizes");
   addModelOptions(check);
-  app.add_option("--dump", dump, "print an intermediate form: flat")->check(CLI::IsMember({"flat"}));
+  check->add_flag("--timings", options.timings, "print the time of each structural analysis pass");
+  app.add_option("--dump", dump, "print an intermediate form: flat, dae, alias, match, index, blt")
+      ->check(CLI::IsMember({"flat", "dae", "alias", "match", "index", "blt"}));
   app.add_option("files", options.files, "Modelica source files (with --dump)");
   app.add_option("-m,--model", options.model, "the model (with --dump)");
   app.add_option("-L,--library-path", options.libraryDirectories, "library directory (with --dump)");
@@ -115,7 +139,7 @@ int main(int argc, char** argv) {
         std::cerr << "vmtc: error: --dump needs -m MODEL\n";
         return 2;
       }
-      return runFlatten(options);
+      return runDump(options, dump);
     }
     std::cerr << app.help();
     return 2;

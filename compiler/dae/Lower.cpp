@@ -1,0 +1,478 @@
+#include "dae/Lower.h"
+
+#include <functional>
+#include <map>
+#include <optional>
+
+#include "flat/Printer.h"
+#include "flat/Shapes.h"
+
+namespace vmt::dae {
+
+using ast::Expr;
+using ast::ExprKind;
+using flat::Shape;
+using symbolic::Builtin;
+using symbolic::Op;
+
+std::string Dae::variableName(std::uint32_t index, std::uint32_t order) const {
+  std::string name = variables.at(index).name;
+  for (std::uint32_t k = 0; k < order; ++k) name = "der(" + name + ")";
+  return name;
+}
+
+std::string Dae::toString(NodeId id) const {
+  return graph.toString(id, [this](std::uint32_t v, std::uint32_t order) { return variableName(v, order); },
+                        [this](std::uint32_t p) { return parameters.at(p).name; });
+}
+
+namespace {
+
+struct LowerError {
+  Span span;
+  std::string message;
+};
+
+std::string indexSuffix(const std::vector<long long>& index) {
+  if (index.empty()) return "";
+  std::string text = "[";
+  for (std::size_t i = 0; i < index.size(); ++i) text += (i ? "," : "") + std::to_string(index[i]);
+  return text + "]";
+}
+
+void forEachIndex(const Shape& shape, const std::function<void(const std::vector<long long>&)>& f) {
+  long long total = flat::product(shape);
+  std::vector<long long> index(shape.size(), 1);
+  for (long long n = 0; n < total; ++n) {
+    f(index);
+    for (std::size_t k = shape.size(); k-- > 0;) {
+      if (++index[k] <= shape[k]) break;
+      index[k] = 1;
+    }
+  }
+}
+
+class Lowerer {
+ public:
+  Lowerer(const flat::FlatModel& model, Dae& dae) : model_(model), dae_(dae), shapes_(model) {
+    for (const flat::Variable& v : model.variables) flatVariables_[v.name] = &v;
+    for (const flat::EnumerationType& e : model.enumerations) {
+      for (std::size_t k = 0; k < e.literals.size(); ++k) enumLiterals_[e.name + "." + e.literals[k].name] = static_cast<long long>(k + 1);
+    }
+    const char* stateSelect[] = {"never", "avoid", "default", "prefer", "always"};
+    for (int k = 0; k < 5; ++k) enumLiterals_[std::string("StateSelect.") + stateSelect[k]] = k + 1;
+    enumLiterals_["AssertionLevel.error"] = 1;
+    enumLiterals_["AssertionLevel.warning"] = 2;
+  }
+
+  void run() {
+    declare();
+    // Parameter bindings first: fixed and stateSelect of variables may refer to parameters.
+    for (const flat::Variable& v : model_.variables) attributes(v, true);
+    for (const flat::Variable& v : model_.variables) attributes(v, false);
+    for (const flat::Variable& v : model_.variables) {
+      bool unknown = v.variability != ast::Variability::Parameter && v.variability != ast::Variability::Constant &&
+                     v.causality != ast::Causality::Input;
+      if (!v.binding || !unknown) continue;
+      forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
+        NodeId lhs = dae_.graph.variable(dae_.variableIndex.at(v.name + indexSuffix(index)));
+        dae_.equations.push_back({dae_.graph.sub(lhs, at(*v.binding, index)), v.span, false, v.name + " = " + flat::toString(v.binding)});
+      });
+    }
+    if (!model_.algorithms.empty() || !model_.initialAlgorithms.empty())
+      throw LowerError{{}, "not supported: algorithm sections in models (structural analysis handles equations only)"};
+    equations(model_.equations, dae_.equations, false);
+    equations(model_.initialEquations, dae_.initialEquations, false);
+  }
+
+ private:
+  void declare() {
+    for (const flat::Variable& v : model_.variables) {
+      bool isParameter = v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant;
+      bool isInput = !isParameter && v.causality == ast::Causality::Input;
+      forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
+        std::string name = v.name + indexSuffix(index);
+        if (isParameter || isInput) {
+          dae_.parameterIndex[name] = static_cast<std::uint32_t>(dae_.parameters.size());
+          Parameter p;
+          p.name = name;
+          p.constant = v.variability == ast::Variability::Constant;
+          p.input = isInput;
+          p.span = v.span;
+          dae_.parameters.push_back(p);
+        } else {
+          dae_.variableIndex[name] = static_cast<std::uint32_t>(dae_.variables.size());
+          Variable d;
+          d.name = name;
+          d.discrete = v.typeName != "Real" || v.variability == ast::Variability::Discrete;
+          d.description = v.description;
+          d.span = v.span;
+          dae_.variables.push_back(d);
+        }
+      });
+    }
+  }
+
+  // Bindings of parameters and attributes of variables, element by element.
+  // The value of a node built from constants and bound parameters only, if it has one.
+  std::optional<double> constantValue(NodeId id, int depth = 0) {
+    const symbolic::Node& n = dae_.graph.node(id);
+    if (n.op == Op::Constant) return n.value;
+    if (n.op == Op::Parameter && depth < 100) {
+      NodeId binding = dae_.parameters[n.index].binding;
+      if (binding != kNoNode) return constantValue(binding, depth + 1);
+    }
+    return std::nullopt;
+  }
+
+  void attributes(const flat::Variable& v, bool parameters) {
+    forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
+      std::string name = v.name + indexSuffix(index);
+      auto elementOf = [&](const flat::Attribute& a) { return a.each ? at(*a.value, {}) : at(*a.value, index); };
+      bool isParameter = dae_.parameterIndex.count(name) > 0;
+      if (isParameter != parameters) return;
+      if (auto p = dae_.parameterIndex.find(name); p != dae_.parameterIndex.end()) {
+        Parameter& parameter = dae_.parameters[p->second];
+        if (v.binding) parameter.binding = at(*v.binding, index);
+        else if (const flat::Attribute* start = v.attribute("start")) parameter.binding = elementOf(*start);
+        return;
+      }
+      Variable& d = dae_.variables[dae_.variableIndex.at(name)];
+      if (const flat::Attribute* a = v.attribute("start")) d.start = elementOf(*a);
+      if (const flat::Attribute* a = v.attribute("nominal")) d.nominal = elementOf(*a);
+      if (const flat::Attribute* a = v.attribute("fixed")) {
+        auto fixed = constantValue(elementOf(*a));
+        if (!fixed) throw LowerError{a->value->span, "not supported: a 'fixed' attribute whose value is not known before simulation"};
+        d.fixed = *fixed != 0;
+      }
+      if (const flat::Attribute* a = v.attribute("stateSelect")) {
+        auto choice = constantValue(elementOf(*a));
+        if (!choice || *choice < 1 || *choice > 5)
+          throw LowerError{a->value->span, "not supported: a 'stateSelect' attribute whose value is not known before simulation"};
+        d.stateSelect = static_cast<StateSelect>(static_cast<int>(*choice) - 1);
+      }
+      if (const flat::Attribute* a = v.attribute("unit"); a && a->value->kind == ExprKind::String) d.unit = a->value->text;
+    });
+  }
+
+  // ---- expressions ----------------------------------------------------------------------------
+
+  long long integer(const Expr& e) {
+    switch (e.kind) {
+      case ExprKind::Integer: return e.intValue;
+      case ExprKind::Unary:
+        if (e.op == ast::Op::Neg) return -integer(*e.children[0]);
+        if (e.op == ast::Op::Plus) return integer(*e.children[0]);
+        break;
+      case ExprKind::Binary: {
+        long long a = integer(*e.children[0]), b = integer(*e.children[1]);
+        switch (e.op) {
+          case ast::Op::Add: return a + b;
+          case ast::Op::Sub: return a - b;
+          case ast::Op::Mul: return a * b;
+          default: break;
+        }
+        break;
+      }
+      case ExprKind::Ref: {
+        if (e.path.size() == 1 && e.path[0].subscripts.empty()) {
+          for (auto it = iterators_.rbegin(); it != iterators_.rend(); ++it) {
+            if (it->first == e.path[0].name) return it->second;
+          }
+        }
+        auto v = flatVariables_.find(e.path[0].name);
+        if (v != flatVariables_.end() && v->second->binding && v->second->dimensions.empty() &&
+            (v->second->variability == ast::Variability::Parameter || v->second->variability == ast::Variability::Constant))
+          return integer(*v->second->binding);
+        break;
+      }
+      case ExprKind::Call:
+        if (e.path[0].name == "size" && e.children.size() == 2) {
+          auto shape = shapes_.of(*e.children[0]);
+          long long k = integer(*e.children[1]);
+          if (shape && k >= 1 && k <= static_cast<long long>(shape->size())) return (*shape)[static_cast<std::size_t>(k - 1)];
+        }
+        if (e.path[0].name == "div" && e.children.size() == 2) {
+          long long b = integer(*e.children[1]);
+          if (b != 0) return integer(*e.children[0]) / b;
+        }
+        break;
+      default: break;
+    }
+    throw LowerError{e.span, "not supported: a subscript whose value is not known before simulation (" + flat::toString(e) + ")"};
+  }
+
+  NodeId reference(const Expr& e, const std::vector<long long>& index) {
+    const ast::RefPart& part = e.path[0];
+    if (e.path.size() == 1 && part.subscripts.empty()) {
+      for (auto it = iterators_.rbegin(); it != iterators_.rend(); ++it) {
+        if (it->first == part.name) return dae_.graph.constant(static_cast<double>(it->second));
+      }
+      if (part.name == "time") return dae_.graph.time();
+    }
+    std::string full = flat::toString(e.path);
+    if (auto literal = enumLiterals_.find(full); literal != enumLiterals_.end()) return dae_.graph.constant(static_cast<double>(literal->second));
+    auto v = flatVariables_.find(part.name);
+    if (v == flatVariables_.end()) throw LowerError{e.span, "internal error: unresolved name '" + full + "' after flattening"};
+    std::vector<long long> element;
+    std::size_t free = 0;
+    for (std::size_t k = 0; k < v->second->dimensions.size(); ++k) {
+      if (k < part.subscripts.size() && part.subscripts[k]->kind != ExprKind::Colon) {
+        long long i = integer(*part.subscripts[k]);
+        if (i < 1 || i > v->second->dimensions[k])
+          throw LowerError{part.subscripts[k]->span, "subscript " + std::to_string(i) + " of '" + part.name + "' is out of bounds 1.." +
+                           std::to_string(v->second->dimensions[k])};
+        element.push_back(i);
+      } else {
+        if (free >= index.size()) throw LowerError{e.span, "'" + full + "' is an array where a scalar is expected"};
+        element.push_back(index[free++]);
+      }
+    }
+    std::string name = part.name + indexSuffix(element);
+    if (auto it = dae_.variableIndex.find(name); it != dae_.variableIndex.end()) return dae_.graph.variable(it->second);
+    return dae_.graph.parameter(dae_.parameterIndex.at(name));
+  }
+
+  Shape shapeOf(const Expr& e) {
+    auto shape = shapes_.of(e);
+    if (!shape) throw LowerError{e.span, "not supported: the size of '" + flat::toString(e) + "' is not known before simulation"};
+    return *shape;
+  }
+
+  // The element `index` of the (scalar or array) value of `e`.
+  NodeId at(const Expr& e, const std::vector<long long>& index) {
+    auto& g = dae_.graph;
+    switch (e.kind) {
+      case ExprKind::Real: return g.constant(e.realValue);
+      case ExprKind::Integer: return g.constant(static_cast<double>(e.intValue));
+      case ExprKind::Boolean: return g.constant(e.boolValue ? 1 : 0);
+      case ExprKind::Ref: return reference(e, index);
+      case ExprKind::Unary:
+        if (e.op == ast::Op::Not) return g.logicalNot(at(*e.children[0], index));
+        if (e.op == ast::Op::Neg) return g.neg(at(*e.children[0], index));
+        return at(*e.children[0], index);
+      case ExprKind::Binary: return binary(e, index);
+      case ExprKind::If: {
+        NodeId result = at(*e.children.back(), index);
+        for (std::size_t i = e.children.size() - 1; i >= 2; i -= 2) {
+          result = g.ifThenElse(at(*e.children[i - 2], {}), at(*e.children[i - 1], index), result);
+        }
+        return result;
+      }
+      case ExprKind::Array:
+        if (!e.iterators.empty()) throw LowerError{e.span, "not supported: array comprehensions in equations"};
+        if (index.empty()) throw LowerError{e.span, "an array is used where a scalar is expected"};
+        return at(*e.children.at(static_cast<std::size_t>(index[0] - 1)), std::vector<long long>(index.begin() + 1, index.end()));
+      case ExprKind::Matrix: {
+        if (index.size() != 2) throw LowerError{e.span, "a matrix is used where a scalar or vector is expected"};
+        const auto& row = e.rows.at(static_cast<std::size_t>(index[0] - 1));
+        for (const auto& item : row) {
+          if (!shapeOf(*item).empty()) throw LowerError{e.span, "not supported: matrix constructors with array blocks in equations"};
+        }
+        return at(*row.at(static_cast<std::size_t>(index[1] - 1)), {});
+      }
+      case ExprKind::Range: {
+        double start = static_cast<double>(integer(*e.children.front()));
+        double step = e.children.size() == 3 ? static_cast<double>(integer(*e.children[1])) : 1.0;
+        return g.constant(start + static_cast<double>(index.at(0) - 1) * step);
+      }
+      case ExprKind::Call: return call(e, index);
+      default: break;
+    }
+    throw LowerError{e.span, "not supported in equations: " + flat::toString(e)};
+  }
+
+  NodeId binary(const Expr& e, const std::vector<long long>& index) {
+    auto& g = dae_.graph;
+    const Expr& a = *e.children[0];
+    const Expr& b = *e.children[1];
+    switch (e.op) {
+      case ast::Op::Less: case ast::Op::LessEq: case ast::Op::Greater: case ast::Op::GreaterEq: case ast::Op::Equal:
+      case ast::Op::NotEqual: {
+        static const std::map<ast::Op, Op> relations = {{ast::Op::Less, Op::Less}, {ast::Op::LessEq, Op::LessEq},
+            {ast::Op::Greater, Op::Greater}, {ast::Op::GreaterEq, Op::GreaterEq}, {ast::Op::Equal, Op::Equal}, {ast::Op::NotEqual, Op::NotEqual}};
+        return g.relation(relations.at(e.op), at(a, {}), at(b, {}));
+      }
+      case ast::Op::And: return g.logical(Op::And, at(a, {}), at(b, {}));
+      case ast::Op::Or: return g.logical(Op::Or, at(a, {}), at(b, {}));
+      default: break;
+    }
+    Shape sa = shapeOf(a), sb = shapeOf(b);
+    auto side = [&](const Expr& x, const Shape& s) { return at(x, s.empty() ? std::vector<long long>{} : index); };
+    if (e.op == ast::Op::Mul && !sa.empty() && !sb.empty()) {
+      // Matrix and vector products (MLS 10.6.4): sum over the shared dimension.
+      long long inner = sa.back();
+      NodeId sum = g.constant(0);
+      for (long long k = 1; k <= inner; ++k) {
+        std::vector<long long> ia, ib;
+        if (sa.size() == 2) ia = {index.at(0), k};
+        else ia = {k};
+        if (sb.size() == 2) ib = {k, index.back()};
+        else ib = {k};
+        sum = g.add(sum, g.mul(at(a, ia), at(b, ib)));
+      }
+      return sum;
+    }
+    NodeId x = side(a, sa), y = side(b, sb);
+    switch (e.op) {
+      case ast::Op::Add: case ast::Op::ElemAdd: return g.add(x, y);
+      case ast::Op::Sub: case ast::Op::ElemSub: return g.sub(x, y);
+      case ast::Op::Mul: case ast::Op::ElemMul: return g.mul(x, y);
+      case ast::Op::Div: case ast::Op::ElemDiv: return g.div(x, y);
+      case ast::Op::Pow: case ast::Op::ElemPow: return g.pow(x, y);
+      default: break;
+    }
+    throw LowerError{e.span, "not supported in equations: " + flat::toString(e)};
+  }
+
+  NodeId call(const Expr& e, const std::vector<long long>& index) {
+    auto& g = dae_.graph;
+    const std::string& name = e.path[0].name;
+    auto arg = [&](std::size_t i) -> const Expr& {
+      if (i >= e.children.size()) throw LowerError{e.span, "'" + name + "' is missing an argument"};
+      return *e.children[i];
+    };
+    if (!e.namedArgs.empty() || !e.iterators.empty())
+      throw LowerError{e.span, "not supported in equations: named arguments or reductions in " + flat::toString(e)};
+    if (name == "der") return g.timeDerivative(at(arg(0), index));
+    if (name == "sum" || name == "product") {
+      Shape s = shapeOf(arg(0));
+      NodeId acc = g.constant(name == "sum" ? 0 : 1);
+      forEachIndex(s, [&](const std::vector<long long>& i) { acc = name == "sum" ? g.add(acc, at(arg(0), i)) : g.mul(acc, at(arg(0), i)); });
+      return acc;
+    }
+    if ((name == "min" || name == "max") && e.children.size() == 1) {
+      Shape s = shapeOf(arg(0));
+      std::optional<NodeId> acc;
+      forEachIndex(s, [&](const std::vector<long long>& i) {
+        NodeId x = at(arg(0), i);
+        acc = acc ? g.call(name == "min" ? Builtin::Min : Builtin::Max, {*acc, x}) : x;
+      });
+      if (!acc) throw LowerError{e.span, name + "() of an empty array"};
+      return *acc;
+    }
+    if (name == "transpose") return at(arg(0), {index.at(1), index.at(0)});
+    if (name == "zeros" || name == "ones") return g.constant(name == "ones" ? 1 : 0);
+    if (name == "fill") return at(arg(0), {});
+    if (name == "identity") return g.constant(index.at(0) == index.at(1) ? 1 : 0);
+    if (name == "size") return g.constant(static_cast<double>(integer(e)));
+    if (name == "cross") {
+      long long i = index.at(0), j = i % 3 + 1, k = j % 3 + 1;
+      return g.sub(g.mul(at(arg(0), {j}), at(arg(1), {k})), g.mul(at(arg(0), {k}), at(arg(1), {j})));
+    }
+    if (name == "scalar") return at(arg(0), std::vector<long long>(shapeOf(arg(0)).size(), 1));
+    if (name == "Integer") return at(arg(0), index);
+    if (name == "initial" || name == "terminal") return g.call(symbolic::builtinByName(name), {});
+    std::uint32_t builtin = symbolic::builtinByName(name);
+    std::vector<NodeId> args;
+    bool elementWise = builtin != symbolic::BuiltinCount && builtin != Builtin::Sample && builtin != Builtin::Delay;
+    for (const auto& a : e.children) {
+      Shape s = shapeOf(*a);
+      if (!s.empty() && !elementWise)
+        throw LowerError{a->span, "not supported: array arguments to '" + name + "' in equations"};
+      args.push_back(at(*a, s.empty() ? std::vector<long long>{} : index));
+    }
+    if (builtin != symbolic::BuiltinCount) return g.call(builtin, std::move(args));
+    return g.call(g.userFunction(name), std::move(args));
+  }
+
+  // ---- equations ------------------------------------------------------------------------------
+
+  void equations(const std::vector<ast::Equation>& list, std::vector<Equation>& out, bool inWhen) {
+    for (const ast::Equation& eq : list) equation(eq, out, inWhen);
+  }
+
+  void equation(const ast::Equation& eq, std::vector<Equation>& out, bool inWhen) {
+    switch (eq.kind) {
+      case ast::EquationKind::Simple: {
+        if (eq.lhs->kind == ExprKind::Tuple)
+          throw LowerError{eq.span, "not supported: equations with several outputs of a function call"};
+        auto shape = shapes_.of(*eq.lhs);
+        if (!shape || shape->empty()) shape = shapes_.of(*eq.rhs);
+        Shape s = shape.value_or(Shape{});
+        std::string text = flat::toString(eq.lhs) + " = " + flat::toString(eq.rhs);
+        forEachIndex(s, [&](const std::vector<long long>& index) {
+          NodeId residual = dae_.graph.sub(at(*eq.lhs, index), at(*eq.rhs, index));
+          out.push_back({residual, eq.span, inWhen, text});
+        });
+        return;
+      }
+      case ast::EquationKind::For: forLoop(eq, 0, out, inWhen); return;
+      case ast::EquationKind::If: {
+        std::vector<std::vector<Equation>> branches;
+        for (const auto& branch : eq.branches) {
+          branches.emplace_back();
+          equations(branch.body, branches.back(), inWhen);
+        }
+        std::size_t rows = branches.back().size();
+        for (std::size_t r = 0; r < rows; ++r) {
+          Equation combined = branches.back()[r];
+          for (std::size_t b = eq.branches.size() - 1; b-- > 0;) {
+            if (branches[b].size() != rows) throw LowerError{eq.span, "if-equation branches have different numbers of equations"};
+            combined.residual = dae_.graph.ifThenElse(at(*eq.branches[b].condition, {}), branches[b][r].residual, combined.residual);
+          }
+          combined.span = eq.span;
+          out.push_back(combined);
+        }
+        return;
+      }
+      case ast::EquationKind::When:
+        // Every branch determines the same variables (MLS 8.3.5.2): the first gives the structure.
+        if (!eq.branches.empty()) equations(eq.branches[0].body, out, true);
+        return;
+      case ast::EquationKind::Call:
+      case ast::EquationKind::Connect:
+        return;  // assert, terminate and reinit add no residual
+    }
+  }
+
+  void forLoop(const ast::Equation& eq, std::size_t level, std::vector<Equation>& out, bool inWhen) {
+    if (level == eq.iterators.size()) {
+      equations(eq.body, out, inWhen);
+      return;
+    }
+    const Expr& range = *eq.iterators[level].range;
+    std::vector<long long> values;
+    if (range.kind == ExprKind::Range) {
+      long long start = integer(*range.children.front()), stop = integer(*range.children.back());
+      long long step = range.children.size() == 3 ? integer(*range.children[1]) : 1;
+      for (long long v = start; step > 0 ? v <= stop : v >= stop; v += step) values.push_back(v);
+    } else if (range.kind == ExprKind::Array) {
+      for (const auto& c : range.children) values.push_back(integer(*c));
+    } else {
+      throw LowerError{range.span, "not supported: this for-loop range in structural analysis"};
+    }
+    for (long long v : values) {
+      iterators_.emplace_back(eq.iterators[level].name, v);
+      forLoop(eq, level + 1, out, inWhen);
+      iterators_.pop_back();
+    }
+  }
+
+  const flat::FlatModel& model_;
+  Dae& dae_;
+  flat::ShapeInference shapes_;
+  std::map<std::string, const flat::Variable*> flatVariables_;
+  std::map<std::string, long long> enumLiterals_;
+  std::vector<std::pair<std::string, long long>> iterators_;
+};
+
+}  // namespace
+
+std::optional<Dae> lower(const flat::FlatModel& model, DiagnosticSink& sink) {
+  Dae dae;
+  dae.name = model.name;
+  try {
+    Lowerer(model, dae).run();
+  } catch (const LowerError& e) {
+    if (e.message.rfind("not supported", 0) == 0) sink.error("U001", e.span, e.message, "structural analysis is a narrower subset for now; see docs/architecture.md");
+    else sink.error("S001", e.span, e.message, "");
+    return std::nullopt;
+  } catch (const symbolic::DifferentiationError& e) {
+    sink.error("S002", {}, e.message, "give the function a derivative annotation, or write the model without it");
+    return std::nullopt;
+  }
+  return dae;
+}
+
+}  // namespace vmt::dae

@@ -1,0 +1,378 @@
+#include "index_reduce/IndexReduction.h"
+
+#include <algorithm>
+#include <functional>
+#include <set>
+
+#include "match/Matching.h"
+
+namespace vmt::index_reduce {
+
+using dae::NodeId;
+
+int IndexReduction::node(std::uint32_t variable, std::uint32_t order) const {
+  auto it = nodeIndex.find({variable, order});
+  return it == nodeIndex.end() ? -1 : it->second;
+}
+
+namespace {
+
+constexpr int kMaxDifferentiations = 10;
+
+class Reducer {
+ public:
+  Reducer(dae::Dae& dae, const alias::AliasResult& aliases, IndexReduction& r, DiagnosticSink& sink)
+      : dae_(dae), aliases_(aliases), r_(r), sink_(sink) {}
+
+  bool run() {
+    collect();
+    if (!checkExtendedMatching()) return false;
+    if (!pantelides()) return false;
+    chooseDummyDerivatives();
+    return true;
+  }
+
+ private:
+  int ensureNode(std::uint32_t variable, std::uint32_t order) {
+    if (int existing = r_.node(variable, order); existing >= 0) return existing;
+    int lower = order > 0 ? ensureNode(variable, order - 1) : -1;
+    int id = static_cast<int>(r_.nodes.size());
+    r_.nodes.push_back({variable, order, -1, lower});
+    r_.nodeIndex[{variable, order}] = id;
+    if (lower >= 0) r_.nodes[static_cast<std::size_t>(lower)].derivative = id;
+    graph_.unknownCount = static_cast<int>(r_.nodes.size());
+    matching_.equationOfUnknown.resize(r_.nodes.size(), match::kUnmatched);
+    return id;
+  }
+
+  // Incidence by partial derivatives: x + y - x does not contain x.
+  std::vector<int> incidence(NodeId residual) {
+    std::vector<int> nodes;
+    dae_.graph.variables(residual, [&](std::uint32_t v, std::uint32_t order) {
+      if (!dae_.graph.isConstant(dae_.graph.partial(residual, v, order), 0)) nodes.push_back(ensureNode(v, order));
+    });
+    std::sort(nodes.begin(), nodes.end());
+    return nodes;
+  }
+
+  int addEquation(SystemEquation eq) {
+    eq.incidence = incidence(eq.residual);
+    r_.equations.push_back(eq);
+    graph_.adjacency.push_back(r_.equations.back().incidence);
+    matching_.unknownOfEquation.push_back(match::kUnmatched);
+    return static_cast<int>(r_.equations.size() - 1);
+  }
+
+  void collect() {
+    for (std::uint32_t v = 0; v < dae_.variables.size(); ++v) {
+      if (aliases_.kept(v)) ensureNode(v, 0);
+    }
+    for (std::size_t i = 0; i < dae_.equations.size(); ++i) {
+      if (aliases_.removedEquation[i]) continue;
+      SystemEquation eq;
+      eq.residual = dae_.equations[i].residual;
+      eq.source = static_cast<int>(i);
+      addEquation(eq);
+    }
+  }
+
+  const dae::Equation& source(int equation) const {
+    return dae_.equations[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(equation)].source)];
+  }
+
+  std::string nodeName(int node) const {
+    const VariableNode& n = r_.nodes[static_cast<std::size_t>(node)];
+    return dae_.variableName(n.variable, n.order);
+  }
+
+  std::string equationList(const std::vector<int>& equations) const {
+    std::set<std::pair<std::int32_t, std::int32_t>> lines;
+    std::string text;
+    std::vector<int> sorted = equations;
+    std::sort(sorted.begin(), sorted.end());
+    std::size_t shown = 0;
+    for (int e : sorted) {
+      const dae::Equation& s = source(e);
+      if (!lines.insert({s.span.file, s.span.begin.line}).second) continue;
+      if (++shown > 6) {
+        text += ", ...";
+        break;
+      }
+      text += (text.empty() ? "" : shown == std::min<std::size_t>(sorted.size(), 6) ? " and " : ", ") + std::to_string(s.span.begin.line) + " (" + s.text + ")";
+    }
+    return text;
+  }
+
+  std::string nodeList(const std::vector<int>& nodes) const {
+    std::string text;
+    std::vector<int> sorted = nodes;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t k = 0; k < sorted.size() && k < 8; ++k) text += (k ? ", " : "") + nodeName(sorted[k]);
+    if (sorted.size() > 8) text += ", ...";
+    return text;
+  }
+
+  // Equations that cannot all be matched: the unmatched one and everything reachable from it by
+  // alternating paths compete for fewer unknowns than they are.
+  void reportOverdetermined(const match::Matching& m, const std::vector<char>& allowed) {
+    std::set<int> reportedEquations;
+    for (int e = 0; e < graph_.equationCount(); ++e) {
+      if (m.unknownOfEquation[static_cast<std::size_t>(e)] != match::kUnmatched || reportedEquations.count(e)) continue;
+      std::vector<int> equations{e}, unknowns;
+      std::set<int> seenE{e}, seenU;
+      for (std::size_t k = 0; k < equations.size(); ++k) {
+        for (int u : graph_.adjacency[static_cast<std::size_t>(equations[k])]) {
+          if (!allowed.empty() && !allowed[static_cast<std::size_t>(u)]) continue;
+          if (!seenU.insert(u).second) continue;
+          unknowns.push_back(u);
+          int next = m.equationOfUnknown[static_cast<std::size_t>(u)];
+          if (next != match::kUnmatched && seenE.insert(next).second) equations.push_back(next);
+        }
+      }
+      for (int x : equations) reportedEquations.insert(x);
+      const dae::Equation& first = source(e);
+      std::string message;
+      std::string help = "remove one of these equations, or let one of them determine another variable";
+      if (unknowns.empty()) {
+        // Alias elimination may have used up its variables: name the equations that did.
+        std::vector<std::string> determined;
+        std::string lines;
+        dae_.graph.variables(aliases_.originalResidual[static_cast<std::size_t>(first.sourceIndex)], [&](std::uint32_t v, std::uint32_t) {
+          int by = aliases_.definedBy[v];
+          if (by < 0 || aliases_.kept(v)) return;
+          determined.push_back(dae_.variables[v].name);
+          const dae::Equation& other = dae_.equations[static_cast<std::size_t>(by)];
+          lines += std::to_string(other.span.begin.line) + " (" + other.text + ") and ";
+        });
+        if (!determined.empty()) {
+          std::string names;
+          for (std::size_t k = 0; k < determined.size(); ++k) names += (k ? ", " : "") + determined[k];
+          message = "equations at lines " + lines + std::to_string(first.span.begin.line) + " (" + first.text + ") both determine " + names;
+        } else {
+          message = "the equation " + first.text + " determines no unknown";
+        }
+        help = "after alias elimination it reads 0 = " + dae_.toString(r_.equations[static_cast<std::size_t>(e)].residual) +
+               "; remove one of these equations or make it depend on another unknown";
+      } else if (equations.size() == 2 && unknowns.size() == 1) {
+        message = "equations at lines " + equationList(equations) + " both determine " + nodeList(unknowns);
+      } else {
+        message = "the " + std::to_string(equations.size()) + " equations at lines " + equationList(equations) + " determine only " +
+                  nodeList(unknowns) + ": " + std::to_string(equations.size() - unknowns.size()) + " equation" +
+                  (equations.size() - unknowns.size() == 1 ? "" : "s") + " too many";
+      }
+      sink_.error("S010", first.span, "structurally singular system: " + message, help);
+    }
+  }
+
+  void reportUnderdetermined(const match::Matching& m, const std::vector<int>& unknownNodes) {
+    std::vector<int> unmatched;
+    for (int u : unknownNodes) {
+      if (m.equationOfUnknown[static_cast<std::size_t>(u)] == match::kUnmatched) unmatched.push_back(u);
+    }
+    if (unmatched.empty()) return;
+    const dae::Variable& first = dae_.variables[r_.nodes[static_cast<std::size_t>(unmatched[0])].variable];
+    sink_.error("S011", first.span, "structurally singular system: nothing determines " + nodeList(unmatched),
+                "add an equation for " + (unmatched.size() == 1 ? std::string("it") : "each of them") +
+                    ", or give it a value with a declaration equation");
+  }
+
+  // Before Pantelides: the counts must agree and the system extended by all derivatives must be
+  // structurally nonsingular, or the algorithm would not terminate (Pantelides 1988, section 3).
+  bool checkExtendedMatching() {
+    std::size_t unknowns = 0;
+    for (std::uint32_t v = 0; v < dae_.variables.size(); ++v) unknowns += aliases_.kept(v) ? 1 : 0;
+    std::vector<char> highest = highestNodes();
+    std::vector<int> highestList;
+    for (std::size_t u = 0; u < highest.size(); ++u) {
+      if (highest[u]) highestList.push_back(static_cast<int>(u));
+    }
+    match::BipartiteGraph restricted = graph_;
+    for (auto& row : restricted.adjacency) {
+      row.erase(std::remove_if(row.begin(), row.end(), [&](int u) { return !highest[static_cast<std::size_t>(u)]; }), row.end());
+    }
+    match::Matching onHighest = match::maximumMatching(restricted);
+    match::Matching extended = match::maximumMatching(graph_);
+    std::size_t equations = static_cast<std::size_t>(graph_.equationCount());
+    if (extended.size < graph_.equationCount()) {
+      reportOverdetermined(extended, {});
+      reportUnderdetermined(onHighest, highestList);
+      return false;
+    }
+    if (equations > unknowns) {
+      reportOverdetermined(onHighest, highest);
+      return false;
+    }
+    if (equations < unknowns) {
+      reportUnderdetermined(onHighest, highestList);
+      return false;
+    }
+    return true;
+  }
+
+  std::vector<char> highestNodes() const {
+    std::vector<char> highest(r_.nodes.size());
+    for (std::size_t u = 0; u < r_.nodes.size(); ++u) highest[u] = r_.nodes[u].derivative < 0;
+    return highest;
+  }
+
+  // Pantelides (1988), with the numbered steps of the original:
+  //  1. for each equation k of the original system, try to match it by an augmenting path using
+  //     only highest-order variable nodes;
+  //  2. if that fails, every variable node visited gets a derivative node, every equation visited
+  //     is differentiated, and each new derivative is matched to the derivative of the equation its
+  //     integral was matched to;
+  //  3. continue with the derivative of equation k until the augmenting path exists.
+  bool pantelides() {
+    int original = graph_.equationCount();
+    match::SearchMarks marks;
+    for (int k = 0; k < original; ++k) {
+      int i = k;
+      while (true) {
+        std::vector<char> allowed = highestNodes();
+        if (match::augment(graph_, matching_, i, allowed, marks)) break;
+        std::vector<int> coloredEquations = marks.visitedEquations;
+        std::vector<int> coloredNodes = marks.visitedUnknowns;
+        for (int e : coloredEquations) {
+          if (r_.equations[static_cast<std::size_t>(e)].differentiations >= kMaxDifferentiations || source(e).inWhen) {
+            std::vector<int> involved = coloredEquations;
+            sink_.error("S012", source(e).span, "index reduction failed: the equations at lines " + equationList(involved) +
+                        " still leave " + nodeList(coloredNodes) + " undetermined after " + std::to_string(kMaxDifferentiations) + " differentiations",
+                        "the system is structurally singular: these equations constrain fewer variables than they are");
+            return false;
+          }
+        }
+        for (int j : coloredNodes) {
+          const VariableNode n = r_.nodes[static_cast<std::size_t>(j)];
+          ensureNode(n.variable, n.order + 1);
+        }
+        for (int l : coloredEquations) {
+          SystemEquation& base = r_.equations[static_cast<std::size_t>(l)];
+          SystemEquation derived;
+          derived.source = base.source;
+          derived.derivativeOf = l;
+          derived.differentiations = base.differentiations + 1;
+          try {
+            derived.residual = dae_.graph.timeDerivative(base.residual);
+          } catch (const symbolic::DifferentiationError& err) {
+            sink_.error("S002", source(l).span, "index reduction must differentiate this equation, but " + err.message,
+                        "give function '" + err.function + "' a derivative annotation, or an algorithm body vmtc can differentiate");
+            return false;
+          }
+          int id = addEquation(derived);
+          r_.equations[static_cast<std::size_t>(l)].derivative = id;
+        }
+        for (int j : coloredNodes) {
+          int matched = matching_.equationOfUnknown[static_cast<std::size_t>(j)];
+          if (matched == match::kUnmatched) continue;
+          int derivativeNode = r_.nodes[static_cast<std::size_t>(j)].derivative;
+          int derivativeEquation = r_.equations[static_cast<std::size_t>(matched)].derivative;
+          matching_.equationOfUnknown[static_cast<std::size_t>(j)] = match::kUnmatched;
+          matching_.unknownOfEquation[static_cast<std::size_t>(matched)] = match::kUnmatched;
+          matching_.equationOfUnknown[static_cast<std::size_t>(derivativeNode)] = derivativeEquation;
+          matching_.unknownOfEquation[static_cast<std::size_t>(derivativeEquation)] = derivativeNode;
+        }
+        i = r_.equations[static_cast<std::size_t>(i)].derivative;
+      }
+    }
+    for (const SystemEquation& eq : r_.equations) {
+      r_.index = std::max(r_.index, eq.differentiations);
+      if (eq.derivativeOf >= 0) ++r_.differentiatedEquations;
+    }
+    return true;
+  }
+
+  int stateSelectOf(int node) const {
+    return static_cast<int>(dae_.variables[r_.nodes[static_cast<std::size_t>(node)].variable].stateSelect);
+  }
+
+  // Dummy derivatives (Mattsson and Soederlind 1993):
+  //  1. E = the highest derivatives of all differentiated equations; candidates = the highest
+  //     derivative nodes they contain;
+  //  2. choose |E| candidates that E can be matched to (structurally nonsingular block), trying
+  //     stateSelect = never first and always last: these become dummy derivatives;
+  //  3. E = the same equations differentiated once less (if they are still derivatives),
+  //     candidates = the chosen dummies integrated once; repeat from 2 until E is empty.
+  void chooseDummyDerivatives() {
+    r_.isDummy.assign(r_.nodes.size(), 0);
+    std::vector<int> level;
+    for (int e = 0; e < static_cast<int>(r_.equations.size()); ++e) {
+      const SystemEquation& eq = r_.equations[static_cast<std::size_t>(e)];
+      if (eq.derivative < 0 && eq.derivativeOf >= 0) level.push_back(e);
+    }
+    std::vector<char> candidate(r_.nodes.size(), 0);
+    for (std::size_t u = 0; u < r_.nodes.size(); ++u) candidate[u] = r_.nodes[u].derivative < 0 && r_.nodes[u].order > 0;
+    while (!level.empty()) {
+      match::BipartiteGraph block;
+      block.unknownCount = static_cast<int>(r_.nodes.size());
+      for (int e : level) {
+        std::vector<int> row;
+        for (int u : r_.equations[static_cast<std::size_t>(e)].incidence) {
+          if (candidate[static_cast<std::size_t>(u)]) row.push_back(u);
+        }
+        // Dummies come first from stateSelect = never, then from the highest derivatives, so that the
+        // variables the user declared (velocities, not second derivatives of positions) stay states.
+        std::stable_sort(row.begin(), row.end(), [&](int a, int b) {
+          auto key = [&](int u) { return std::make_pair(stateSelectOf(u), -static_cast<int>(r_.nodes[static_cast<std::size_t>(u)].order)); };
+          return key(a) < key(b);
+        });
+        block.adjacency.push_back(row);
+      }
+      match::Matching chosen = match::maximumMatching(block);
+      std::vector<char> next(r_.nodes.size(), 0);
+      for (std::size_t k = 0; k < level.size(); ++k) {
+        int u = chosen.unknownOfEquation[k];
+        if (u == match::kUnmatched) continue;
+        r_.isDummy[static_cast<std::size_t>(u)] = 1;
+        int lower = r_.nodes[static_cast<std::size_t>(u)].integral;
+        if (lower >= 0 && r_.nodes[static_cast<std::size_t>(lower)].order > 0) next[static_cast<std::size_t>(lower)] = 1;
+      }
+      std::vector<int> lowerLevel;
+      for (int e : level) {
+        int base = r_.equations[static_cast<std::size_t>(e)].derivativeOf;
+        if (base >= 0 && r_.equations[static_cast<std::size_t>(base)].derivativeOf >= 0) lowerLevel.push_back(base);
+      }
+      level = std::move(lowerLevel);
+      candidate = std::move(next);
+    }
+    r_.isState.assign(r_.nodes.size(), 0);
+    for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
+      int d = r_.nodes[u].derivative;
+      r_.isState[u] = d >= 0 && !r_.isDummy[static_cast<std::size_t>(d)];
+    }
+    warnUnmetStateSelect();
+  }
+
+  void warnUnmetStateSelect() {
+    for (std::uint32_t v = 0; v < dae_.variables.size(); ++v) {
+      if (!aliases_.kept(v)) continue;
+      const dae::Variable& d = dae_.variables[v];
+      int n = r_.node(v, 0);
+      bool state = n >= 0 && r_.isState[static_cast<std::size_t>(n)];
+      if (d.stateSelect == dae::StateSelect::Always && !state) {
+        sink_.warning("S020", d.span, "'" + d.name + "' has stateSelect = StateSelect.always but cannot be a state",
+                      state ? "" : "no equation gives its derivative, or its derivative had to be a dummy derivative");
+      } else if (d.stateSelect == dae::StateSelect::Prefer && !state && r_.node(v, 1) >= 0) {
+        sink_.warning("S020", d.span, "'" + d.name + "' has stateSelect = StateSelect.prefer but was not chosen as a state",
+                      "the constraints leave fewer states than preferred; another variable of its constraint was chosen");
+      } else if (d.stateSelect == dae::StateSelect::Never && state) {
+        sink_.warning("S020", d.span, "'" + d.name + "' has stateSelect = StateSelect.never but must be a state",
+                      "its derivative appears and no constraint lets it be eliminated");
+      }
+    }
+  }
+
+  dae::Dae& dae_;
+  const alias::AliasResult& aliases_;
+  IndexReduction& r_;
+  DiagnosticSink& sink_;
+  match::BipartiteGraph graph_;
+  match::Matching matching_;
+};
+
+}  // namespace
+
+bool reduceIndex(dae::Dae& dae, const alias::AliasResult& aliases, IndexReduction& result, DiagnosticSink& sink) {
+  return Reducer(dae, aliases, result, sink).run();
+}
+
+}  // namespace vmt::index_reduce

@@ -1,0 +1,429 @@
+#include "symbolic/ExpressionGraph.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <set>
+
+namespace vmt::symbolic {
+
+namespace {
+
+const char* const kBuiltinNames[] = {
+    "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "log10", "sqrt",
+    "abs", "sign", "min", "max", "floor", "ceil", "integer", "mod", "rem", "div", "pre", "edge", "change",
+    "sample", "initial", "terminal", "noEvent", "smooth", "homotopy", "delay",
+};
+static_assert(sizeof(kBuiltinNames) / sizeof(kBuiltinNames[0]) == BuiltinCount);
+
+bool isCommutative(Op op) { return op == Op::Add || op == Op::Mul || op == Op::And || op == Op::Or; }
+
+std::string number(double v) {
+  char buffer[64];
+  auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  std::string text(buffer, r.ptr);
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  return text;
+}
+
+}  // namespace
+
+const char* builtinName(std::uint32_t function) { return function < BuiltinCount ? kBuiltinNames[function] : "?"; }
+
+std::uint32_t builtinByName(const std::string& name) {
+  for (std::uint32_t i = 0; i < BuiltinCount; ++i) {
+    if (name == kBuiltinNames[i]) return i;
+  }
+  return BuiltinCount;
+}
+
+std::size_t ExpressionGraph::KeyHash::operator()(const Node& n) const {
+  std::size_t h = static_cast<std::size_t>(n.op) * 0x9e3779b97f4a7c15ULL;
+  auto mix = [&](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); };
+  mix(n.index);
+  mix(n.order);
+  mix(std::hash<double>()(n.value));
+  for (NodeId a : n.args) mix(a);
+  return h;
+}
+
+bool ExpressionGraph::KeyEqual::operator()(const Node& a, const Node& b) const {
+  return a.op == b.op && a.index == b.index && a.order == b.order &&
+         (a.value == b.value || (std::isnan(a.value) && std::isnan(b.value))) && a.args == b.args;
+}
+
+ExpressionGraph::ExpressionGraph() = default;
+
+NodeId ExpressionGraph::intern(Node node) {
+  if (isCommutative(node.op) && node.args.size() == 2 && node.args[0] > node.args[1]) std::swap(node.args[0], node.args[1]);
+  auto it = interned_.find(node);
+  if (it != interned_.end()) return it->second;
+  NodeId id = static_cast<NodeId>(nodes_.size());
+  nodes_.push_back(node);
+  interned_.emplace(std::move(node), id);
+  return id;
+}
+
+NodeId ExpressionGraph::constant(double value) {
+  Node n;
+  n.op = Op::Constant;
+  n.value = value == 0 ? 0.0 : value;  // one zero, not +0 and -0
+  return intern(std::move(n));
+}
+
+NodeId ExpressionGraph::variable(std::uint32_t index, std::uint32_t order) {
+  Node n;
+  n.op = Op::Variable;
+  n.index = index;
+  n.order = order;
+  return intern(std::move(n));
+}
+
+NodeId ExpressionGraph::parameter(std::uint32_t index) {
+  Node n;
+  n.op = Op::Parameter;
+  n.index = index;
+  return intern(std::move(n));
+}
+
+NodeId ExpressionGraph::time() {
+  Node n;
+  n.op = Op::Time;
+  return intern(std::move(n));
+}
+
+static Node binaryNode(Op op, NodeId a, NodeId b) {
+  Node n;
+  n.op = op;
+  n.args = {a, b};
+  return n;
+}
+
+NodeId ExpressionGraph::add(NodeId a, NodeId b) {
+  const Node &x = nodes_[a], &y = nodes_[b];
+  if (x.op == Op::Constant && y.op == Op::Constant) return constant(x.value + y.value);
+  if (isConstant(a, 0)) return b;
+  if (isConstant(b, 0)) return a;
+  if (y.op == Op::Neg) return sub(a, y.args[0]);
+  if (x.op == Op::Neg) return sub(b, x.args[0]);
+  return intern(binaryNode(Op::Add, a, b));
+}
+
+NodeId ExpressionGraph::sub(NodeId a, NodeId b) {
+  const Node &x = nodes_[a], &y = nodes_[b];
+  if (x.op == Op::Constant && y.op == Op::Constant) return constant(x.value - y.value);
+  if (a == b) return constant(0);
+  if (isConstant(b, 0)) return a;
+  if (isConstant(a, 0)) return neg(b);
+  if (y.op == Op::Neg) return add(a, y.args[0]);
+  return intern(binaryNode(Op::Sub, a, b));
+}
+
+NodeId ExpressionGraph::mul(NodeId a, NodeId b) {
+  const Node &x = nodes_[a], &y = nodes_[b];
+  if (x.op == Op::Constant && y.op == Op::Constant) return constant(x.value * y.value);
+  if (isConstant(a, 0) || isConstant(b, 0)) return constant(0);
+  if (isConstant(a, 1)) return b;
+  if (isConstant(b, 1)) return a;
+  if (isConstant(a, -1)) return neg(b);
+  if (isConstant(b, -1)) return neg(a);
+  if (x.op == Op::Neg && y.op == Op::Neg) return mul(x.args[0], y.args[0]);
+  if (x.op == Op::Neg) return neg(mul(x.args[0], b));
+  if (y.op == Op::Neg) return neg(mul(a, y.args[0]));
+  return intern(binaryNode(Op::Mul, a, b));
+}
+
+NodeId ExpressionGraph::div(NodeId a, NodeId b) {
+  const Node &x = nodes_[a], &y = nodes_[b];
+  if (x.op == Op::Constant && y.op == Op::Constant && y.value != 0) return constant(x.value / y.value);
+  if (isConstant(a, 0) && !isConstant(b, 0)) return constant(0);
+  if (isConstant(b, 1)) return a;
+  if (isConstant(b, -1)) return neg(a);
+  if (a == b) return constant(1);
+  if (x.op == Op::Neg) return neg(div(x.args[0], b));
+  return intern(binaryNode(Op::Div, a, b));
+}
+
+NodeId ExpressionGraph::pow(NodeId a, NodeId b) {
+  const Node &x = nodes_[a], &y = nodes_[b];
+  if (x.op == Op::Constant && y.op == Op::Constant) return constant(std::pow(x.value, y.value));
+  if (isConstant(b, 0)) return constant(1);
+  if (isConstant(b, 1)) return a;
+  return intern(binaryNode(Op::Pow, a, b));
+}
+
+NodeId ExpressionGraph::neg(NodeId a) {
+  const Node& x = nodes_[a];
+  if (x.op == Op::Constant) return constant(-x.value);
+  if (x.op == Op::Neg) return x.args[0];
+  if (x.op == Op::Sub) return sub(x.args[1], x.args[0]);
+  Node n;
+  n.op = Op::Neg;
+  n.args = {a};
+  return intern(std::move(n));
+}
+
+NodeId ExpressionGraph::call(std::uint32_t function, std::vector<NodeId> args) {
+  bool allConstant = std::all_of(args.begin(), args.end(), [&](NodeId a) { return nodes_[a].op == Op::Constant; });
+  if (allConstant && args.size() == 1) {
+    double v = nodes_[args[0]].value;
+    switch (function) {
+      case Sin: return constant(std::sin(v));
+      case Cos: return constant(std::cos(v));
+      case Exp: return constant(std::exp(v));
+      case Sqrt: if (v >= 0) return constant(std::sqrt(v)); break;
+      case Abs: return constant(std::abs(v));
+      default: break;
+    }
+  }
+  if ((function == NoEvent || function == Smooth) && nodes_[args.back()].op == Op::Constant) return args.back();
+  Node n;
+  n.op = Op::Call;
+  n.index = function;
+  n.args = std::move(args);
+  return intern(std::move(n));
+}
+
+NodeId ExpressionGraph::ifThenElse(NodeId condition, NodeId a, NodeId b) {
+  if (a == b) return a;
+  if (nodes_[condition].op == Op::Constant) return nodes_[condition].value != 0 ? a : b;
+  Node n;
+  n.op = Op::If;
+  n.args = {condition, a, b};
+  return intern(std::move(n));
+}
+
+NodeId ExpressionGraph::relation(Op op, NodeId a, NodeId b) { return intern(binaryNode(op, a, b)); }
+NodeId ExpressionGraph::logical(Op op, NodeId a, NodeId b) { return intern(binaryNode(op, a, b)); }
+NodeId ExpressionGraph::logicalNot(NodeId a) {
+  Node n;
+  n.op = Op::Not;
+  n.args = {a};
+  return intern(std::move(n));
+}
+
+std::uint32_t ExpressionGraph::userFunction(const std::string& name) {
+  auto [it, fresh] = userFunctionIds_.emplace(name, static_cast<std::uint32_t>(BuiltinCount + userFunctions_.size()));
+  if (fresh) userFunctions_.push_back(name);
+  return it->second;
+}
+
+const std::string& ExpressionGraph::functionName(std::uint32_t function) const {
+  static const std::vector<std::string> builtin(std::begin(kBuiltinNames), std::end(kBuiltinNames));
+  return function < BuiltinCount ? builtin[function] : userFunctions_.at(function - BuiltinCount);
+}
+
+// ---- differentiation ---------------------------------------------------------------------------
+//
+// One chain-rule implementation serves d/dt and d/dv: `leaf` says what a variable or time becomes,
+// `recurse` differentiates a child through the caller's memo table.
+
+namespace {
+
+struct Chain {
+  ExpressionGraph& g;
+  std::function<NodeId(NodeId)> recurse;
+
+  NodeId apply(NodeId id, const Node& n, const std::function<NodeId(const Node&, NodeId)>& callRule) {
+    switch (n.op) {
+      case Op::Add: return g.add(recurse(n.args[0]), recurse(n.args[1]));
+      case Op::Sub: return g.sub(recurse(n.args[0]), recurse(n.args[1]));
+      case Op::Neg: return g.neg(recurse(n.args[0]));
+      case Op::Mul: {
+        NodeId a = n.args[0], b = n.args[1];
+        return g.add(g.mul(recurse(a), b), g.mul(a, recurse(b)));
+      }
+      case Op::Div: {
+        NodeId a = n.args[0], b = n.args[1];
+        NodeId da = recurse(a), db = recurse(b);
+        if (g.isConstant(db, 0)) return g.div(da, b);
+        return g.div(g.sub(g.mul(da, b), g.mul(a, db)), g.pow(b, g.constant(2)));
+      }
+      case Op::Pow: {
+        NodeId a = n.args[0], b = n.args[1];
+        NodeId da = recurse(a), db = recurse(b);
+        NodeId result = g.constant(0);
+        if (!g.isConstant(da, 0)) result = g.mul(g.mul(b, g.pow(a, g.sub(b, g.constant(1)))), da);
+        if (!g.isConstant(db, 0)) result = g.add(result, g.mul(g.mul(id, g.call(Log, {a})), db));
+        return result;
+      }
+      case Op::If: return g.ifThenElse(n.args[0], recurse(n.args[1]), recurse(n.args[2]));
+      case Op::Call: return callRule(n, id);
+      default: return g.constant(0);  // relations and logic are piecewise constant
+    }
+  }
+};
+
+}  // namespace
+
+// The chain rule through a call: `d` differentiates an argument (d/dt, or d/dv).
+NodeId ExpressionGraph::callDerivative(const Node& n, const std::function<NodeId(NodeId)>& d) {
+  auto chain1 = [&](NodeId outer) { return mul(outer, d(n.args[0])); };
+  NodeId a = n.args.empty() ? 0 : n.args[0];
+  switch (n.index) {
+    case Sin: return chain1(call(Cos, {a}));
+    case Cos: return chain1(neg(call(Sin, {a})));
+    case Tan: return chain1(div(constant(1), pow(call(Cos, {a}), constant(2))));
+    case Asin: return chain1(div(constant(1), call(Sqrt, {sub(constant(1), pow(a, constant(2)))})));
+    case Acos: return chain1(neg(div(constant(1), call(Sqrt, {sub(constant(1), pow(a, constant(2)))}))));
+    case Atan: return chain1(div(constant(1), add(constant(1), pow(a, constant(2)))));
+    case Atan2: {
+      NodeId y = n.args[0], x = n.args[1];
+      return div(sub(mul(x, d(y)), mul(y, d(x))), add(pow(x, constant(2)), pow(y, constant(2))));
+    }
+    case Sinh: return chain1(call(Cosh, {a}));
+    case Cosh: return chain1(call(Sinh, {a}));
+    case Tanh: return chain1(sub(constant(1), pow(call(Tanh, {a}), constant(2))));
+    case Exp: return chain1(call(Exp, {a}));
+    case Log: return chain1(div(constant(1), a));
+    case Log10: return chain1(div(constant(1), mul(a, constant(std::log(10.0)))));
+    case Sqrt: return chain1(div(constant(0.5), call(Sqrt, {a})));
+    case Abs: return chain1(call(Sign, {a}));
+    case Min: case Max: {
+      NodeId condition = relation(n.index == Min ? Op::Less : Op::Greater, n.args[0], n.args[1]);
+      return ifThenElse(condition, d(n.args[0]), d(n.args[1]));
+    }
+    case Mod: case Rem: {
+      NodeId quotient = call(n.index == Mod ? Floor : Integer, {div(n.args[0], n.args[1])});
+      return sub(d(n.args[0]), mul(quotient, d(n.args[1])));
+    }
+    case Sign: case Floor: case Ceil: case Integer: case Div_: case Pre: case Edge: case Change: case Sample:
+    case Initial: case Terminal:
+      return constant(0);
+    case NoEvent: return call(NoEvent, {d(a)});
+    case Smooth: return d(n.args[1]);
+    case Homotopy: return call(Homotopy, {d(n.args[0]), d(n.args[1])});
+    default: break;
+  }
+  throw DifferentiationError{functionName(n.index), "no derivative is known for function '" + functionName(n.index) + "'"};
+}
+
+NodeId ExpressionGraph::timeDerivative(NodeId id) {
+  if (auto it = timeDerivatives_.find(id); it != timeDerivatives_.end()) return it->second;
+  Node n = nodes_[id];
+  NodeId result;
+  switch (n.op) {
+    case Op::Constant: case Op::Parameter: result = constant(0); break;
+    case Op::Time: result = constant(1); break;
+    case Op::Variable: result = variable(n.index, n.order + 1); break;
+    default: {
+      Chain chain{*this, [this](NodeId a) { return timeDerivative(a); }};
+      result = chain.apply(id, n, [this](const Node& c, NodeId) {
+        return callDerivative(c, [this](NodeId a) { return timeDerivative(a); });
+      });
+    }
+  }
+  timeDerivatives_[id] = result;
+  return result;
+}
+
+NodeId ExpressionGraph::partial(NodeId id, std::uint32_t index, std::uint32_t order) {
+  std::uint64_t key = (static_cast<std::uint64_t>(id) << 32) | (static_cast<std::uint64_t>(index) << 4) | (order & 0xF);
+  if (auto it = partials_.find(key); it != partials_.end()) return it->second;
+  Node n = nodes_[id];
+  NodeId result;
+  switch (n.op) {
+    case Op::Constant: case Op::Parameter: case Op::Time: result = constant(0); break;
+    case Op::Variable: result = constant(n.index == index && n.order == order ? 1 : 0); break;
+    default: {
+      Chain chain{*this, [&](NodeId a) { return partial(a, index, order); }};
+      result = chain.apply(id, n, [&](const Node& c, NodeId) {
+        return callDerivative(c, [&](NodeId a) { return partial(a, index, order); });
+      });
+    }
+  }
+  partials_[key] = result;
+  return result;
+}
+
+NodeId ExpressionGraph::substitute(NodeId root, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement) {
+  std::unordered_map<NodeId, NodeId> done;
+  std::function<NodeId(NodeId)> visit = [&](NodeId id) -> NodeId {
+    if (auto it = done.find(id); it != done.end()) return it->second;
+    Node n = nodes_[id];
+    NodeId result = id;
+    switch (n.op) {
+      case Op::Constant: case Op::Parameter: case Op::Time: break;
+      case Op::Variable: result = replacement(n.index, n.order); break;
+      case Op::Add: result = add(visit(n.args[0]), visit(n.args[1])); break;
+      case Op::Sub: result = sub(visit(n.args[0]), visit(n.args[1])); break;
+      case Op::Mul: result = mul(visit(n.args[0]), visit(n.args[1])); break;
+      case Op::Div: result = div(visit(n.args[0]), visit(n.args[1])); break;
+      case Op::Pow: result = pow(visit(n.args[0]), visit(n.args[1])); break;
+      case Op::Neg: result = neg(visit(n.args[0])); break;
+      case Op::If: result = ifThenElse(visit(n.args[0]), visit(n.args[1]), visit(n.args[2])); break;
+      case Op::Not: result = logicalNot(visit(n.args[0])); break;
+      case Op::Call: {
+        std::vector<NodeId> args;
+        for (NodeId a : n.args) args.push_back(visit(a));
+        result = call(n.index, std::move(args));
+        break;
+      }
+      default: result = relation(n.op, visit(n.args[0]), visit(n.args[1])); break;  // relations and logic
+    }
+    done[id] = result;
+    return result;
+  };
+  return visit(root);
+}
+
+void ExpressionGraph::variables(NodeId id, const std::function<void(std::uint32_t, std::uint32_t)>& f) const {
+  std::vector<NodeId> stack{id};
+  std::set<NodeId> seen;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> reported;
+  while (!stack.empty()) {
+    NodeId top = stack.back();
+    stack.pop_back();
+    if (!seen.insert(top).second) continue;
+    const Node& n = nodes_[top];
+    if (n.op == Op::Variable) {
+      if (reported.insert({n.index, n.order}).second) f(n.index, n.order);
+      continue;
+    }
+    // pre(x) refers to the value before an event: a known quantity for the continuous system.
+    if (n.op == Op::Call && n.index == Pre) continue;
+    for (NodeId a : n.args) stack.push_back(a);
+  }
+}
+
+std::string ExpressionGraph::toString(NodeId id, const std::function<std::string(std::uint32_t, std::uint32_t)>& variableName,
+                                      const std::function<std::string(std::uint32_t)>& parameterName) const {
+  const Node& n = nodes_[id];
+  auto s = [&](NodeId a) { return toString(a, variableName, parameterName); };
+  auto paren = [&](NodeId a) {
+    Op op = nodes_[a].op;
+    bool simple = op == Op::Variable || op == Op::Parameter || op == Op::Time || op == Op::Call ||
+                  (op == Op::Constant && nodes_[a].value >= 0);
+    return simple ? s(a) : "(" + s(a) + ")";
+  };
+  switch (n.op) {
+    case Op::Constant: return number(n.value);
+    case Op::Variable: return variableName(n.index, n.order);
+    case Op::Parameter: return parameterName(n.index);
+    case Op::Time: return "time";
+    case Op::Add: return s(n.args[0]) + " + " + s(n.args[1]);
+    case Op::Sub: return s(n.args[0]) + " - " + paren(n.args[1]);
+    case Op::Mul: return paren(n.args[0]) + " * " + paren(n.args[1]);
+    case Op::Div: return paren(n.args[0]) + " / " + paren(n.args[1]);
+    case Op::Pow: return paren(n.args[0]) + " ^ " + paren(n.args[1]);
+    case Op::Neg: return "-" + paren(n.args[0]);
+    case Op::Call: {
+      std::string text = functionName(n.index) + "(";
+      for (std::size_t i = 0; i < n.args.size(); ++i) text += (i ? ", " : "") + s(n.args[i]);
+      return text + ")";
+    }
+    case Op::If: return "if " + s(n.args[0]) + " then " + paren(n.args[1]) + " else " + paren(n.args[2]);
+    case Op::Less: return paren(n.args[0]) + " < " + paren(n.args[1]);
+    case Op::LessEq: return paren(n.args[0]) + " <= " + paren(n.args[1]);
+    case Op::Greater: return paren(n.args[0]) + " > " + paren(n.args[1]);
+    case Op::GreaterEq: return paren(n.args[0]) + " >= " + paren(n.args[1]);
+    case Op::Equal: return paren(n.args[0]) + " == " + paren(n.args[1]);
+    case Op::NotEqual: return paren(n.args[0]) + " <> " + paren(n.args[1]);
+    case Op::And: return paren(n.args[0]) + " and " + paren(n.args[1]);
+    case Op::Or: return paren(n.args[0]) + " or " + paren(n.args[1]);
+    case Op::Not: return "not " + paren(n.args[0]);
+  }
+  return "?";
+}
+
+}  // namespace vmt::symbolic

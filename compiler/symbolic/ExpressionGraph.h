@@ -1,0 +1,123 @@
+// The symbolic expression core: one hash-consed expression DAG per model.
+//
+// Every node is interned, so equal sub-expressions are one node: differentiation, simplification
+// and (later) Jacobian code generation share work through memo tables keyed by node id. Nodes are
+// built through the factory functions, which simplify locally (constant folding, x + 0, x * 1,
+// x * 0, -(-x), x - x) so that structural analysis sees the incidence a user would expect.
+//
+// Variables carry a derivative order: Variable(v, 0) is v, Variable(v, 1) is der(v), and so on,
+// which is what index reduction needs when it differentiates equations with respect to time.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace vmt::symbolic {
+
+using NodeId = std::uint32_t;
+
+enum class Op : std::uint8_t {
+  Constant,   // value
+  Variable,   // index = DAE variable, order = derivative order
+  Parameter,  // index = DAE parameter
+  Time,
+  Add, Sub, Mul, Div, Pow, Neg,
+  Call,       // index = function id (builtin or user), args
+  If,         // args = condition, then, else
+  Less, LessEq, Greater, GreaterEq, Equal, NotEqual, And, Or, Not,
+};
+
+// Built-in functions known to the symbolic core (user functions get ids after these).
+enum Builtin : std::uint32_t {
+  Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sinh, Cosh, Tanh, Exp, Log, Log10, Sqrt, Abs, Sign,
+  Min, Max, Floor, Ceil, Integer, Mod, Rem, Div_, Pre, Edge, Change, Sample, Initial, Terminal,
+  NoEvent, Smooth, Homotopy, Delay,
+  BuiltinCount
+};
+
+struct Node {
+  Op op = Op::Constant;
+  std::uint32_t index = 0;
+  std::uint32_t order = 0;
+  double value = 0;
+  std::vector<NodeId> args;
+};
+
+class ExpressionGraph {
+ public:
+  ExpressionGraph();
+
+  NodeId constant(double value);
+  NodeId variable(std::uint32_t index, std::uint32_t order = 0);
+  NodeId parameter(std::uint32_t index);
+  NodeId time();
+  NodeId add(NodeId a, NodeId b);
+  NodeId sub(NodeId a, NodeId b);
+  NodeId mul(NodeId a, NodeId b);
+  NodeId div(NodeId a, NodeId b);
+  NodeId pow(NodeId a, NodeId b);
+  NodeId neg(NodeId a);
+  NodeId call(std::uint32_t function, std::vector<NodeId> args);
+  NodeId ifThenElse(NodeId condition, NodeId a, NodeId b);
+  NodeId relation(Op op, NodeId a, NodeId b);
+  NodeId logical(Op op, NodeId a, NodeId b);
+  NodeId logicalNot(NodeId a);
+
+  const Node& node(NodeId id) const { return nodes_[id]; }
+  std::size_t size() const { return nodes_.size(); }
+  bool isConstant(NodeId id, double value) const {
+    return nodes_[id].op == Op::Constant && nodes_[id].value == value;
+  }
+
+  // User functions: registered by name; their ids start at BuiltinCount.
+  std::uint32_t userFunction(const std::string& name);
+  const std::string& functionName(std::uint32_t function) const;
+
+  // d/dt of an expression; variables of order k become order k+1, parameters and constants 0.
+  // Throws DifferentiationError for functions without a known derivative.
+  NodeId timeDerivative(NodeId id);
+  // Partial derivative with respect to Variable(index, order).
+  NodeId partial(NodeId id, std::uint32_t index, std::uint32_t order);
+
+  // Rebuilds `id` with every Variable(index, order) replaced by replacement(index, order)
+  // (which returns variable(index, order) to keep it), simplifying on the way.
+  NodeId substitute(NodeId id, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement);
+
+  // Calls f(index, order) once per variable occurrence kind in `id` (each distinct pair once).
+  void variables(NodeId id, const std::function<void(std::uint32_t, std::uint32_t)>& f) const;
+
+  // Modelica text of an expression; names come from the callbacks.
+  std::string toString(NodeId id, const std::function<std::string(std::uint32_t, std::uint32_t)>& variableName,
+                       const std::function<std::string(std::uint32_t)>& parameterName) const;
+
+ private:
+  NodeId intern(Node node);
+  NodeId callDerivative(const Node& n, const std::function<NodeId(NodeId)>& d);
+
+  struct KeyHash {
+    std::size_t operator()(const Node& n) const;
+  };
+  struct KeyEqual {
+    bool operator()(const Node& a, const Node& b) const;
+  };
+  std::vector<Node> nodes_;
+  std::unordered_map<Node, NodeId, KeyHash, KeyEqual> interned_;
+  std::unordered_map<NodeId, NodeId> timeDerivatives_;
+  std::unordered_map<std::uint64_t, NodeId> partials_;  // (node, variable key) -> partial
+  std::vector<std::string> userFunctions_;
+  std::unordered_map<std::string, std::uint32_t> userFunctionIds_;
+};
+
+struct DifferentiationError {
+  std::string function;
+  std::string message;
+};
+
+const char* builtinName(std::uint32_t function);
+// The builtin id of a Modelica built-in function name, or BuiltinCount when it is none.
+std::uint32_t builtinByName(const std::string& name);
+
+}  // namespace vmt::symbolic
