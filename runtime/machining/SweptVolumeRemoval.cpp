@@ -63,19 +63,26 @@ Chord clipToHalfPlane(Chord chord, const Vector2& base, const Vector2& dir, cons
   return chord;
 }
 
-/// Chord of the line inside the capsule of radius `radius` around segment [a, b].
-Chord lineCapsuleChord(const Vector2& base, const Vector2& dir, const Vector2& a, const Vector2& b, double radius) {
+/// Parameters s with lo <= offset + s * slope <= hi.
+Chord slabChord(double offset, double slope, double lo, double hi) {
+  if (std::abs(slope) < 1e-15) return offset >= lo && offset <= hi ? Chord{-kUnbounded_mm, kUnbounded_mm} : Chord{};
+  const double inverse = 1.0 / slope;
+  const double s1 = (lo - offset) * inverse;
+  const double s2 = (hi - offset) * inverse;
+  return {std::min(s1, s2), std::max(s1, s2)};
+}
+
+/// Chord of the line inside the capsule of radius `radius` around segment [a, b], whose unit
+/// direction u and length are given (length 0: a disc): the two end discs and the band
+/// 0 <= u.(p - a) <= length, |n.(p - a)| <= radius.
+Chord lineCapsuleChord(const Vector2& base, const Vector2& dir, const Vector2& a, const Vector2& b, const Vector2& u,
+                       double length, double radius) {
   Chord chord = unite(lineDiscChord(base, dir, a, radius), lineDiscChord(base, dir, b, radius));
-  const Vector2 along = b - a;
-  const double length = along.norm();
   if (length <= kNegligibleTravel_mm) return chord;
-  const Vector2 u = along / length;
   const Vector2 n = perpendicular(u);
-  Chord band{-kUnbounded_mm, kUnbounded_mm};
-  band = clipToHalfPlane(band, base, dir, a, u);
-  band = clipToHalfPlane(band, base, dir, b, -u);
-  band = clipToHalfPlane(band, base, dir, a - radius * n, n);
-  band = clipToHalfPlane(band, base, dir, a + radius * n, -n);
+  const Vector2 fromA = base - a;
+  const Chord band = intersect(slabChord(u.dot(fromA), u.dot(dir), 0.0, length),
+                               slabChord(n.dot(fromA), n.dot(dir), -radius, radius));
   return unite(chord, band);
 }
 
@@ -197,15 +204,21 @@ void subtractChord(DexelRay& ray, const Chord& chord, bool* hit) {
 
 /// Straight planar path (possibly a single point: a stationary or plunging tool).
 struct SegmentPath {
+  SegmentPath(const Vector2& from, const Vector2& to)
+      : start(from), end(to), length((to - from).norm()),
+        direction(length > kNegligibleTravel_mm ? Vector2((to - from) / length) : Vector2(1, 0)) {}
+
   Vector2 start;
   Vector2 end;
+  double length;
+  Vector2 direction;
   double distance(const Vector2& q) const { return distanceToSegment(q, start, end); }
   void bounds(Vector2* lo, Vector2* hi) const {
     *lo = start.cwiseMin(end);
     *hi = start.cwiseMax(end);
   }
   void subtractTransverse(DexelRay& ray, const TransverseLine& line, double radius, bool* hit) const {
-    subtractChord(ray, lineCapsuleChord(line.base, line.dir, start, end, radius), hit);
+    subtractChord(ray, lineCapsuleChord(line.base, line.dir, start, end, direction, length, radius), hit);
   }
 };
 
