@@ -143,12 +143,6 @@ std::string ParserState::unescape(std::string_view body, const Span& span) {
   return out;
 }
 
-Span joinSpans(const Span& a, const Span& b) {
-  if (!b.valid()) return a;
-  if (!a.valid()) return b;
-  return {a.file, a.begin, b.end};
-}
-
 // ---- expressions -----------------------------------------------------------------------------
 
 ast::ExprPtr integerLiteral(long long value, const Span& span) {

@@ -52,7 +52,12 @@ struct ClassBody {
 };
 
 // The extent of a grammar symbol: `a` and `b` joined, skipping the invalid spans of empty rules.
-Span joinSpans(const Span& a, const Span& b);
+// Inline: YYLLOC_DEFAULT calls it for every symbol of every reduction.
+inline Span joinSpans(const Span& a, const Span& b) {
+  if (!b.valid()) return a;
+  if (!a.valid()) return b;
+  return {a.file, a.begin, b.end};
+}
 
 struct ParserState {
   ParserState(const SourceManager& sources, std::int32_t fileId, DiagnosticSink& sink, bool expressionMode);
