@@ -662,10 +662,32 @@ TEST(Unsupported, ParsingContinuesAfterwards) {
 
 // ---- syntax errors and recovery --------------------------------------------------------------
 
-TEST(SyntaxErrors, MissingSemicolonBeforeKeyword) {
-  Parsed p = parse("model M\n  Real x\nequation\n  x = 1;\nend M;\n");
-  EXPECT_EQ(p.diagnostics(), "3:1: P001 syntax error: unexpected 'equation', expected ';', '=', ':=', ',', '(', ...\n");
-  EXPECT_EQ(p.first().help, "add ';' at the end of line 2");
+// One error each: the exact message and the help line.
+TEST(SyntaxErrors, MessagesAndHelp) {
+  struct Case {
+    const char* text;
+    const char* diagnostics;
+    const char* help;
+  };
+  const Case cases[] = {
+      {"model M\n  Real x\nequation\n  x = 1;\nend M;\n",
+       "3:1: P001 syntax error: unexpected 'equation', expected ';', '=', ':=', ',', '(', ...\n",
+       "add ';' at the end of line 2"},
+      {"model M\n  Real x;\nequation\n  x := 1;\nend M;\n",
+       "4:5: P001 syntax error: unexpected ':=', expected '=', '(', '[', '.', ':', ...\n",
+       "use '=' in equation sections"},
+      {"model M\nalgorithm\n  x = 1;\nend M;\n",
+       "3:5: P001 syntax error: unexpected '=', expected ':=', '(', '[' or '.'\n",
+       "use ':=' in algorithm sections"},
+      {"model M\n  Real x y;\nend M;\n",
+       "2:10: P001 syntax error: unexpected identifier 'y', expected ';', '=', ':=', ',', '(', ...\n",
+       ""},
+  };
+  for (const Case& c : cases) {
+    Parsed p = parse(c.text);
+    EXPECT_EQ(p.diagnostics(), c.diagnostics) << c.text;
+    EXPECT_EQ(p.first().help, c.help) << c.text;
+  }
 }
 
 TEST(SyntaxErrors, MissingSemicolonOnTheSameLine) {
@@ -675,24 +697,6 @@ TEST(SyntaxErrors, MissingSemicolonOnTheSameLine) {
             "3:9: P001 syntax error: unexpected 'end', expected ';', ':', string, 'and', 'annotation', ...\n"
             "4:1: P001 syntax error: unexpected end of file, expected '(', '[', '{', '.', identifier, ...\n");
   EXPECT_EQ(p.first().help, "add ';' before 'end'");
-}
-
-TEST(SyntaxErrors, AssignInEquationSection) {
-  Parsed p = parse("model M\n  Real x;\nequation\n  x := 1;\nend M;\n");
-  EXPECT_EQ(p.diagnostics(), "4:5: P001 syntax error: unexpected ':=', expected '=', '(', '[', '.', ':', ...\n");
-  EXPECT_EQ(p.first().help, "use '=' in equation sections");
-}
-
-TEST(SyntaxErrors, EqualsInAlgorithmSection) {
-  Parsed p = parse("model M\nalgorithm\n  x = 1;\nend M;\n");
-  EXPECT_EQ(p.diagnostics(), "3:5: P001 syntax error: unexpected '=', expected ':=', '(', '[' or '.'\n");
-  EXPECT_EQ(p.first().help, "use ':=' in algorithm sections");
-}
-
-TEST(SyntaxErrors, UnexpectedIdentifierIsNamed) {
-  Parsed p = parse("model M\n  Real x y;\nend M;\n");
-  EXPECT_EQ(p.diagnostics(), "2:10: P001 syntax error: unexpected identifier 'y', expected ';', '=', ':=', ',', '(', ...\n");
-  EXPECT_EQ(p.first().help, "");
 }
 
 TEST(SyntaxErrors, UnexpectedEndOfFile) {
