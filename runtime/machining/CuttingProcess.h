@@ -9,7 +9,8 @@
 //    const, and only uses `velocity` (chip load, power) and the pose's axis (world orientation).
 // Both are deterministic (same calls, same results) and allocate nothing in steady state: the
 // engagement is allocated at construction, and dexel rays only grow when a cut splits a ray into
-// more intervals than it ever held.
+// more intervals than its capacity; DexelWorkpiece::reserveIntervalsPerRay before stepping makes
+// that never happen for parts of that complexity (tested by counting operator new).
 // The constant part (tool, coefficients, engagement settings) is fixed at construction; the mutable
 // part is the workpiece, the last pose and the engagement (MuJoCo's model / data split).
 #pragma once

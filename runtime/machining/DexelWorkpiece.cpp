@@ -75,6 +75,11 @@ std::size_t DexelWorkpiece::intervalCount() const {
   return count;
 }
 
+void DexelWorkpiece::reserveIntervalsPerRay(std::size_t intervals) {
+  for (DexelGrid& grid : grids_)
+    for (DexelRay& ray : grid.rays) ray.reserve(intervals);
+}
+
 bool DexelWorkpiece::containsMaterial(const Vector3& p_W, int axis) const {
   const DexelGrid& grid = grids_[axis];
   const int i = static_cast<int>(std::lround((p_W[grid.firstAxis] - grid.firstCentre0) / resolution_));

@@ -84,8 +84,12 @@ class DexelWorkpiece {
   /// True if the ray of grid `axis` nearest to p holds material at p's coordinate along it.
   bool containsMaterial(const Vector3& p_W, int axis) const;
 
+  /// Reserves room for `intervals` intervals on every ray, so that cuts splitting a ray up to that
+  /// many intervals never allocate (a machine model calls this once, before stepping).
+  void reserveIntervalsPerRay(std::size_t intervals);
+
   /// Removes [lo, hi] from a ray; splits an interval if needed. Allocates only when a ray gets
-  /// more intervals than it ever had.
+  /// more intervals than its capacity.
   static void subtract(DexelRay& ray, double lo_mm, double hi_mm);
 
  private:

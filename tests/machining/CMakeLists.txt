@@ -13,6 +13,13 @@ target_compile_definitions(machining_tests PRIVATE
   VMT_MACHINING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(machining_tests)
 
+# Replaces the global operator new to count allocations: a program of its own, so that the other
+# tests keep the sanitizers' own allocator checks.
+add_executable(machining_allocation_tests CuttingProcessAllocationTest.cpp)
+target_link_libraries(machining_allocation_tests PRIVATE vmtmachining GTest::gtest_main)
+gtest_discover_tests(machining_allocation_tests)
+add_dependencies(machining_tests machining_allocation_tests)
+
 # vmt-cut end to end: the example pocket program, and the diagnostics of a broken program and bad
 # arguments (the message, not just the failure).
 set(VMT_CUT_COMMON --tool flat:D=10,flutes=3,helix=30 --material Al7075-T6 --resolution 0.2 --quiet)
