@@ -114,6 +114,33 @@ TEST(SweptVolumeRemoval, BallRampMatchesInclinedCylinder) {
   EXPECT_NEAR(removedVolume(stock, workpiece), exact, 0.1 * (kPi * radius + 2 * radius) * 10.0 * 0.2);
 }
 
+// Ramp with a bull-nose cutter (R = 3, r = 1), tip z(x) = 7 - k x as above. The tool whose axis is
+// at x - u leaves z = 7 - k x + k u + lowestHeightAtRadius(sqrt(u^2 + y^2)) in column (x, y), so
+// the depth below z = 10 is 3 + k x - m(y) with m(y) = min over |u| <= sqrt(R^2 - y^2) of
+// k u + lowestHeightAtRadius(sqrt(u^2 + y^2)), and V = 2 R (10 * 3 + 50 k) - 10 * integral of m.
+// The reference evaluates m by dense sampling and the integral by the midpoint rule.
+TEST(SweptVolumeRemoval, BullNoseRampMatchesLowerEnvelope) {
+  const double radius = 3.0, k = 0.1;
+  const CuttingTool tool(ToolShape::BullNose, 2 * radius, 4, 30.0, 20.0, 1.0);
+  constexpr int kLateral = 1200, kAlong = 4000;
+  double integralOfM = 0.0;
+  for (int i = 0; i < kLateral; ++i) {
+    const double y = -radius + (i + 0.5) * 2 * radius / kLateral;
+    const double halfWidth = std::sqrt(radius * radius - y * y);
+    double m = 1e9;
+    for (int j = 0; j <= kAlong; ++j) {
+      const double u = -halfWidth + 2 * halfWidth * j / kAlong;
+      m = std::min(m, k * u + tool.lowestHeightAtRadius(std::min(radius, std::hypot(u, y))));
+    }
+    integralOfM += m * 2 * radius / kLateral;
+  }
+  const double exact = 2 * radius * (30.0 + 50 * k) - 10.0 * integralOfM;
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {10, 10, 10}, 0.1);
+  DexelWorkpiece workpiece = stock;
+  removeLinearMove(workpiece, tool, kUp, {-20, 5, 7 + 20 * k}, {30, 5, 7 - 30 * k});
+  EXPECT_NEAR(removedVolume(stock, workpiece), exact, 1e-3 * exact);
+}
+
 // Circular groove with a flat end mill (R = 2) on a circle of radius 10, depth 3. Full circle:
 // annulus pi ((10 + 2)^2 - (10 - 2)^2) * 3 = 240 pi. A 90 degree arc adds the two half discs at
 // its ends: (2 * (pi/2) * 10 * 2 + pi 2^2) * 3 = 72 pi, in both directions of rotation.
