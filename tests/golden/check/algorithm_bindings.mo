@@ -2,6 +2,8 @@
 // Hand count: unknowns a, b, c, k = 4; the algorithm assigns a, b, k (3 equations, MLS 11.1.2),
 // the binding of c is 1 more; the constant m and the parameters p[3] are not unknowns, the binding
 // of w[2] counts 2. With w: unknowns 6, equations 6. Balanced.
+// vmtc check counts first and then rejects the algorithm section in the structural analysis
+// (U001, a documented subset limit of that phase), so the run ends with exit 1.
 model AlgorithmBindings
   constant Integer m = 2;
   parameter Real p[3] = {1, 2, 3};
@@ -22,5 +24,8 @@ end AlgorithmBindings;
 //   state candidates: 0
 //   equations:        6 (0 initial)
 //   balanced:         yes
-// exit: 0
+// vmtc: error[U001]: not supported: algorithm sections in models (structural analysis handles equations only)
+// help: structural analysis is a narrower subset for now; see docs/architecture.md
+// 1 error found
+// exit: 1
 // endResult

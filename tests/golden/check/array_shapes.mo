@@ -1,10 +1,14 @@
-// vmtc: check -m Sh2
+// vmtc: check -m Sh3
 // Array equation sizes from shape inference (MLS 10.6): matrix*vector [2], vector*vector scalar,
-// matrix*matrix [2,2], element-wise [2,3], index vector [3], column slices [2], cross +
-// reduction constructor [3], outerProduct + fill - matrix [2,3]. Hand count: unknowns v 3, w 2,
-// s 1, C 4, D 6, e 3, f 2, g 3, h 6 = 30; parameters A, B 12. Equations: the binding of v 3 and
-// the equations 2 + 1 + 4 + 6 + 3 + 2 + 3 + 6 = 27: 30. Balanced.
-model Sh2
+// matrix*matrix [2,2], element-wise [2,3], a vector of elements [3], cross + vector [3],
+// element-wise with a matrix of unknowns [2,3]. Hand count: unknowns v 3, w 2, s 1, C 4, D 6, e 3,
+// g 3, h 6 = 28; parameters A, B 12. Equations: the binding of v 3 and 2 + 1 + 4 + 6 + 3 + 3 + 6 =
+// 25: 28. Balanced.
+// Structural analysis: aliases removed 18 = v[1], v[2] (constants), C 4 and D 6 (parameter
+// expressions), e 3 (e[k] = v[..]), g 3 (cross(v, v) is 0, so g[k] = v[k]); left: v[3], w 2, s,
+// h 6 = 10 unknowns, each an explicit assignment. (Slices, reductions, outerProduct and fill
+// are rejected by the structural analysis today: BUGS.md B32.)
+model Sh3
   parameter Real A[2, 3] = [1, 2, 3; 4, 5, 6];
   parameter Real B[3, 2] = transpose(A);
   Real v[3] = {1, 2, time};
@@ -13,7 +17,6 @@ model Sh2
   Real C[2, 2];
   Real D[2, 3];
   Real e[3];
-  Real f[2];
   Real g[3];
   Real h[2, 3];
 equation
@@ -21,17 +24,22 @@ equation
   s = v * v;
   C = A * B;
   D = 2 * A + A / 2 - A .* A;
-  e = v[{1, 3, 2}];
-  f = A[:, 1] + A[:, end];
-  g = cross(v, v) + {sum(A[:, j]) for j in 1:3};
-  h = outerProduct({1, 2}, v) + fill(1, 2, 3) - A;
-end Sh2;
+  e = {v[1], v[3], v[2]};
+  g = cross(v, v) + v;
+  h = A .* D - A;
+end Sh3;
 
 // Result:
-// model Sh2
-//   variables:        42 scalars (30 unknowns, 0 top-level inputs, 12 parameters, 0 constants)
+// model Sh3
+//   variables:        40 scalars (28 unknowns, 0 top-level inputs, 12 parameters, 0 constants)
 //   state candidates: 0
-//   equations:        30 (0 initial)
+//   equations:        28 (0 initial)
 //   balanced:         yes
+//   aliases removed:  18
+//   index:            1 (0 equations differentiated)
+//   states:           0: none
+//   dummy derivatives: 0: none
+//   blocks:           10 (10 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

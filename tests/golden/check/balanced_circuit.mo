@@ -3,6 +3,9 @@
 // the ground p.v, p.i (2): 20 unknowns; parameters R, C. Equations: 4 per one-port (12), ground 1,
 // connection sets {s.p, r.p} 1 + 1, {r.n, c.p} 1 + 1, {c.n, s.n, g.p} 2 + 1: 7. 12 + 1 + 7 = 20.
 // State candidates: c.v. Balanced.
+// Structural analysis: aliases removed 10 = i = p.i of the three one-ports (3), g.p.v = 0 (1),
+// the 4 potential equalities and the 2 two-member flow sums; 0 = p.i + n.i is not taken as an
+// alias (the constant is on the left). Left: 10 equations, all explicit once c.v is a state.
 connector Pin
   Real v;
   flow Real i;
@@ -63,5 +66,11 @@ end RC;
 //   state candidates: 1
 //   equations:        20 (0 initial)
 //   balanced:         yes
+//   aliases removed:  10
+//   index:            1 (0 equations differentiated)
+//   states:           1: c.v
+//   dummy derivatives: 0: none
+//   blocks:           10 (10 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

@@ -4,6 +4,8 @@
 // connect(r1.n, r2.p) 1 + 1, and the unconnected inside flow r2.n.i = 0: 10. Balanced. (The
 // ground matters: without it the count is still balanced, but no equation fixes the absolute
 // potential, so the system is structurally singular.)
+// Structural analysis: aliases removed 8 = g.p.v = 0, r2.n.i = 0, the two connection sets (2 + 2)
+// and p.i + n.i = 0 of both resistors; the two resistor laws are left, both explicit.
 connector Pin
   Real v;
   flow Real i;
@@ -39,5 +41,11 @@ end Unconnected;
 //   state candidates: 0
 //   equations:        10 (0 initial)
 //   balanced:         yes
+//   aliases removed:  8
+//   index:            1 (0 equations differentiated)
+//   states:           0: none
+//   dummy derivatives: 0: none
+//   blocks:           2 (2 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

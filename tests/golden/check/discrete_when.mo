@@ -1,6 +1,7 @@
 // vmtc: check -m DiscreteWhen
 // Hand count: unknowns x, d, n, b = 4 (discrete variables are unknowns too); equations: der(x) = d,
 // b = x > 1 and the 2 equations of the when-equation = 4; 1 state candidate (x). Balanced.
+// Structural analysis: no aliases (the when-equations are discrete), state x, 4 explicit blocks.
 model DiscreteWhen
   Real x(start = 0);
   discrete Real d(start = 0);
@@ -21,5 +22,11 @@ end DiscreteWhen;
 //   state candidates: 1
 //   equations:        4 (0 initial)
 //   balanced:         yes
+//   aliases removed:  0
+//   index:            1 (0 equations differentiated)
+//   states:           1: x
+//   dummy derivatives: 0: none
+//   blocks:           4 (4 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

@@ -2,6 +2,7 @@
 // Hand count: unknowns x[4], y, z = 6; parameter n. Equations: the for-loop 4 x 1 = 4, the
 // if-equation with a time condition 2 (both branches have 2) = 6; initial equations: the loop
 // 4. State candidates x[4] = 4. Balanced.
+// Structural analysis: no aliases, states x[1..4], 6 explicit blocks (4 derivatives, y, z).
 model ForIfInitial
   parameter Integer n = 4;
   Real x[n];
@@ -30,5 +31,11 @@ end ForIfInitial;
 //   state candidates: 4
 //   equations:        6 (4 initial)
 //   balanced:         yes
+//   aliases removed:  0
+//   index:            1 (0 equations differentiated)
+//   states:           4: x[1], x[2], x[3], x[4]
+//   dummy derivatives: 0: none
+//   blocks:           6 (6 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

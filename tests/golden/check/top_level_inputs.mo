@@ -1,6 +1,8 @@
 // vmtc: check -m TopLevelInputs
 // Hand count: u[2] are top-level inputs (known from outside, not unknowns); unknowns s, y = 2;
 // equations 2. Balanced.
+// Structural analysis: s = u[1] + u[2] depends only on inputs, so it is removed like a constant
+// alias; y = 2 * s is the one explicit block left.
 block TopLevelInputs
   input Real u[2];
   output Real y;
@@ -16,5 +18,11 @@ end TopLevelInputs;
 //   state candidates: 0
 //   equations:        2 (0 initial)
 //   balanced:         yes
+//   aliases removed:  1
+//   index:            1 (0 equations differentiated)
+//   states:           0: none
+//   dummy derivatives: 0: none
+//   blocks:           1 (1 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

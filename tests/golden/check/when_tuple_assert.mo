@@ -4,6 +4,8 @@
 // elsewhen branch has the same count); (r, phi) = polar(..) 2; der(q) = -q 3; assert 0; the
 // if-equation with the parameter condition false keeps loss = 0: 1. Total 9. State candidates:
 // h, v, q[3] = 5. Balanced.
+// vmtc check counts first and then rejects the tuple equation (r, phi) = polar(..) in the
+// structural analysis (U001, a documented subset limit of that phase), so the run ends with exit 1.
 function polar
   input Real x;
   input Real y;
@@ -47,5 +49,10 @@ end CK;
 //   state candidates: 5
 //   equations:        9 (0 initial)
 //   balanced:         yes
-// exit: 0
+// check/when_tuple_assert.mo:36:3: error[U001]: not supported: equations with several outputs of a function call
+//  36 |   (r, phi) = polar(h, v);
+//     |   ^~~~~~~~~~~~~~~~~~~~~~
+// help: structural analysis is a narrower subset for now; see docs/architecture.md
+// 1 error found
+// exit: 1
 // endResult
