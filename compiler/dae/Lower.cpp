@@ -246,6 +246,7 @@ class Lowerer {
       case ExprKind::Real: return g.constant(e.realValue);
       case ExprKind::Integer: return g.constant(static_cast<double>(e.intValue));
       case ExprKind::Boolean: return g.constant(e.boolValue ? 1 : 0);
+      case ExprKind::String: return g.constant(0);  // strings carry no numeric structure, only incidence
       case ExprKind::Ref: return reference(e, index);
       case ExprKind::Unary:
         if (e.op == ast::Op::Not) return g.logicalNot(at(*e.children[0], index));

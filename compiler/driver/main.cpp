@@ -62,13 +62,14 @@ int runCheck(const Options& options) {
   vmt::flat::ModelCounts counts;
   auto model = frontEnd(options, sources, sink, counts);
   if (!model) return report(sink, sources, 1);
-  long long determined = counts.equations + counts.algorithmOutputs;
+  long long determined = counts.determined();
   std::cout << "model " << model->name << '\n'
             << "  variables:        " << counts.variables << " scalars (" << counts.unknowns << " unknowns, "
             << counts.topLevelInputs << " top-level inputs, " << counts.parameters << " parameters, " << counts.constants
             << " constants)\n"
             << "  state candidates: " << counts.stateCandidates << '\n'
-            << "  equations:        " << determined << " (" << counts.initialEquations << " initial)\n"
+            << "  equations:        " << determined << " (" << counts.initialEquations << " initial"
+            << (counts.topLevelFlows ? ", " + std::to_string(counts.topLevelFlows) + " flows of top-level connectors" : std::string()) << ")\n"
             << "  balanced:         " << (counts.balanced() ? "yes" : "no") << '\n';
   if (!counts.balanced()) {
     sink.error("D010", model->variables.empty() ? vmt::Span{} : model->variables.front().span,
@@ -77,6 +78,10 @@ int runCheck(const Options& options) {
                determined > counts.unknowns ? "remove equations or add variables (MLS 4.7)"
                                             : "add equations or bind variables (MLS 4.7)");
     return report(sink, sources, 1);
+  }
+  if (counts.topLevelFlows > 0) {
+    std::cout << "  structural analysis: skipped, the model has top-level connectors (check a model that connects it)\n";
+    return report(sink, sources, 0);
   }
   auto analysis = vmt::structure::analyze(*model, sink);
   if (!analysis) return report(sink, sources, 1);

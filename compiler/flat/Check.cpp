@@ -305,7 +305,8 @@ ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink) {
     if (v.variability == ast::Variability::Parameter) counts.parameters += n;
     else if (v.variability == ast::Variability::Constant) counts.constants += n;
     else if (v.causality == ast::Causality::Input) counts.topLevelInputs += n;
-    else if (v.typeName != "String") counts.unknowns += n;
+    else counts.unknowns += n;
+    if (v.flow && v.inTopLevelConnector) counts.topLevelFlows += n;
     if (derivatives.count(v.name)) counts.stateCandidates += n;
   }
   ShapeInference shapes(model);

@@ -27,7 +27,9 @@ struct ModelCounts {
   long long equations = 0;
   long long initialEquations = 0;
   long long algorithmOutputs = 0;    // scalars assigned in algorithm sections (count as equations)
-  bool balanced() const { return equations + algorithmOutputs == unknowns; }
+  long long topLevelFlows = 0;       // flows of public top-level connectors: set by the model's user (MLS 4.7)
+  long long determined() const { return equations + algorithmOutputs + topLevelFlows; }
+  bool balanced() const { return determined() == unknowns; }
 };
 
 // Reports type and size errors into `sink` and returns the counts.

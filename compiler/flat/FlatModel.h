@@ -31,6 +31,7 @@ struct Variable {
   ast::Variability variability = ast::Variability::Continuous;
   ast::Causality causality = ast::Causality::None;  // kept only for top-level inputs/outputs
   bool flow = false;
+  bool inTopLevelConnector = false;  // part of a public connector of the top model (MLS 4.7)
   bool isProtected = false;
   bool final = false;
   ast::ExprPtr binding;  // declaration equation, may be null

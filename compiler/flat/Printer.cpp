@@ -1,5 +1,6 @@
 #include "flat/Printer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <ostream>
 #include <sstream>
@@ -450,7 +451,16 @@ void printModel(std::ostream& out, const FlatModel& model) {
   out << "class " << model.name;
   if (!model.description.empty()) out << ' ' << quoteString(model.description);
   out << '\n';
-  for (const Variable& v : model.variables) writer.variable(v, "  ");
+  for (const Variable& v : model.variables) {
+    if (!v.isProtected) writer.variable(v, "  ");
+  }
+  bool anyProtected = std::any_of(model.variables.begin(), model.variables.end(), [](const Variable& v) { return v.isProtected; });
+  if (anyProtected) {
+    out << "protected\n";
+    for (const Variable& v : model.variables) {
+      if (v.isProtected) writer.variable(v, "  ");
+    }
+  }
   if (!model.initialEquations.empty()) {
     out << "initial equation\n";
     writer.equations(model.initialEquations, "  ");

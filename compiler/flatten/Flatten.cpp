@@ -72,6 +72,7 @@ struct ConnectorLeaf {
   std::string relative;  // name relative to the connector, for compatibility checks
   bool flow = false;
   ast::Causality causality = ast::Causality::None;
+  std::string typeName;
 };
 
 class Flattener {
@@ -80,7 +81,7 @@ class Flattener {
       : in_(instantiator), sink_(instantiator.sink()), model_(model) {}
 
   void run(Instance& top) {
-    variables(top, false);
+    variables(top, false, false);
     equationsOf(top);
     generateConnectionEquations();
     unconnectedFlows(top, true);
@@ -89,17 +90,19 @@ class Flattener {
  private:
   // ---- variables ----------------------------------------------------------------------------
 
-  void variables(Instance& instance, bool protectedScope) {
+  void variables(Instance& instance, bool protectedScope, bool topConnector) {
     for (auto& element : instance.elements) {
       Element& e = *element;
       if (!e.enabled || e.decl->outer || e.state != Element::State::Done) continue;
       bool isProtected = protectedScope || e.decl->visibility == ast::Visibility::Protected;
+      bool inTopConnector = topConnector || (!instance.owner && e.connector && !isProtected);
       if (e.leaf == LeafKind::None) {
-        for (auto& child : e.children) variables(*child, isProtected);
+        for (auto& child : e.children) variables(*child, isProtected, inTopConnector);
         continue;
       }
       try {
         model_.variables.push_back(variable(e, instance, isProtected));
+        model_.variables.back().inTopLevelConnector = inTopConnector;
       } catch (const UserError& err) {
         in_.report(err);
       }
@@ -115,7 +118,7 @@ class Flattener {
     if (!owner.owner) v.causality = e.prefix.causality;
     v.flow = e.prefix.flow;
     v.isProtected = isProtected;
-    v.final = e.decl->final;
+    v.final = e.decl->final || e.mod.final;
     v.description = e.decl->description;
     v.span = e.decl->span;
     if (e.leaf == LeafKind::Enumeration) registerEnumeration(e.typeClass);
@@ -189,6 +192,7 @@ class Flattener {
       return f;
     }
     Env env{&instance, cls};
+    // Resolve every element's type first: a size or default may name a later element.
     for (auto& element : instance.elements) {
       Element& e = *element;
       try {
@@ -196,7 +200,17 @@ class Flattener {
         e.leaf = in_.leafKindOf(e.typeClass);
         e.typeName = e.leaf == LeafKind::None || e.leaf == LeafKind::Enumeration || e.leaf == LeafKind::ExternalObject
                          ? in_.classPath(e.typeClass) : e.typeClass->name;
-        e.state = Element::State::Done;
+        e.dims.assign(e.decl->dimensions.size(), -1);  // sizes are known at call time only
+      } catch (const UserError& err) {
+        in_.report(err);
+        e.enabled = false;
+      }
+      e.state = Element::State::Done;
+    }
+    for (auto& element : instance.elements) {
+      Element& e = *element;
+      if (!e.enabled) continue;
+      try {
         flat::Variable v;
         v.name = e.name;
         v.typeName = e.typeName;
@@ -282,14 +296,16 @@ class Flattener {
     std::vector<ExprPtr> out;
     for (std::size_t k = 0; k < subs.size(); ++k) {
       const Expr& s = *subs[k];
-      if (s.kind == ExprKind::End) {
-        if (k >= dims.size()) throw UserError{"T005", s.span, "'end' used beyond the dimensions of the array", ""};
-        out.push_back(integerLiteral(dims[k], s.span));
-      } else if (s.kind == ExprKind::Colon) {
+      if (s.kind == ExprKind::Colon) {
         out.push_back(subs[k]);
-      } else {
-        out.push_back(expression(s, env, iterators));
+        continue;
       }
+      // Function arrays have sizes known only at call time (-1): their 'end' stays.
+      bool knownSize = k < dims.size() && dims[k] >= 0;
+      ExprPtr withEnd = knownSize ? instantiate::substituteEnd(subs[k], dims[k]) : subs[k];
+      if (!knownSize && k >= dims.size() && s.kind == ExprKind::End)
+        throw UserError{"T005", s.span, "'end' used beyond the dimensions of the array", ""};
+      out.push_back(expression(*withEnd, env, iterators));
     }
     return out;
   }
@@ -517,7 +533,11 @@ class Flattener {
         return;
       }
       case ast::EquationKind::Connect:
-        connect(eq, env, iterators);
+        try {
+          connect(eq, env, iterators);
+        } catch (const UserError& err) {
+          if (err.code != "N005") throw;  // connections of disabled conditional components vanish (MLS 4.4.5)
+        }
         return;
       case ast::EquationKind::Call: {
         ast::Equation flatEq = eq;
@@ -686,7 +706,7 @@ class Flattener {
 
   static void leafElements(const Element& e, const std::string& name, const std::string& relative, std::vector<ConnectorLeaf>& out) {
     if (e.dims.empty()) {
-      out.push_back({name, relative, e.prefix.flow, e.prefix.causality});
+      out.push_back({name, relative, e.prefix.flow, e.prefix.causality, e.typeName});
       return;
     }
     long long total = 1;
@@ -696,7 +716,7 @@ class Flattener {
       std::string suffix = "[";
       for (std::size_t k = 0; k < index.size(); ++k) suffix += (k ? "," : "") + std::to_string(index[k]);
       suffix += "]";
-      out.push_back({name + suffix, relative + suffix, e.prefix.flow, e.prefix.causality});
+      out.push_back({name + suffix, relative + suffix, e.prefix.flow, e.prefix.causality, e.typeName});
       for (std::size_t k = e.dims.size(); k-- > 0;) {
         if (++index[k] <= e.dims[k]) break;
         index[k] = 1;
@@ -734,7 +754,7 @@ class Flattener {
           suffix += (k ? "," : "") + std::to_string(index);
         }
         suffix += "]";
-        leaves.push_back({r.flatName + suffix, "", r.element->prefix.flow, r.element->prefix.causality});
+        leaves.push_back({r.flatName + suffix, "", r.element->prefix.flow, r.element->prefix.causality, r.element->typeName});
       }
       for (auto& leaf : leaves) sides.push_back({leaf});
       return sides;
@@ -752,8 +772,19 @@ class Flattener {
                       (a.size() == 1 ? "" : "s") + " with " + std::to_string(b.size()), "connect arrays of the same size"};
     }
     for (std::size_t k = 0; k < a.size(); ++k) {
-      const auto& leavesA = a[k];
-      const auto& leavesB = b[k];
+      // Connector elements match by name, not by declaration order (MLS 9.3).
+      auto byName = [](std::vector<ConnectorLeaf> leaves) {
+        std::stable_sort(leaves.begin(), leaves.end(), [](const ConnectorLeaf& x, const ConnectorLeaf& y) { return x.relative < y.relative; });
+        return leaves;
+      };
+      const auto leavesA = byName(a[k]);
+      const auto leavesB = byName(b[k]);
+      bool self = leavesA.size() == leavesB.size() && outsideA == outsideB &&
+                  std::equal(leavesA.begin(), leavesA.end(), leavesB.begin(), [](const ConnectorLeaf& x, const ConnectorLeaf& y) { return x.name == y.name; });
+      if (self && !leavesA.empty()) {
+        throw UserError{"C005", eq.span, "connect(" + nameA + ", " + nameB + ") connects a connector to itself",
+                        "remove this connect(); it adds no equation"};
+      }
       auto names = [](const std::vector<ConnectorLeaf>& leaves) {
         std::vector<std::string> out;
         for (const auto& l : leaves) out.push_back(l.relative.empty() ? "(value)" : l.relative);
@@ -768,6 +799,10 @@ class Flattener {
           throw UserError{"C002", eq.span, "'" + leavesA[i].name + "' is " + (leavesA[i].flow ? "a flow" : "a potential") + " variable but '" +
                           leavesB[i].name + "' is " + (leavesB[i].flow ? "a flow" : "a potential") + " variable",
                           "flow variables can only be connected to flow variables (MLS 9.3)"};
+        }
+        if (leavesA[i].typeName != leavesB[i].typeName) {
+          throw UserError{"C006", eq.span, "'" + leavesA[i].name + "' is " + leavesA[i].typeName + " but '" + leavesB[i].name + "' is " +
+                          leavesB[i].typeName, "connected connector elements need the same type (MLS 9.3)"};
         }
         bool outputA = leavesA[i].causality == ast::Causality::Output && !outsideA;
         bool outputB = leavesB[i].causality == ast::Causality::Output && !outsideB;

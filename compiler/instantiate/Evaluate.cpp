@@ -108,6 +108,25 @@ ast::ExprPtr toExpr(const Value& value, const Span& span) {
   return e;
 }
 
+ast::ExprPtr substituteEnd(const ast::ExprPtr& expr, long long size) {
+  if (!expr) return expr;
+  if (expr->kind == ExprKind::End) {
+    auto literal = std::make_shared<Expr>();
+    literal->kind = ExprKind::Integer;
+    literal->intValue = size;
+    literal->span = expr->span;
+    return literal;
+  }
+  if (expr->kind == ExprKind::Ref) return expr;
+  auto copy = std::make_shared<Expr>(*expr);
+  for (auto& child : copy->children) child = substituteEnd(child, size);
+  for (auto& row : copy->rows) {
+    for (auto& item : row) item = substituteEnd(item, size);
+  }
+  for (auto& arg : copy->namedArgs) arg.value = substituteEnd(arg.value, size);
+  return copy;
+}
+
 namespace {
 
 [[noreturn]] void fail(const Expr& at, std::string message) { throw EvaluationError{at.span, std::move(message)}; }

@@ -66,6 +66,10 @@ class Evaluator {
   std::vector<std::vector<long long>> endStack_;        // dimensions of the array being subscripted
 };
 
+// `expr` with every 'end' that belongs to this subscript replaced by `size` ('end' inside the
+// subscripts of a nested reference belongs to that reference and is kept).
+ast::ExprPtr substituteEnd(const ast::ExprPtr& expr, long long size);
+
 // Builds a literal expression for a value (used to fold package constants into the flat model).
 ast::ExprPtr toExpr(const Value& value, const Span& span);
 std::string describe(const Value& value);

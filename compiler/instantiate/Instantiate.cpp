@@ -355,6 +355,7 @@ ModNode Instantiator::splitForIndex(const ModNode& mod, const std::vector<long l
                       "write 'each " + mod.name + " = ...' to give every element the same value"};
     }
   }
+  if (mod.each) return result;  // 'each' applies the whole modification to every element (MLS 7.2.5)
   result.children.clear();
   for (const ModNode& child : mod.children) result.children.push_back(splitForIndex(child, index, dims));
   return result;
@@ -428,7 +429,8 @@ void Instantiator::validateImports(const ClassDef* cls) {
     root.global = true;
     if (!lookupClass(root, nullptr)) {
       std::string searched;
-      for (const std::string& dir : loader_.searchPath()) searched += (searched.empty() ? "" : ", ") + dir;
+      for (const std::string& dir : loader_.searchPath())
+        searched += (searched.empty() ? "" : ", ") + (dir == VMT_LIBRARY_DIR ? std::string("the bundled library") : dir);
       sink_.error("L002", import.path.span, "library '" + root.parts[0] + "' not found",
                   "searched " + searched + "; add its directory with -L DIR or to MODELICAPATH");
       continue;
@@ -516,7 +518,13 @@ void Instantiator::collect(Instance& instance, const ClassDef* cls, const ModNod
 
 void Instantiator::checkModificationTargets(const Instance& instance, const ModNode& mod) {
   for (const ModNode& child : mod.children) {
-    if (instance.find(child.name)) continue;
+    if (const Element* target = instance.find(child.name)) {
+      if (target->decl->visibility == ast::Visibility::Protected) {
+        sink_.error("M005", child.span, "'" + child.name + "' is protected in '" + classPath(instance.cls) + "' and cannot be modified here",
+                    "only public elements can be modified from outside (MLS 7.2); protected ones only in an extends clause");
+      }
+      continue;
+    }
     std::vector<std::string> names;
     for (const auto& e : instance.elements) names.push_back(e->name);
     std::string suggestion = closestName(child.name, names);
@@ -624,8 +632,9 @@ void Instantiator::ensureInstantiated(Element& element, Instance& owner) {
   }
 
   if (decl.outer) {
-    if (!element.mod.empty() && element.mod.binding)
-      throw UserError{"M004", element.mod.span, "an 'outer' element cannot be modified", "modify the 'inner' declaration instead (MLS 5.4)"};
+    if (decl.modification || element.mod.binding)
+      throw UserError{"M004", decl.modification ? decl.modification->span : element.mod.span, "an 'outer' element cannot be modified",
+                      "modify the 'inner' declaration instead (MLS 5.4)"};
     for (Instance* scope = owner.parent; scope; scope = scope->parent) {
       Element* candidate = scope->find(decl.name);
       if (candidate && candidate->decl->inner) {
@@ -763,7 +772,21 @@ std::vector<std::string> Instantiator::visibleNames(const Env& env) const {
 
 bool Instantiator::resolveImportedComponent(const ClassDef* scope, const std::string& name, Resolved& out) {
   for (const auto& import : scope->imports) {
-    if (import.kind == ast::ImportKind::Unqualified) continue;
+    if (import.kind == ast::ImportKind::Unqualified) {
+      ast::Name package = import.path;
+      package.global = true;
+      const ClassDef* cls = lookupClass(package, nullptr);
+      if (!cls) continue;
+      Instance& scopeInstance = classScopeInstance(resolveShortClass(cls));
+      if (Element* e = scopeInstance.find(name)) {
+        ensureInstantiated(*e, scopeInstance);
+        out.kind = Resolved::Kind::Value;
+        out.element = e;
+        out.value = elementValue(*e);
+        return true;
+      }
+      continue;
+    }
     ast::Name target = import.path;
     if (import.kind == ast::ImportKind::Qualified && import.path.parts.back() != name) continue;
     if (import.kind == ast::ImportKind::Renaming && import.alias != name) continue;
@@ -788,7 +811,27 @@ bool Instantiator::resolveImportedComponent(const ClassDef* scope, const std::st
   return false;
 }
 
-Resolved Instantiator::resolveInClassScope(const ast::RefPart& first, const Expr& ref, const Env& env) {
+// Applies subscripts, as written in `env`, to a constant array value.
+Value Instantiator::subscriptValue(const Value& base, const std::vector<ast::ExprPtr>& subscripts, const Env& env,
+                                   const IteratorScope& iterators) {
+  Expr sub;
+  sub.kind = ExprKind::Ref;
+  sub.path = {ast::RefPart{"$value", subscripts}};
+  auto isBase = [](const Expr& e) { return e.path.size() == 1 && e.path[0].name == "$value"; };
+  Evaluator local([&](const Expr& e) { return isBase(e) ? base : evaluate(e, env, iterators); },
+                  [&](const Expr& e) -> std::optional<std::vector<long long>> {
+                    if (isBase(e)) return base.dimensions();
+                    return std::nullopt;
+                  });
+  try {
+    return local.evaluate(sub);
+  } catch (const EvaluationError& err) {
+    throw UserError{"T010", err.span, err.message, ""};
+  }
+}
+
+Resolved Instantiator::resolveInClassScope(const ast::RefPart& first, const Expr& ref, const Env& env,
+                                           const IteratorScope& iterators) {
   Resolved r;
   for (const ClassDef* s = env.lexical; s; s = s->parent) {
     if (env.instance == nullptr || s != env.lexical) {
@@ -811,11 +854,15 @@ Resolved Instantiator::resolveInClassScope(const ast::RefPart& first, const Expr
         r.kind = Resolved::Kind::Value;
         r.element = e;
         r.value = elementValue(*e);
+        if (!first.subscripts.empty()) r.value = subscriptValue(r.value, first.subscripts, env, iterators);
         r.instances = {&scopeInstance};
         return r;
       }
     }
-    if (resolveImportedComponent(s, first.name, r)) return r;
+    if (resolveImportedComponent(s, first.name, r)) {
+      if (!first.subscripts.empty()) r.value = subscriptValue(r.value, first.subscripts, env, iterators);
+      return r;
+    }
     if (const ClassDef* cls = findMemberClass(s, first.name)) {
       r.kind = Resolved::Kind::Class;
       r.cls = cls;
@@ -879,23 +926,7 @@ void Instantiator::walkRest(Resolved& r, const Expr& ref, std::size_t from, cons
         r.kind = Resolved::Kind::Value;
         r.element = e;
         r.value = elementValue(*e);
-        if (!part.subscripts.empty()) {
-          Expr sub;
-          sub.kind = ExprKind::Ref;
-          sub.path = {ast::RefPart{"$value", part.subscripts}};
-          Value base = r.value;
-          auto isBase = [](const Expr& e) { return e.path.size() == 1 && e.path[0].name == "$value"; };
-          Evaluator local([&](const Expr& e) { return isBase(e) ? base : evaluate(e, env, iterators); },
-                          [&](const Expr& e) -> std::optional<std::vector<long long>> {
-                            if (isBase(e)) return base.dimensions();
-                            return std::nullopt;
-                          });
-          try {
-            r.value = local.evaluate(sub);
-          } catch (const EvaluationError& err) {
-            throw UserError{"T010", err.span, err.message, ""};
-          }
-        }
+        if (!part.subscripts.empty()) r.value = subscriptValue(r.value, part.subscripts, env, iterators);
         continue;
       }
       std::vector<std::string> names;
@@ -918,6 +949,10 @@ void Instantiator::walkRest(Resolved& r, const Expr& ref, std::size_t from, cons
         std::string suggestion = closestName(part.name, names);
         throw UserError{"N001", ref.span, "'" + (instance->path.empty() ? classPath(instance->cls) : instance->path) + "' has no element '" + part.name + "'",
                         suggestion.empty() ? "check the name against the class '" + classPath(instance->cls) + "'" : "did you mean '" + suggestion + "'?"};
+      }
+      if (i > 0 && e->decl->visibility == ast::Visibility::Protected) {
+        throw UserError{"N006", ref.span, "'" + part.name + "' is protected in '" + classPath(instance->cls) + "'",
+                        "protected elements cannot be accessed with dot notation from outside their class (MLS 4.1)"};
       }
       ensureInstantiated(*e, *instance);
       if (e->inner) e = e->inner;
@@ -953,7 +988,8 @@ void Instantiator::walkRest(Resolved& r, const Expr& ref, std::size_t from, cons
                           std::to_string(part.subscripts.size()) + " subscripts", "subscript every dimension of a component array"};
         std::vector<std::vector<long long>> choices;
         for (std::size_t k = 0; k < part.subscripts.size(); ++k) {
-          const Expr& sub = *part.subscripts[k];
+          ast::ExprPtr subscript = substituteEnd(part.subscripts[k], e->dims[k]);
+          const Expr& sub = *subscript;
           std::vector<long long> picks;
           if (sub.kind == ExprKind::Colon) {
             for (long long v = 1; v <= e->dims[k]; ++v) picks.push_back(v);
@@ -1038,7 +1074,7 @@ Resolved Instantiator::resolve(const Expr& ref, const Env& env, const IteratorSc
     r.kind = Resolved::Kind::Class;
     r.cls = requireClass(top, nullptr);
   } else {
-    r = resolveInClassScope(first, ref, env);
+    r = resolveInClassScope(first, ref, env, iterators);
   }
   walkRest(r, ref, 1, env, iterators);
   return r;
@@ -1061,6 +1097,13 @@ Value Instantiator::elementValue(Element& element) {
   }
   ast::ExprPtr binding = element.mod.binding;
   Env env = element.mod.env;
+  if (const ModNode* fixed = element.mod.find("fixed"); !binding && fixed && fixed->binding) {
+    Value isFixed = evaluate(*fixed->binding, fixed->env, {});
+    if (isFixed.kind == Value::Kind::Boolean && !isFixed.boolean) {
+      throw UserError{"T007", decl.span, "parameter '" + decl.name + "' has fixed = false: its value is computed at initialization",
+                      "structural values (array sizes, for ranges, conditions) must be known before simulation"};
+    }
+  }
   if (!binding) {
     if (const ModNode* start = element.mod.find("start"); start && start->binding) {
       binding = start->binding;

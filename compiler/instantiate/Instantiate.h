@@ -106,7 +106,8 @@ class Instantiator {
   void checkModificationTargets(const Instance& instance, const ModNode& mod);
   ModNode recordBindingAsFields(const ModNode& mod, const ast::ClassDef* record);
   ModNode splitForIndex(const ModNode& mod, const std::vector<long long>& index, const std::vector<long long>& dims);
-  Resolved resolveInClassScope(const ast::RefPart& first, const ast::Expr& ref, const Env& env);
+  Resolved resolveInClassScope(const ast::RefPart& first, const ast::Expr& ref, const Env& env, const IteratorScope& iterators);
+  Value subscriptValue(const Value& base, const std::vector<ast::ExprPtr>& subscripts, const Env& env, const IteratorScope& iterators);
   void walkRest(Resolved& r, const ast::Expr& ref, std::size_t from, const Env& env, const IteratorScope& iterators);
 
   load::Loader& loader_;

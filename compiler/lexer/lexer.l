@@ -200,19 +200,4 @@ void closeScanner(ParserState& state) {
   state.scanner = nullptr;
 }
 
-// The first token selects the start rule; after too many errors the parse is cut short.
-Parser::symbol_type yylex(ParserState& state) {
-  if (!state.startSent) {
-    state.startSent = true;
-    Span start{state.file, {1, 1}, {1, 1}};
-    return state.expressionMode ? Parser::make_START_EXPRESSION(start) : Parser::make_START_FILE(start);
-  }
-  Parser::symbol_type next = state.stopped
-                                 ? Parser::make_END_OF_FILE(Span{state.file, state.position, state.position})
-                                 : vmtScan(state.scanner);
-  state.previousToken = state.lookahead;
-  state.lookahead = next.location;
-  return next;
-}
-
 }  // namespace vmt::parser

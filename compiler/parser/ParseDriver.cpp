@@ -14,6 +14,9 @@
 
 #include "parser.tab.hpp"
 
+// The scanner proper, generated from lexer.l (YY_DECL).
+vmt::parser::Parser::symbol_type vmtScan(void* scanner);
+
 namespace vmt::parser {
 
 namespace {
@@ -367,7 +370,38 @@ void applyPrefixes(ast::ClassDef& cls, const ClassPrefixes& prefixes, bool encap
   cls.encapsulated = encapsulated;
 }
 
-// ---- syntax errors ---------------------------------------------------------------------------
+// ---- tokens and syntax errors ----------------------------------------------------------------
+
+using Replay = std::vector<Parser::symbol_type>;
+
+// Re-inserted tokens first; after too many errors the parse is cut short.
+static Parser::symbol_type nextToken(ParserState& state) {
+  Replay& replay = *static_cast<Replay*>(state.replay.get());
+  if (!replay.empty()) {
+    Parser::symbol_type token(std::move(replay.back()));
+    replay.pop_back();
+    return token;
+  }
+  if (state.stopped) return Parser::make_END_OF_FILE(Span{state.file, state.position, state.position});
+  return vmtScan(state.scanner);
+}
+
+// The first token selects the start rule.
+Parser::symbol_type yylex(ParserState& state) {
+  if (!state.startSent) {
+    state.startSent = true;
+    Span start{state.file, {1, 1}, {1, 1}};
+    return state.expressionMode ? Parser::make_START_EXPRESSION(start) : Parser::make_START_FILE(start);
+  }
+  Parser::symbol_type next = nextToken(state);
+  state.previousToken = state.lookahead;
+  state.lookahead = next.location;
+  return next;
+}
+
+static bool sameSpan(const Span& a, const Span& b) {
+  return a.file == b.file && a.begin.line == b.begin.line && a.begin.column == b.begin.column;
+}
 
 // "syntax error: unexpected ';', expected identifier or '('", plus help for well-known mistakes.
 void Parser::report_syntax_error(const context& ctx) const {
@@ -399,6 +433,7 @@ void Parser::report_syntax_error(const context& ctx) const {
   };
   std::string help;
   const Span& at = ctx.location();
+  bool missingSemicolon = false;
   if (unexpected == symbol_kind::S_ASSIGN && expects(symbol_kind::S_EQUALS)) {
     help = "use '=' in equation sections";
   } else if (unexpected == symbol_kind::S_EQUALS && expects(symbol_kind::S_ASSIGN)) {
@@ -406,10 +441,22 @@ void Parser::report_syntax_error(const context& ctx) const {
   } else if (expects(symbol_kind::S_SEMICOLON) && state.previousToken.valid() &&
              state.previousToken.end.line < at.begin.line) {
     help = "add ';' at the end of line " + std::to_string(state.previousToken.end.line);
+    missingSemicolon = true;
   } else if (expects(symbol_kind::S_SEMICOLON) && isKeyword(unexpected)) {
     help = std::string("add ';' before ") + symbol_name(unexpected);
+    missingSemicolon = true;
   }
   state.sink.error("P001", at, std::move(message), std::move(help));
+
+  // Recovery (`error ';'`) would skip to the next ';' and swallow the following element or the
+  // class's `end Name;`. Handing the parser the missing ';' and then this token again ends the
+  // broken element right here, so one missing ';' gives one error.
+  if (missingSemicolon && unexpected != symbol_kind::S_YYEOF && !sameSpan(at, state.lastReplayed)) {
+    Replay& replay = *static_cast<Replay*>(state.replay.get());
+    replay.push_back(ctx.lookahead());
+    replay.push_back(Parser::make_SEMICOLON(Span{state.file, state.previousToken.end, state.previousToken.end}));
+    state.lastReplayed = at;
+  }
 
   if (state.syntaxErrors == kMaxSyntaxErrors) {
     state.sink.error("P001", at, "too many syntax errors, giving up on this file");
@@ -427,6 +474,7 @@ namespace {
 
 // Runs the grammar over the file; returns bison's result (0 = accepted, possibly after recovery).
 int run(ParserState& state) {
+  state.replay = std::make_shared<Replay>();
   openScanner(state);
   Parser parser(state);
   int result = parser.parse();

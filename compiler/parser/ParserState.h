@@ -77,6 +77,11 @@ struct ParserState {
   int nestingDepth = 0;  // open '(', '[' and '{'
   bool startSent = false;
   void* scanner = nullptr;
+  // Tokens to hand out before scanning on: error recovery re-inserts a missing ';' and the token
+  // after it. A std::vector<Parser::symbol_type> owned by ParseDriver.cpp (this header is included
+  // by parser.tab.hpp, so it cannot name the token type).
+  std::shared_ptr<void> replay;
+  Span lastReplayed;  // the token re-inserted last, so that one token is never re-inserted twice
 
   int syntaxErrors = 0;
   bool stopped = false;  // too many errors or an unterminated token: no more tokens, no more errors
