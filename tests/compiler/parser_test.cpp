@@ -692,11 +692,20 @@ TEST(SyntaxErrors, MessagesAndHelp) {
 
 TEST(SyntaxErrors, MissingSemicolonOnTheSameLine) {
   Parsed p = parse("model M\nequation\n  x = 1 end M;\n");
-  // Recovery skips to the ';' after `end M`, so the end of the file comes as a second surprise.
+  // The ';' is re-inserted, so `end M;` still closes the class: one error, not a cascade.
   EXPECT_EQ(p.diagnostics(),
-            "3:9: P001 syntax error: unexpected 'end', expected ';', ':', string, 'and', 'annotation', ...\n"
-            "4:1: P001 syntax error: unexpected end of file, expected '(', '[', '{', '.', identifier, ...\n");
+            "3:9: P001 syntax error: unexpected 'end', expected ';', ':', string, 'and', 'annotation', ...\n");
   EXPECT_EQ(p.first().help, "add ';' before 'end'");
+  ASSERT_TRUE(p.definition.has_value());
+  EXPECT_EQ(p.cls().name, "M");
+}
+
+TEST(SyntaxErrors, MissingSemicolonKeepsTheNextElement) {
+  Parsed p = parse("model M\n  Real x\n  Real y;\nequation\n  y = 1\nend M;\n");
+  EXPECT_EQ(p.sink.errorCount(), 2u) << p.diagnostics();
+  ASSERT_TRUE(p.definition.has_value());
+  ASSERT_EQ(p.cls().components.size(), 1u);
+  EXPECT_EQ(p.cls().components[0].name, "y");
 }
 
 TEST(SyntaxErrors, UnexpectedEndOfFile) {
