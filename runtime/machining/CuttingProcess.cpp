@@ -9,6 +9,7 @@ CuttingProcess::CuttingProcess(DexelWorkpiece workpiece, const CuttingTool& tool
                                const CuttingCoefficients& coefficients, const EngagementSettings& settings,
                                const ToolPose& initialPose)
     : workpiece_(std::move(workpiece)),
+      settings_(settings),
       forceModel_(tool, coefficients),
       engagementCalculator_(tool, settings),
       engagement_(engagementCalculator_.makeEngagement()),
@@ -29,6 +30,13 @@ void CuttingProcess::updateEngagementAlongArc(const ArcMove& arc) {
   const Vector3 tangent = arc.pointAt(1.0) - arc.pointAt(1.0 - 1e-6);
   pose_.p_WTip = arc.pointAt(1.0);
   engagementCalculator_.compute(workpiece_, pose_, tangent, engagement_);
+}
+
+void CuttingProcess::changeTool(const CuttingTool& tool) {
+  forceModel_ = MillingForceModel(tool, forceModel_.coefficients());
+  engagementCalculator_ = EngagementCalculator(tool, settings_);
+  engagement_ = engagementCalculator_.makeEngagement();
+  engagementCalculator_.compute(workpiece_, pose_, engagement_.feed_W, engagement_);
 }
 
 CuttingForces CuttingProcess::forces(double toolRotationAngle_rad, const ToolPose& pose,

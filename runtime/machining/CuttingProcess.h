@@ -43,6 +43,10 @@ class CuttingProcess {
   /// the last pose); the feed direction is the arc's tangent at its end.
   void updateEngagementAlongArc(const ArcMove& arc);
 
+  /// Puts another cutter in the spindle (M6) and recomputes the engagement at the current pose.
+  /// Allocates: a tool change is not a steady-state call.
+  void changeTool(const CuttingTool& tool);
+
   /// Cutting forces at `toolRotationAngle_rad` on the engagement of the last update.
   CuttingForces forces(double toolRotationAngle_rad, const ToolPose& pose, const ToolVelocity& velocity) const;
 
@@ -54,6 +58,7 @@ class CuttingProcess {
 
  private:
   DexelWorkpiece workpiece_;
+  EngagementSettings settings_;
   MillingForceModel forceModel_;
   EngagementCalculator engagementCalculator_;
   ToolEngagement engagement_;

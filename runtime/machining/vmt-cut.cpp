@@ -7,9 +7,11 @@
 // force model at --angles rotation angles over one spindle revolution. One CSV row per step holds
 // the mean world force, the peak force magnitude, the mean torque and power and the engagement.
 // The tool starts at the end of the program's first move (that positioning move is not cut).
+// Several tools: --tool T2=SPEC per tool number (M6 changes the cutter), --tool SPEC for the rest.
 // Errors in the arguments or the program are reported as clear messages with exit status 1.
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -107,6 +109,35 @@ CuttingCoefficients parseMaterial(const std::string& spec) {
   return coefficients;
 }
 
+/// The --tool options: "SPEC" for every tool number, "T<n>=SPEC" for tool n (takes precedence).
+class ToolTable {
+ public:
+  explicit ToolTable(const std::vector<std::string>& specs) {
+    for (const std::string& spec : specs) {
+      if (spec.size() > 1 && spec[0] == 'T' && std::isdigit(static_cast<unsigned char>(spec[1]))) {
+        const std::size_t equals = spec.find('=');
+        if (equals == std::string::npos) throw std::invalid_argument("--tool: expected T<n>=SPEC, got '" + spec + "'");
+        numbered_.emplace(std::stoi(spec.substr(1, equals - 1)), parseTool(spec.substr(equals + 1)));
+      } else {
+        if (fallback_) throw std::invalid_argument("--tool: two tools without a T<n>= number");
+        fallback_ = parseTool(spec);
+      }
+    }
+  }
+  /// @throws std::invalid_argument if tool `number` has no spec.
+  const CuttingTool& forNumber(int number) const {
+    const auto it = numbered_.find(number);
+    if (it != numbered_.end()) return it->second;
+    if (!fallback_) throw std::invalid_argument("no --tool for T" + std::to_string(number) + " (give --tool T" +
+                                                std::to_string(number) + "=SPEC or a default --tool SPEC)");
+    return *fallback_;
+  }
+
+ private:
+  std::map<int, CuttingTool> numbered_;
+  std::optional<CuttingTool> fallback_;
+};
+
 DexelWorkpiece parseStock(const std::string& spec, double resolution) {
   if (spec.rfind("stl:", 0) == 0) return stockFromStlFile(spec.substr(4), resolution);
   if (spec.rfind("box:", 0) != 0) throw std::invalid_argument("--stock: expected box:X0,Y0,Z0,X1,Y1,Z1 or stl:FILE");
@@ -178,7 +209,8 @@ struct StepRecorder {
 };
 
 struct Options {
-  std::string stock, tool, material, gcode, forcesPath, stlPath, axis = "+z";
+  std::string stock, material, gcode, forcesPath, stlPath, axis = "+z";
+  std::vector<std::string> tools;
   double resolution = 0.1, step = 0.5, rapid_mmpm = 10000.0;
   int slices = 40, angles = 32;
   bool quiet = false;
@@ -202,7 +234,9 @@ int run(const Options& options) {
   }
   if (!(options.step > 0.0) || !(options.rapid_mmpm > 0.0) || options.angles < 1)
     throw std::invalid_argument("--step, --rapid and --angles must be positive");
-  const CuttingTool tool = parseTool(options.tool);
+  const ToolTable tools(options.tools);
+  int toolNumber = moves.front().tool;
+  const CuttingTool& tool = tools.forNumber(toolNumber);
   const CuttingCoefficients coefficients = parseMaterial(options.material);
   const Vector3 axis = parseAxis(options.axis);
   EngagementSettings settings;
@@ -227,6 +261,17 @@ int run(const Options& options) {
   int lastPercent = -1;
   for (std::size_t index = 1; index < moves.size(); ++index) {
     const ToolpathMove& move = moves[index];
+    if (move.tool != toolNumber) {
+      try {
+        process.changeTool(tools.forNumber(move.tool));
+      } catch (const std::invalid_argument& error) {
+        std::cerr << options.gcode << ":" << move.line << ": error: " << error.what() << '\n';
+        return 1;
+      }
+      toolNumber = move.tool;
+      if (!options.quiet)
+        std::cerr << "vmt-cut: line " << move.line << ": T" << toolNumber << " " << process.forceModel().tool().describe() << '\n';
+    }
     const double length = moveLength(move);
     if (length <= 0.0) continue;
     const double speed = move.kind == MoveKind::Rapid ? options.rapid_mmpm / 60.0 : move.feed_mmps;
@@ -275,7 +320,8 @@ int main(int argc, char** argv) {
   CLI::App app{"vmt-cut: cutting forces of an NC program on a rigid machine (tri-dexel workpiece)"};
   Options options;
   app.add_option("--stock", options.stock, "box:X0,Y0,Z0,X1,Y1,Z1 or stl:FILE (mm)")->required();
-  app.add_option("--tool", options.tool, "flat:D=10,flutes=3,helix=30,L=30 | bull:D=10,r=1,... | ball:D=6,...")
+  app.add_option("--tool", options.tools,
+                 "flat:D=10,flutes=3,helix=30,L=30 | bull:D=10,r=1,... | ball:D=6,...; repeat as T<n>=SPEC per tool")
       ->required();
   app.add_option("--material", options.material, "Al7075-T6, Al6082-T6 or custom:Ktc=..,Krc=..,Kac=..,Kte=..,Kre=..,Kae=..")
       ->required();

@@ -44,3 +44,11 @@ add_test(NAME vmt_cut_arc_plane
   COMMAND vmt-cut --stock box:0,0,-20,60,50,0 ${VMT_CUT_COMMON} --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/zx_arc.nc)
 set_tests_properties(vmt_cut_arc_plane PROPERTIES PASS_REGULAR_EXPRESSION
   "zx_arc.nc:4: error: arc plane must be perpendicular to the tool axis")
+add_test(NAME vmt_cut_two_tools
+  COMMAND vmt-cut --stock box:0,0,-20,60,50,0 --tool T1=flat:D=10,flutes=3 --tool T2=bull:D=10,r=1,flutes=4
+          --material Al7075-T6 --resolution 0.2 --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/pocket.nc)
+set_tests_properties(vmt_cut_two_tools PROPERTIES PASS_REGULAR_EXPRESSION "line 28: T2 bull D=10 r=1 flutes=4")
+add_test(NAME vmt_cut_missing_tool
+  COMMAND vmt-cut --stock box:0,0,-20,60,50,0 --tool T1=flat:D=10 --material Al7075-T6 --resolution 0.2 --quiet
+          --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/pocket.nc)
+set_tests_properties(vmt_cut_missing_tool PROPERTIES PASS_REGULAR_EXPRESSION "pocket.nc:28: error: no --tool for T2")

@@ -1,6 +1,6 @@
 %
 (vmt-cut example: 40 x 30 mm pocket, 6 mm deep in two levels, in a 60 x 50 x 20 mm block)
-(tool: 10 mm 3-flute flat end mill, Al7075-T6, 8000 rpm)
+(T1: 10 mm 3-flute flat end mill for the first level, T2 for the second; Al7075-T6, 8000 rpm)
 N10 G21 G90 G94 G17 G40 G49 G80
 N20 G54
 N30 T1 M6
@@ -23,7 +23,8 @@ N170 X45
 (finish contour with corner arcs)
 N180 G1 X45 Y15
 N190 G0 Z5
-(second level)
+(second level with tool 2)
+N195 T2 M6
 N200 G0 X30 Y25
 N210 G1 Z-3 F300
 N220 G1 Z-6
