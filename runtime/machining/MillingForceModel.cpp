@@ -28,13 +28,36 @@ CuttingForces MillingForceModel::evaluate(const ToolEngagement& engagement, doub
   const int flutes = tool_.fluteCount();
   const double pitch = kTwoPi / flutes;
   double fx = 0.0, fy = 0.0, fz = 0.0, torque_Nmm = 0.0;
+  // Angle of flute 0 on the previous engaged slice, and the helix-lag rotation between slices,
+  // reused while the slice spacing stays the same (the usual case: equal slices).
+  double previousHeight = 0.0, previousPhi = 0.0, previousCos = 1.0, previousSin = 0.0;
+  double stepHeight = -1.0, stepCos = 1.0, stepSin = 0.0;
+  bool havePrevious = false;
   for (const EngagementSlice& slice : engagement.slices) {
     if (slice.intervalCount == 0) continue;
-    // Angle of flute 0 at this slice, in [0, 2 pi); the other flutes follow by one pitch each.
-    double phi = std::fmod(toolRotationAngle_rad - helixLag_radpmm_ * slice.height_mm, kTwoPi);
-    if (phi < 0.0) phi += kTwoPi;
-    double cosPhi = std::cos(phi);
-    double sinPhi = std::sin(phi);
+    double phi, cosPhi, sinPhi;
+    const double rise = slice.height_mm - previousHeight;
+    if (havePrevious && std::abs(rise - stepHeight) <= 1e-12 * (1.0 + std::abs(rise))) {
+      phi = previousPhi - helixLag_radpmm_ * rise;
+      phi -= kTwoPi * std::floor(phi / kTwoPi);
+      cosPhi = previousCos * stepCos + previousSin * stepSin;
+      sinPhi = previousSin * stepCos - previousCos * stepSin;
+    } else {
+      phi = std::fmod(toolRotationAngle_rad - helixLag_radpmm_ * slice.height_mm, kTwoPi);
+      if (phi < 0.0) phi += kTwoPi;
+      cosPhi = std::cos(phi);
+      sinPhi = std::sin(phi);
+      if (havePrevious) {
+        stepHeight = rise;
+        stepCos = std::cos(helixLag_radpmm_ * rise);
+        stepSin = std::sin(helixLag_radpmm_ * rise);
+      }
+    }
+    havePrevious = true;
+    previousHeight = slice.height_mm;
+    previousPhi = phi;
+    previousCos = cosPhi;
+    previousSin = sinPhi;
     for (int flute = 0; flute < flutes; ++flute) {
       if (slice.contains(phi)) {
         const double chip = std::max(0.0, feedPerTooth_mm * sinPhi);

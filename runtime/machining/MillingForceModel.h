@@ -13,8 +13,9 @@
 // Approximation: on the rounded corner of bull-nose and ball cutters the slice uses its local radius
 // for the torque but not the lead angle kappa of the edge (the chip and the force directions are
 // those of a cylindrical edge); exact for flat end mills and for the cylindrical part of all tools.
-// Cost: one sin/cos pair per engaged slice; the other flutes follow by a precomputed rotation of one
-// pitch, so an evaluation is a few flops per flute and engaged slice, with no allocation.
+// Cost: two sin/cos pairs per call for equally spaced slices: the next slice's flute 0 follows by
+// the helix-lag rotation between slices, the other flutes by a precomputed rotation of one pitch,
+// so an evaluation is a few flops per flute and engaged slice, with no allocation.
 #pragma once
 
 #include <Eigen/Geometry>
