@@ -92,6 +92,38 @@ TEST(MillingForceModel, SingleStraightToothInstantaneousForce) {
   EXPECT_EQ(model.evaluate(slot, 4 * kPi / 3, chip, spindle).force_T.norm(), 0.0);
 }
 
+// Instantaneous force of a helical cutter, summed directly from the elemental forces with
+// phi_j(z) = theta + j 2 pi / N - (2 tan(beta) / D) z, over an engagement with a gap in the slices.
+TEST(MillingForceModel, HelicalInstantaneousForceFollowsTheLag) {
+  const CuttingCoefficients& k = findCuttingCoefficients("Al7075-T6");
+  const CuttingTool tool(ToolShape::Flat, 10.0, 3, 40.0, 20.0);
+  const MillingForceModel model(tool, k);
+  ToolEngagement engagement = ToolEngagement::slicedAlong(40, 20.0, [](double) { return 5.0; });
+  for (int s = 0; s < 40; ++s) {
+    if (s >= 10 && s < 15) continue;
+    engagement.slices[s].intervals[0] = {0.3, 2.5};
+    engagement.slices[s].intervalCount = 1;
+  }
+  const double chip = 0.07, lag = 2 * std::tan(40.0 * kPi / 180) / 10.0;
+  for (double theta : {0.0, 1.3, 4.0, 11.0}) {
+    Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+    for (const EngagementSlice& slice : engagement.slices) {
+      if (slice.intervalCount == 0) continue;
+      for (int j = 0; j < 3; ++j) {
+        const double phi = std::fmod(std::fmod(theta + j * 2 * kPi / 3 - lag * slice.height_mm, 2 * kPi) + 2 * kPi, 2 * kPi);
+        if (phi < 0.3 || phi > 2.5) continue;
+        const double h = chip * std::sin(phi);
+        const double ft = (k.tangentialShear * h + k.tangentialEdge) * slice.thickness_mm;
+        const double fr = (k.radialShear * h + k.radialEdge) * slice.thickness_mm;
+        expected += Eigen::Vector3d(-ft * std::cos(phi) - fr * std::sin(phi), ft * std::sin(phi) - fr * std::cos(phi),
+                                    (k.axialShear * h + k.axialEdge) * slice.thickness_mm);
+      }
+    }
+    const Eigen::Vector3d actual = model.evaluate(engagement, theta, chip, 0.0).force_T;
+    EXPECT_NEAR((actual - expected).norm(), 0.0, 1e-9 * expected.norm()) << "theta " << theta;
+  }
+}
+
 // With the feed along world +y and the axis +z, the frame's y axis (axis x feed) is world -x.
 TEST(MillingForceModel, WorldFrameFollowsTheFeedDirection) {
   const CuttingTool tool(ToolShape::Flat, 10.0, 2, 30.0, 20.0);
