@@ -26,6 +26,7 @@ add_library(vmtfrontend STATIC
   index_reduce/IndexReduction.cpp
   blt/Blt.cpp
   structure/StructuralAnalysis.cpp
+  codegen/CodeGen.cpp
   ${BISON_ModelicaParser_OUTPUTS}
   ${FLEX_ModelicaLexer_OUTPUTS}
 )

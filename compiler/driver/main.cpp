@@ -3,13 +3,21 @@
 // Exit codes: 0 success, 1 the model has errors (diagnostics printed), 2 bad command line.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "flat/Check.h"
 #include "flat/Printer.h"
 #include "flatten/Flatten.h"
 #include "instantiate/Instantiate.h"
+#include "codegen/CodeGen.h"
 #include "load/Loader.h"
 #include "structure/StructuralAnalysis.h"
 
@@ -17,6 +25,8 @@ namespace {
 
 struct Options {
   bool timings = false;
+  std::string output;                    // vmtc build -o
+  std::vector<std::string> runArguments;  // vmtc simulate: passed to the model executable
   std::vector<std::string> files;
   std::vector<std::string> libraryDirectories;
   std::string model;
@@ -100,10 +110,109 @@ int runDump(const Options& options, const std::string& what) {
     vmt::flat::printModel(std::cout, *model);
     return report(sink, sources, 0);
   }
-  auto analysis = vmt::structure::analyze(*model, sink, what);
+  auto analysis = vmt::structure::analyze(*model, sink, what == "cpp" ? "blt" : what);
   if (!analysis) return report(sink, sources, 1);
+  if (what == "cpp") {
+    auto location = [&](const vmt::Span& span) {
+      return span.valid() ? sources.file(span.file).path + ":" + std::to_string(span.begin.line) : std::string("?");
+    };
+    auto source = vmt::codegen::generate(*model, *analysis, location, sink);
+    if (!source) return report(sink, sources, 1);
+    std::cout << *source;
+    return report(sink, sources, 0);
+  }
   vmt::structure::dump(std::cout, *analysis, what);
   return report(sink, sources, 0);
+}
+
+// The directory of cached model executables: $VMT_CACHE_DIR, else $XDG_CACHE_HOME/vmt, else ~/.cache/vmt.
+std::filesystem::path cacheDirectory() {
+  if (const char* dir = std::getenv("VMT_CACHE_DIR")) return dir;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME")) return std::filesystem::path(xdg) / "vmt";
+  if (const char* home = std::getenv("HOME")) return std::filesystem::path(home) / ".cache" / "vmt";
+  return std::filesystem::temp_directory_path() / "vmt-cache";
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Front end, structural analysis, code generation and the C++ compiler; the executable is cached
+// by the hash of its source and compile command, so a re-run with other parameters does not
+// recompile. Returns the executable's path, or "" after printing errors.
+std::string buildModel(const Options& options) {
+  vmt::SourceManager sources;
+  vmt::DiagnosticSink sink;
+  vmt::flat::ModelCounts counts;
+  auto model = frontEnd(options, sources, sink, counts);
+  if (model && !counts.balanced()) {
+    sink.error("D010", {}, "model '" + model->name + "' is not balanced: " + std::to_string(counts.determined()) + " equations for " +
+               std::to_string(counts.unknowns) + " unknowns", "run vmtc check for the counts (MLS 4.7)");
+  }
+  if (!model || sink.hasErrors()) return report(sink, sources, 1), "";
+  auto analysis = vmt::structure::analyze(*model, sink);
+  if (!analysis) return report(sink, sources, 1), "";
+  auto location = [&](const vmt::Span& span) {
+    return span.valid() ? sources.file(span.file).path + ":" + std::to_string(span.begin.line) : std::string("?");
+  };
+  auto source = vmt::codegen::generate(*model, *analysis, location, sink);
+  if (!source) return report(sink, sources, 1), "";
+  report(sink, sources, 0);
+
+  std::string compile = std::string(VMT_CXX) + " -std=c++20 -O2 -I" + shellQuote(VMT_RUNTIME_INCLUDE_DIR);
+  std::string link = std::string(VMT_RUNTIME_LINK);
+  std::ostringstream hash;
+  hash << std::hex << std::setw(16) << std::setfill('0') << std::hash<std::string>{}(*source + compile + link);
+  std::filesystem::path dir = cacheDirectory() / hash.str();
+  std::filesystem::path exe = dir / "model";
+  if (std::filesystem::exists(exe)) return exe.string();
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) {
+    std::cerr << "vmtc: error[D020]: cannot create the cache directory " << dir << ": " << error.message()
+              << "\nhelp: set VMT_CACHE_DIR to a writable directory\n";
+    return "";
+  }
+  std::ofstream(dir / "model.cpp") << *source;
+  std::filesystem::path temporary = dir / ("model.tmp." + std::to_string(getpid()));
+  std::string command = compile + " " + shellQuote((dir / "model.cpp").string()) + " -o " + shellQuote(temporary.string()) + " " + link +
+                        " > " + shellQuote((dir / "compile.log").string()) + " 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    std::ifstream log(dir / "compile.log");
+    std::cerr << "vmtc: internal error[D021]: the C++ compiler rejected the generated model\n" << log.rdbuf()
+              << "help: the generated source is " << (dir / "model.cpp") << "; please report this with the model\n";
+    return "";
+  }
+  std::filesystem::rename(temporary, exe, error);
+  return exe.string();
+}
+
+int runBuild(const Options& options) {
+  std::string exe = buildModel(options);
+  if (exe.empty()) return 1;
+  std::string target = options.output.empty() ? options.model : options.output;
+  std::error_code error;
+  std::filesystem::copy_file(exe, target, std::filesystem::copy_options::overwrite_existing, error);
+  if (error) {
+    std::cerr << "vmtc: error[D022]: cannot write " << target << ": " << error.message() << '\n';
+    return 1;
+  }
+  return 0;
+}
+
+int runSimulate(const Options& options) {
+  std::string exe = buildModel(options);
+  if (exe.empty()) return 1;
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const std::string& a : options.runArguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::cout.flush();
+  execv(exe.c_str(), argv.data());
+  std::cerr << "vmtc: error[D023]: cannot run " << exe << '\n';
+  return 1;
 }
 
 }  // namespace
@@ -121,11 +230,19 @@ int main(int argc, char** argv) {
   };
   CLI::App* flatten = app.add_subcommand("flatten", "print the flat model as Modelica text");
   addModelOptions(flatten);
+  CLI::App* build = app.add_subcommand("build", "compile the model to an executable (simulate it with its own options)");
+  addModelOptions(build);
+  build->add_option("-o,--output", options.output, "the executable to write (default: the model name)");
+  CLI::App* simulate = app.add_subcommand("simulate", "build (cached) and run the model; other options go to the model executable");
+  addModelOptions(simulate);
+  simulate->allow_extras();
+  simulate->footer("Model options: --start-time T0 --stop-time T --interval DT | --intervals N --tolerance RTOL\n"
+                   "  -p name=value (repeatable) -r out.mat|out.csv --vars REGEX");
   CLI::App* check = app.add_subcommand("check", "report counts, balance, index, states and system sizes");
   addModelOptions(check);
   check->add_flag("--timings", options.timings, "print the time of each structural analysis pass");
-  app.add_option("--dump", dump, "print an intermediate form: flat, dae, alias, match, index, blt")
-      ->check(CLI::IsMember({"flat", "dae", "alias", "match", "index", "blt"}));
+  app.add_option("--dump", dump, "print an intermediate form: flat, dae, alias, match, index, blt, cpp")
+      ->check(CLI::IsMember({"flat", "dae", "alias", "match", "index", "blt", "cpp"}));
   app.add_option("files", options.files, "Modelica source files (with --dump)");
   app.add_option("-m,--model", options.model, "the model (with --dump)");
   app.add_option("-L,--library-path", options.libraryDirectories, "library directory (with --dump)");
@@ -138,6 +255,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (*flatten) return runFlatten(options);
+    if (*build) return runBuild(options);
+    if (*simulate) {
+      options.runArguments = simulate->remaining();
+      return runSimulate(options);
+    }
     if (*check) return runCheck(options);
     if (!dump.empty()) {
       if (options.model.empty()) {
