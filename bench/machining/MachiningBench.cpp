@@ -102,6 +102,7 @@ void benchmarkEngagementAndForces(double resolution) {
 
   const ToolVelocity velocity{{1000.0 / 60.0, 0, 0}, 8000.0 * 2 * std::numbers::pi / 60.0};
   const MillingForceModel& model = process.forceModel();
+  double forceEvaluation = 0.0;
   ToolEngagement fullLength = process.engagement();
   for (EngagementSlice& slice : fullLength.slices) {
     slice.intervals[0] = {0.0, std::numbers::pi};
@@ -119,7 +120,12 @@ void benchmarkEngagementAndForces(double resolution) {
     }
     std::printf("forces   (%s): %.0f ns per evaluation (goal 2000 ns: %.2fx of budget)\n", label, 1e9 * median(perCall),
                 1e9 * median(perCall) / 2000.0);
+    forceEvaluation = std::max(forceEvaluation, median(perCall));
   }
+  // The paper's 1-minute part: about 142 000 solver steps (one force evaluation each, more with
+  // Newton iterations) and, at 2 m/min, 2 m of path, i.e. 4000 updates of 0.5 mm.
+  const double budget = 142000 * forceEvaluation + 4000 * median(update);
+  std::printf("1-minute part (142000 force evaluations, 4000 updates of 0.5 mm): %.1f s of cutting model\n", budget);
 }
 
 }  // namespace
