@@ -26,10 +26,8 @@ void CuttingProcess::updateEngagement(const ToolPose& pose) {
 
 void CuttingProcess::updateEngagementAlongArc(const ArcMove& arc) {
   removeArcMove(workpiece_, forceModel_.tool(), pose_.axis_W, arc, &statistics_);
-  // Feed direction at the end of the arc: a backward difference of pointAt (only its direction matters).
-  const Vector3 tangent = arc.pointAt(1.0) - arc.pointAt(1.0 - 1e-6);
   pose_.p_WTip = arc.pointAt(1.0);
-  engagementCalculator_.compute(workpiece_, pose_, tangent, engagement_);
+  engagementCalculator_.compute(workpiece_, pose_, arc.tangentAt(1.0), engagement_);
 }
 
 void CuttingProcess::changeTool(const CuttingTool& tool) {

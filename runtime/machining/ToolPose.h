@@ -23,6 +23,8 @@ struct ArcMove {
 
   /// Tip position after the fraction `u` in [0, 1] of the arc.
   Eigen::Vector3d pointAt(double u) const;
+  /// Derivative of pointAt with respect to u (mm): the direction of motion at u.
+  Eigen::Vector3d tangentAt(double u) const;
   /// Radius of the arc (mm).
   double radius() const;
 };

@@ -78,6 +78,44 @@ TEST(EngagementCalculator, SlotEngagesHalfTheCircle) {
   expectSingleArc(engagementAfterCut(tool, {0, 0, 0}, {60, 40, 10}, 0.1), 0.0, kPi, 1.5 * 0.1 / 5.0, "slot");
 }
 
+// Nothing assumes the feed along +x or the axis along +z. Feed along +y: phi = 0 points along
+// axis x feed = -x, so up milling of ae has its material at x <= x_c - R + ae. Horizontal spindle
+// (axis +y, cutting into the y = 40 face 8 mm deep) slotting along +x engages [0, pi].
+TEST(EngagementCalculator, OtherFeedDirectionsAndToolAxes) {
+  const CuttingTool tool(ToolShape::Flat, 10.0, 3, 30.0, 20.0);
+  const double ae = 2.5, tolerance = 1.5 * 0.1 / 5.0;
+  {
+    DexelWorkpiece workpiece = DexelWorkpiece::box({0, 0, 0}, {30 - 5 + ae, 60, 10}, 0.1);
+    const Vector3 end(30, 30, 2);
+    removeLinearMove(workpiece, tool, Vector3::UnitZ(), {30, -10, 2}, end);
+    const EngagementCalculator calculator(tool, EngagementSettings{});
+    ToolEngagement engagement = calculator.makeEngagement();
+    calculator.compute(workpiece, ToolPose{end, Vector3::UnitZ()}, Vector3::UnitY(), engagement);
+    const std::vector<AngleInterval> arcs = unwrapped(engagement.slices[3]);
+    ASSERT_EQ(arcs.size(), 1u);
+    EXPECT_NEAR(arcs[0].entry, 0.0, tolerance);
+    EXPECT_NEAR(arcs[0].exit, std::acos(1.0 - 2.0 * ae / 10.0), tolerance);
+  }
+  {
+    DexelWorkpiece workpiece = DexelWorkpiece::box({0, 0, 0}, {60, 40, 40}, 0.1);
+    const Vector3 end(30, 32, 20);
+    removeLinearMove(workpiece, tool, Vector3::UnitY(), {-10, 32, 20}, end);
+    const EngagementCalculator calculator(tool, EngagementSettings{});
+    ToolEngagement engagement = calculator.makeEngagement();
+    calculator.compute(workpiece, ToolPose{end, Vector3::UnitY()}, Vector3::UnitX(), engagement);
+    for (const EngagementSlice& slice : engagement.slices) {
+      const std::vector<AngleInterval> arcs = unwrapped(slice);
+      if (slice.height_mm > 8.0) {
+        EXPECT_TRUE(arcs.empty()) << "h=" << slice.height_mm;
+        continue;
+      }
+      ASSERT_EQ(arcs.size(), 1u) << "h=" << slice.height_mm;
+      EXPECT_NEAR(arcs[0].entry, 0.0, tolerance);
+      EXPECT_NEAR(arcs[0].exit, kPi, tolerance);
+    }
+  }
+}
+
 // Ball and bull-nose cutters slotting 3 mm deep: on every slice below the top face the slot
 // engages [0, pi] at the slice's own radius; slices above it see nothing.
 TEST(EngagementCalculator, RoundedCuttersSlot) {

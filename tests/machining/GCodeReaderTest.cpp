@@ -49,6 +49,8 @@ TEST(GCodeReader, ReadsARealWorldStyleProgram) {
   EXPECT_EQ(moves[3].kind, MoveKind::Arc);
   EXPECT_NEAR(moves[3].arc.sweep_rad, kPi / 2, 1e-12);
   EXPECT_NEAR((moves[3].arc.pointAt(1.0) - Eigen::Vector3d(30, 10, -2)).norm(), 0.0, 1e-12);
+  // Moving counter-clockwise at (30, 10) around (20, 10) is moving along +y, at r * sweep.
+  EXPECT_NEAR((moves[3].arc.tangentAt(1.0) - Eigen::Vector3d(0, 10 * kPi / 2, 0)).norm(), 0.0, 1e-12);
   // G2 R10 from (30, 10) to (40, 20): the centre of the clockwise minor arc is (40, 10), -pi/2.
   EXPECT_NEAR(moves[4].arc.centre_W.x(), 40.0, 1e-12);
   EXPECT_NEAR(moves[4].arc.centre_W.y(), 10.0, 1e-12);
