@@ -77,6 +77,13 @@ SplitLine splitWords(std::string_view line) {
   return result;
 }
 
+/// The value as a code or tool number in 0..99999, or -1 if it is not such an integer.
+int integerCode(double value) {
+  const double rounded = std::round(value);
+  if (std::abs(value - rounded) > 1e-9 || rounded < 0.0 || rounded > 99999.0) return -1;
+  return static_cast<int>(rounded);
+}
+
 std::string formatCode(char letter, double value) {
   std::ostringstream out;
   out << letter << value;
@@ -139,13 +146,9 @@ class Interpreter {
   }
 
   bool classifyG(double value, Block& block) {
-    const double code = std::round(value);
-    if (std::abs(value - code) > 1e-9) {
-      error("unsupported G code " + formatCode('G', value));
-      return false;
-    }
-    switch (static_cast<int>(code)) {
-      case 0: case 1: case 2: case 3: return setOnce(block.motion, static_cast<int>(code), "motion code");
+    const int code = integerCode(value);
+    switch (code) {
+      case 0: case 1: case 2: case 3: return setOnce(block.motion, code, "motion code");
       case 17: return setOnce(block.planeAxis, 2, "plane selection");
       case 18: return setOnce(block.planeAxis, 1, "plane selection");
       case 19: return setOnce(block.planeAxis, 0, "plane selection");
@@ -161,8 +164,7 @@ class Interpreter {
   }
 
   bool classifyM(double value, Block& block) {
-    const double code = std::round(value);
-    switch (std::abs(value - code) > 1e-9 ? -1 : static_cast<int>(code)) {
+    switch (integerCode(value)) {
       case 3: return setOnce(block.spindle, SpindleState::Clockwise, "spindle code");
       case 4: return setOnce(block.spindle, SpindleState::CounterClockwise, "spindle code");
       case 5: return setOnce(block.spindle, SpindleState::Off, "spindle code");
@@ -201,11 +203,11 @@ class Interpreter {
           ok = setOnce(block.spindleSpeed, word.value, name);
           break;
         case 'T':
-          if (word.value < 0.0 || word.value != std::round(word.value)) {
-            error("tool number T must be a non-negative integer");
+          if (integerCode(word.value) < 0) {
+            error("tool number T must be an integer in 0..99999");
             return false;
           }
-          ok = setOnce(block.tool, static_cast<int>(word.value), name);
+          ok = setOnce(block.tool, integerCode(word.value), name);
           break;
         default:
           error(std::string("unsupported word '") + word.letter + "'");

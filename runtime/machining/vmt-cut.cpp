@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cctype>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -76,7 +77,10 @@ CuttingTool parseTool(const std::string& spec) {
   const std::string kind = spec.substr(0, colon);
   std::map<std::string, double> values = parseKeyValues(colon == std::string::npos ? "" : spec.substr(colon + 1), "--tool");
   const double diameter = take(values, "D", "--tool");
-  const int flutes = static_cast<int>(take(values, "flutes", "--tool", 3.0));
+  const double fluteCount = take(values, "flutes", "--tool", 3.0);
+  if (!(fluteCount >= 1.0 && fluteCount <= 32.0) || fluteCount != std::round(fluteCount))
+    throw std::invalid_argument("--tool: flutes must be an integer in 1..32");
+  const int flutes = static_cast<int>(fluteCount);
   const double helix = take(values, "helix", "--tool", 30.0);
   const double length = take(values, "L", "--tool", 3.0 * diameter);
   ToolShape shape;
@@ -117,7 +121,12 @@ class ToolTable {
       if (spec.size() > 1 && spec[0] == 'T' && std::isdigit(static_cast<unsigned char>(spec[1]))) {
         const std::size_t equals = spec.find('=');
         if (equals == std::string::npos) throw std::invalid_argument("--tool: expected T<n>=SPEC, got '" + spec + "'");
-        numbered_.emplace(std::stoi(spec.substr(1, equals - 1)), parseTool(spec.substr(equals + 1)));
+        int number = 0;
+        const char* digits = spec.data() + 1;
+        const auto [end, status] = std::from_chars(digits, spec.data() + equals, number);
+        if (status != std::errc() || end != spec.data() + equals)
+          throw std::invalid_argument("--tool: bad tool number in '" + spec.substr(0, equals) + "'");
+        numbered_.emplace(number, parseTool(spec.substr(equals + 1)));
       } else {
         if (fallback_) throw std::invalid_argument("--tool: two tools without a T<n>= number");
         fallback_ = parseTool(spec);

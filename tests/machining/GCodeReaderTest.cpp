@@ -109,12 +109,30 @@ TEST(GCodeReader, DiagnosesBrokenLines) {
       {"G1 X1 F10\nG2 X3 Y0 K1\n", "bad.nc:2: error: word K is not in the selected plane"},
       {"G1 X1 F10 I3\n", "bad.nc:1: error: I/J/K/R words need an arc motion"},
       {"G1 X1 F10 #\n", "bad.nc:1: error: unexpected character '#'"},
+      {"T1e30\n", "bad.nc:1: error: unsupported word 'E'"},
+      {"T99999999\n", "bad.nc:1: error: tool number T must be an integer in 0..99999"},
+      {"G99999999999\n", "bad.nc:1: error: unsupported G code G1e+11"},
   };
   for (const BrokenLine& broken : cases) {
     const GCodeProgram program = GCodeReader::read(broken.program, "bad.nc");
     ASSERT_FALSE(program.ok()) << broken.program;
     EXPECT_EQ(program.errors.front().rfind(broken.message, 0), 0u) << program.errors.front();
   }
+}
+
+// Garbage never crashes the reader: random lines over the G-code alphabet, including huge numbers.
+TEST(GCodeReader, SurvivesRandomLines) {
+  const std::string alphabet = "GMXYZIJKRFSTNPQ0123456789.-+ ()%;#\t";
+  unsigned state = 12345;
+  const auto next = [&]() { return state = state * 1103515245u + 12345u; };
+  std::string text;
+  for (int line = 0; line < 3000; ++line) {
+    const int length = static_cast<int>(next() % 40);
+    for (int c = 0; c < length; ++c) text += alphabet[(next() >> 8) % alphabet.size()];
+    text += '\n';
+  }
+  const GCodeProgram program = GCodeReader::read(text, "random.nc");
+  EXPECT_FALSE(program.ok());
 }
 
 TEST(GCodeReader, ReportsEveryBrokenLineAndAMissingFile) {
