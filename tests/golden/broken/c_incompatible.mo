@@ -26,7 +26,7 @@ equation
 end Incompatible;
 
 // Result:
-// broken/c_incompatible.mo:25:3: error[C001]: incompatible connectors in connect(a.p, b.f): {v, i} vs {phi, tau}
+// broken/c_incompatible.mo:25:3: error[C001]: incompatible connectors in connect(a.p, b.f): {i, v} vs {phi, tau}
 //  25 |   connect(a.p, b.f);
 //     |   ^~~~~~~~~~~~~~~~~
 // help: connected connectors need the same components (MLS 9.3)

@@ -45,12 +45,12 @@ end ConnectArrays;
 //   b.p[2].v = 2;
 //   c.p[1].v = 1;
 //   c.p[2].v = 2;
+//   a.p[1].i + b.p[1].i + c.p[1].i = 0.0;
 //   a.p[1].v = b.p[1].v;
 //   a.p[1].v = c.p[1].v;
-//   a.p[1].i + b.p[1].i + c.p[1].i = 0.0;
+//   a.p[2].i + b.p[2].i + c.p[2].i = 0.0;
 //   a.p[2].v = b.p[2].v;
 //   a.p[2].v = c.p[2].v;
-//   a.p[2].i + b.p[2].i + c.p[2].i = 0.0;
 // end ConnectArrays;
 // exit: 0
 // endResult

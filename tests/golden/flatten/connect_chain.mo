@@ -52,12 +52,12 @@ end Chain;
 //   sp[2].a.f + sp[2].b.f = 0;
 //   sp[3].a.f = sp[3].c * (sp[3].a.s - sp[3].b.s);
 //   sp[3].a.f + sp[3].b.f = 0;
-//   left.s = sp[1].a.s;
 //   -left.f + sp[1].a.f = 0.0;
-//   sp[1].b.s = sp[2].a.s;
+//   left.s = sp[1].a.s;
 //   sp[1].b.f + sp[2].a.f = 0.0;
-//   sp[2].b.s = sp[3].a.s;
+//   sp[1].b.s = sp[2].a.s;
 //   sp[2].b.f + sp[3].a.f = 0.0;
+//   sp[2].b.s = sp[3].a.s;
 //   sp[3].b.f = 0.0;
 // end Chain;
 // exit: 0

@@ -32,8 +32,8 @@ end CI;
 //   Real c.p.v;
 //   Real c.p.i;
 // equation
-//   a.p.v = b.p.v;
 //   a.p.i + b.p.i = 0.0;
+//   a.p.v = b.p.v;
 //   c.p.i = 0.0;
 // end CI;
 // exit: 0

@@ -54,12 +54,12 @@ end Circuit;
 //   w.r.p.v - w.r.n.v = w.r.R * w.r.p.i;
 //   w.r.p.i + w.r.n.i = 0;
 //   g.p.v = 0;
-//   w.n.v = g.p.v;
 //   w.n.i + g.p.i = 0.0;
-//   w.p.v = w.r.p.v;
+//   w.n.v = g.p.v;
 //   -w.p.i + w.r.p.i = 0.0;
-//   w.r.n.v = w.n.v;
+//   w.p.v = w.r.p.v;
 //   w.r.n.i - w.n.i = 0.0;
+//   w.r.n.v = w.n.v;
 //   w.p.i = 0.0;
 // end Circuit;
 // exit: 0

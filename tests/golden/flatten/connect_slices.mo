@@ -53,12 +53,12 @@ end ConnectSlices;
 //   Real x.n.v;
 //   Real x.n.i;
 // equation
-//   m.p[1].v = k.p[2].v;
 //   m.p[1].i + k.p[2].i = 0.0;
-//   m.p[2].v = k.p[3].v;
+//   m.p[1].v = k.p[2].v;
 //   m.p[2].i + k.p[3].i = 0.0;
-//   x.p.v = x.n.v;
+//   m.p[2].v = k.p[3].v;
 //   -x.p.i - x.n.i = 0.0;
+//   x.p.v = x.n.v;
 //   m.b.f[1] = 0.0;
 //   m.b.f[2] = 0.0;
 //   k.p[1].i = 0.0;

@@ -26,10 +26,10 @@ end ConnectorWithArray;
 //   Real y.b.f[2];
 // equation
 //   x.b.v = {1, 2};
-//   x.b.v[1] = y.b.v[1];
-//   x.b.v[2] = y.b.v[2];
 //   x.b.f[1] + y.b.f[1] = 0.0;
 //   x.b.f[2] + y.b.f[2] = 0.0;
+//   x.b.v[1] = y.b.v[1];
+//   x.b.v[2] = y.b.v[2];
 // end ConnectorWithArray;
 // exit: 0
 // endResult

@@ -44,8 +44,8 @@ end Syntax;
 //   der(c) = -c;
 //   d = {1, 2};
 //   e = d;
-//   p1.p.v = p2.p.v;
 //   p1.p.i + p2.p.i = 0.0;
+//   p1.p.v = p2.p.v;
 // end Syntax;
 // exit: 0
 // endResult

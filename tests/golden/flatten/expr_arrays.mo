@@ -21,7 +21,7 @@ end ExprArrays;
 //   Real s[2] = v[2:3];
 //   Real t = v[4];
 //   Real u[2] = m[:, 1];
-//   Real w = m[2, end - 1];
+//   Real w = m[2, 2 - 1];
 //   Real q[3] = {i ^ 2 for i in 1:3};
 //   Real row[1, 2] = [5, 6];
 // end ExprArrays;

@@ -41,8 +41,8 @@ end ExtendsNested;
 //   Real y = gain * sub.p.v;
 // equation
 //   sub.p.v = sub.k;
-//   sub.p.v = port.v;
 //   sub.p.i - port.i = 0.0;
+//   sub.p.v = port.v;
 // end ExtendsNested;
 // exit: 0
 // endResult

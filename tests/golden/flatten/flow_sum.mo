@@ -37,9 +37,9 @@ end FlowSum;
 //   a.p.v = a.R * a.p.i;
 //   b.p.v = b.R * b.p.i;
 //   c.p.v = c.R * c.p.i;
+//   a.p.i + b.p.i + c.p.i = 0.0;
 //   a.p.v = b.p.v;
 //   a.p.v = c.p.v;
-//   a.p.i + b.p.i + c.p.i = 0.0;
 // end FlowSum;
 // exit: 0
 // endResult
