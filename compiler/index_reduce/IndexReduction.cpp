@@ -40,6 +40,9 @@ class Reducer {
     r_.nodes.push_back({variable, order, -1, lower});
     r_.nodeIndex[{variable, order}] = id;
     if (lower >= 0) r_.nodes[static_cast<std::size_t>(lower)].derivative = id;
+    // Only highest derivatives are unknowns for Pantelides' matching.
+    allowed_.push_back(1);
+    if (lower >= 0) allowed_[static_cast<std::size_t>(lower)] = 0;
     graph_.unknownCount = static_cast<int>(r_.nodes.size());
     matching_.equationOfUnknown.resize(r_.nodes.size(), match::kUnmatched);
     return id;
@@ -225,11 +228,11 @@ class Reducer {
   bool pantelides() {
     int original = graph_.equationCount();
     match::SearchMarks marks;
+    allowed_ = highestNodes();  // ensureNode keeps it up to date as derivative nodes appear
     for (int k = 0; k < original; ++k) {
       int i = k;
       while (true) {
-        std::vector<char> allowed = highestNodes();
-        if (match::augment(graph_, matching_, i, allowed, marks)) break;
+        if (match::augment(graph_, matching_, i, allowed_, marks)) break;
         std::vector<int> coloredEquations = marks.visitedEquations;
         std::vector<int> coloredNodes = marks.visitedUnknowns;
         for (int e : coloredEquations) {
@@ -367,6 +370,7 @@ class Reducer {
   DiagnosticSink& sink_;
   match::BipartiteGraph graph_;
   match::Matching matching_;
+  std::vector<char> allowed_;  // per node: the highest derivative of its variable
 };
 
 }  // namespace

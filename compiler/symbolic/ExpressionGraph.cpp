@@ -65,10 +65,16 @@ NodeId ExpressionGraph::intern(Node node) {
 }
 
 NodeId ExpressionGraph::constant(double value) {
+  // 0 and 1 are asked for constantly by differentiation: skip the hash lookup for them.
+  if (value == 0 && zero_ != kNone) return zero_;
+  if (value == 1 && one_ != kNone) return one_;
   Node n;
   n.op = Op::Constant;
   n.value = value == 0 ? 0.0 : value;  // one zero, not +0 and -0
-  return intern(std::move(n));
+  NodeId id = intern(std::move(n));
+  if (value == 0) zero_ = id;
+  if (value == 1) one_ = id;
+  return id;
 }
 
 NodeId ExpressionGraph::variable(std::uint32_t index, std::uint32_t order) {

@@ -103,6 +103,9 @@ class ExpressionGraph {
   struct KeyEqual {
     bool operator()(const Node& a, const Node& b) const;
   };
+  static constexpr NodeId kNone = static_cast<NodeId>(-1);
+  NodeId zero_ = kNone;
+  NodeId one_ = kNone;
   std::vector<Node> nodes_;
   std::unordered_map<Node, NodeId, KeyHash, KeyEqual> interned_;
   std::unordered_map<NodeId, NodeId> timeDerivatives_;
