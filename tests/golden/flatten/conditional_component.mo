@@ -1,7 +1,6 @@
 // vmtc: flatten -m ConditionalComponent
-// A conditional component with a false condition vanishes with its equations; one with a true
-// condition is kept and connected (MLS 4.4.5). (Removal of connect() equations that name a
-// disabled component is broken: see BUGS.md.)
+// A conditional component with a false condition vanishes with its equations and the connect()
+// equations that name it; one with a true condition is kept and connected (MLS 4.4.5).
 connector Pin
   Real v;
   flow Real i;
@@ -23,6 +22,7 @@ model ConditionalComponent
   Res c;
 equation
   connect(a.n, c.p);
+  connect(b.n, c.p);
 end ConditionalComponent;
 
 // Result:

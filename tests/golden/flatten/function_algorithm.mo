@@ -1,6 +1,6 @@
 // vmtc: flatten -m FunctionAlgorithm
 // A function with protected locals and an algorithm with if/elseif/else, for, while and return
-// (MLS 11.2, 12.2). (Array inputs cannot be subscripted in vmtc yet: see BUGS.md.)
+// (MLS 11.2, 12.2). (The array-input variant is function_array_input.mo.)
 function clampSum
   input Real x;
   input Integer n;

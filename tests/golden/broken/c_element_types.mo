@@ -1,0 +1,29 @@
+// vmtc: flatten -m CT
+// Matched connector elements need the same primitive type (MLS 9.3): Real vs Integer.
+connector CA
+  Real v;
+end CA;
+connector CB
+  Integer v;
+end CB;
+model MA
+  CA c;
+end MA;
+model MB
+  CB c;
+end MB;
+model CT
+  MA a;
+  MB b;
+equation
+  connect(a.c, b.c);
+end CT;
+
+// Result:
+// broken/c_element_types.mo:19:3: error[C006]: 'a.c.v' is Real but 'b.c.v' is Integer
+//  19 |   connect(a.c, b.c);
+//     |   ^~~~~~~~~~~~~~~~~
+// help: connected connector elements need the same type (MLS 9.3)
+// 1 error found
+// exit: 1
+// endResult
