@@ -1,7 +1,12 @@
 add_subdirectory(compiler)
 add_subdirectory(machining)
+add_subdirectory(runtime)
 
 # Golden-file tests: one ctest test per .mo file under tests/golden/<suite>/.
+# Debian's python3 carries python3-scipy (installed by scripts/setup); prefer it over others on PATH.
+if(EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 file(GLOB golden_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*/*.mo)
 foreach(file IN LISTS golden_files)
@@ -14,3 +19,9 @@ option(VMT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(VMT_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# End-to-end tests: vmtc simulate against analytic or independent references (tests/e2e).
+foreach(case rlc cascade gear pendulum robertson)
+  add_test(NAME e2e/${case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_e2e.py $<TARGET_FILE:vmtc> ${case})
+  set_tests_properties(e2e/${case} PROPERTIES ENVIRONMENT "VMT_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
+endforeach()

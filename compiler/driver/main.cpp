@@ -233,11 +233,27 @@ int main(int argc, char** argv) {
   CLI::App* build = app.add_subcommand("build", "compile the model to an executable (simulate it with its own options)");
   addModelOptions(build);
   build->add_option("-o,--output", options.output, "the executable to write (default: the model name)");
-  CLI::App* simulate = app.add_subcommand("simulate", "build (cached) and run the model; other options go to the model executable");
+  CLI::App* simulate = app.add_subcommand("simulate", "build (cached) and run the model");
   addModelOptions(simulate);
-  simulate->allow_extras();
-  simulate->footer("Model options: --start-time T0 --stop-time T --interval DT | --intervals N --tolerance RTOL\n"
-                   "  -p name=value (repeatable) -r out.mat|out.csv --vars REGEX");
+  // These go to the model executable unchanged (its own --help lists them too).
+  std::vector<std::pair<std::string, std::string>> forwarded;
+  auto forward = [&](const std::string& flags, const std::string& option, const std::string& help) {
+    simulate->add_option_function<std::vector<std::string>>(
+        flags, [&forwarded, option](const std::vector<std::string>& values) {
+          for (const std::string& v : values) forwarded.emplace_back(option, v);
+        }, help);
+  };
+  forward("--start-time", "--start-time", "start time T0 (default: experiment annotation)");
+  forward("--stop-time", "--stop-time", "stop time T");
+  forward("--interval", "--interval", "output interval DT");
+  forward("--intervals", "--intervals", "number of output intervals N");
+  forward("--tolerance", "--tolerance", "relative tolerance");
+  forward("--max-step", "--max-step", "largest solver step");
+  forward("-p,--parameter", "-p", "name=value: change a parameter without recompiling (repeatable)");
+  forward("-r,--result", "-r", "result file: out.mat (MAT v4) or out.csv");
+  forward("--vars", "--vars", "regular expression selecting the variables written");
+  bool quiet = false;
+  simulate->add_flag("--quiet", quiet, "no progress bar and statistics");
   CLI::App* check = app.add_subcommand("check", "report counts, balance, index, states and system sizes");
   addModelOptions(check);
   check->add_flag("--timings", options.timings, "print the time of each structural analysis pass");
@@ -257,7 +273,11 @@ int main(int argc, char** argv) {
     if (*flatten) return runFlatten(options);
     if (*build) return runBuild(options);
     if (*simulate) {
-      options.runArguments = simulate->remaining();
+      for (const auto& [option, value] : forwarded) {
+        options.runArguments.push_back(option);
+        options.runArguments.push_back(value);
+      }
+      if (quiet) options.runArguments.push_back("--quiet");
       return runSimulate(options);
     }
     if (*check) return runCheck(options);

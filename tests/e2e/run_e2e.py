@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""End-to-end tests: compile a model with vmtc, simulate it, compare with an independent reference.
+
+Each case names its reference: an analytic solution, a published benchmark value, or an
+independent solve (scipy's solve_ivp on a different formulation). Usage:
+    run_e2e.py VMTC CASE      (CASE: rlc, cascade, gear, pendulum, robertson, mat)
+"""
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def simulate(vmtc, model, result, *options):
+    command = [vmtc, "simulate", os.path.join(HERE, model + ".mo"), "-m", model, "-r", result, "--quiet", *options]
+    run = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    if run.returncode != 0:
+        sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
+    with open(result) as f:
+        rows = list(csv.reader(f))
+    names = rows[0]
+    return [dict(zip(names, map(float, r))) for r in rows[1:]]
+
+
+def check(label, actual, expected, tolerance):
+    if not abs(actual - expected) <= tolerance:
+        sys.exit(f"{label}: {actual!r} differs from the reference {expected!r} by more than {tolerance}")
+
+
+def rlc(vmtc, tmp):
+    # Reference: the step response of a series RLC circuit (any circuits textbook):
+    # alpha = R/(2L), w0 = 1/sqrt(LC), wd = sqrt(w0^2 - alpha^2),
+    # vC = V (1 - exp(-alpha t) (cos wd t + alpha/wd sin wd t)), i = V/(L wd) exp(-alpha t) sin wd t.
+    R, L, C, V = 10, 0.1, 1e-3, 10
+    alpha, w0 = R / (2 * L), 1 / math.sqrt(L * C)
+    wd = math.sqrt(w0 ** 2 - alpha ** 2)
+    rows = simulate(vmtc, "RLCSeries", os.path.join(tmp, "rlc.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"vC({t})", r["vC"], V * (1 - math.exp(-alpha * t) * (math.cos(wd * t) + alpha / wd * math.sin(wd * t))), 1e-4)
+        check(f"i({t})", r["i"], V / (L * wd) * math.exp(-alpha * t) * math.sin(wd * t), 1e-5)
+    return len(rows)
+
+
+def cascade(vmtc, tmp):
+    # Reference: x_i(t) = t^(i-1)/(i-1)! exp(-t), the closed form of the cascade (Laplace transform
+    # 1/(s+1)^i of the impulse-free initial value problem).
+    rows = simulate(vmtc, "Cascade", os.path.join(tmp, "cascade.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"x1({t})", r["x1"], math.exp(-t), 1e-6)
+        for i in range(1, 10):  # x[i] is the (i+1)-th stage
+            check(f"x[{i}]({t})", r[f"x[{i}]"], t ** i / math.factorial(i) * math.exp(-t), 1e-6)
+    return len(rows)
+
+
+def gear(vmtc, tmp):
+    # Reference: eliminating tau, (J2 + J1 ratio^2) w2' = ratio T, so from rest
+    # phi2 = ratio T / (J2 + J1 ratio^2) t^2 / 2 and phi1 = ratio phi2.
+    J1, J2, ratio, T = 1, 2, 3, 1
+    a2 = ratio * T / (J2 + J1 * ratio ** 2)
+    rows = simulate(vmtc, "Gear", os.path.join(tmp, "gear.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"phi2({t})", r["phi2"], a2 * t * t / 2, 1e-6)
+        check(f"phi1({t})", r["phi1"], ratio * a2 * t * t / 2, 1e-6)
+        check(f"tau({t})", r["tau"], J2 * a2 / ratio, 1e-6)
+    return len(rows)
+
+
+def pendulum(vmtc, tmp):
+    # Reference: an independent solve of the angle form theta'' = -(g/L) sin(theta) with scipy
+    # (theta from the downward vertical; released at theta = pi/2 at rest), x = L sin theta,
+    # y = -L cos theta.
+    from scipy.integrate import solve_ivp
+    L, g = 1.0, 9.81
+    rows = simulate(vmtc, "Pendulum", os.path.join(tmp, "pendulum.csv"))
+    times = [r["time"] for r in rows]
+    reference = solve_ivp(lambda t, s: [s[1], -g / L * math.sin(s[0])], (0, times[-1]), [math.pi / 2, 0],
+                          t_eval=times, rtol=1e-11, atol=1e-12)
+    for r, theta in zip(rows, reference.y[0]):
+        check(f"x({r['time']})", r["x"], L * math.sin(theta), 1e-5)
+        check(f"y({r['time']})", r["y"], -L * math.cos(theta), 1e-5)
+    return len(rows)
+
+
+def robertson(vmtc, tmp):
+    # Reference: SUNDIALS examples/ida/serial/idaRoberts_dns.out (y at t = 0.4, 4, 40, 400), printed
+    # there to 5 significant digits; compared to 0.2 % (the example runs at rtol 1e-4).
+    reference = {0.4: (9.8517e-01, 3.3864e-05, 1.4794e-02), 4.0: (9.0552e-01, 2.2405e-05, 9.4459e-02),
+                 40.0: (7.1583e-01, 9.1856e-06, 2.8416e-01), 400.0: (4.5052e-01, 3.2229e-06, 5.4947e-01)}
+    rows = simulate(vmtc, "Robertson", os.path.join(tmp, "robertson.csv"), "--interval", "0.4")
+    by_time = {round(r["time"], 6): r for r in rows}
+    for t, values in reference.items():
+        r = by_time[round(t, 6)]
+        for name, value in zip(("y1", "y2", "y3"), values):
+            check(f"{name}({t})", r[name], value, 2e-3 * value)
+    return len(reference)
+
+
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson}
+
+if __name__ == "__main__":
+    vmtc, case = sys.argv[1], sys.argv[2]
+    with tempfile.TemporaryDirectory() as tmp:
+        count = CASES[case](os.path.abspath(vmtc), tmp)
+    print(f"{case}: {count} points match the reference")
