@@ -1,4 +1,4 @@
-// SweptVolumeRemoval: closed-form ray / swept-solid intervals (see the header for the cases).
+// SweptVolumeRemoval: ray / swept-solid intervals, closed form or convex search (see the header).
 //
 // Notation: the tool axis is world axis m with sign sigma; the plane perpendicular to it has world
 // axes (p1, p2) = (m+1, m+2) mod 3, and 2-D vectors below are (x_p1, x_p2). A ray of the grid along

@@ -26,26 +26,35 @@ std::vector<AngleInterval> unwrapped(const EngagementSlice& slice) {
   return arcs;
 }
 
+/// Removes the straight move from -> to, then computes the engagement at `to` with that feed.
+ToolEngagement cutAndEngage(DexelWorkpiece& workpiece, const CuttingTool& tool, const Vector3& axis,
+                            const Vector3& from, const Vector3& to) {
+  removeLinearMove(workpiece, tool, axis, from, to);
+  const EngagementCalculator calculator(tool, EngagementSettings{});
+  ToolEngagement engagement = calculator.makeEngagement();
+  calculator.compute(workpiece, ToolPose{to, axis}, to - from, engagement);
+  return engagement;
+}
+
 /// Cuts from outside the stock to x = 30 along +x at y = 20, tip at z = 2 (8 mm below the top).
 ToolEngagement engagementAfterCut(const CuttingTool& tool, const Vector3& stockMin, const Vector3& stockMax,
                                   double resolution) {
   DexelWorkpiece workpiece = DexelWorkpiece::box(stockMin, stockMax, resolution);
-  const Vector3 end(30, 20, 2);
-  removeLinearMove(workpiece, tool, Vector3::UnitZ(), {-10, 20, 2}, end);
-  const EngagementCalculator calculator(tool, EngagementSettings{});
-  ToolEngagement engagement = calculator.makeEngagement();
-  calculator.compute(workpiece, ToolPose{end, Vector3::UnitZ()}, Vector3::UnitX(), engagement);
-  return engagement;
+  return cutAndEngage(workpiece, tool, Vector3::UnitZ(), {-10, 20, 2}, {30, 20, 2});
 }
 
-void expectSingleArc(const ToolEngagement& engagement, double entry, double exit, double tolerance,
-                     const std::string& label) {
+/// Every slice below `depth` engages exactly [entry, exit], within `angularResolution_mm` / rho
+/// (a sample may fall on the wrong side of a wall by half a cell, h / (2 rho), and the probe ray's
+/// offset adds as much again: 1.5 h covers both); slices above see nothing.
+void expectSingleArc(const ToolEngagement& engagement, double depth, double entry, double exit,
+                     double angularResolution_mm, const std::string& label) {
   for (const EngagementSlice& slice : engagement.slices) {
     const std::vector<AngleInterval> arcs = unwrapped(slice);
-    if (slice.height_mm > 8.0) {
+    if (slice.height_mm > depth) {
       EXPECT_TRUE(arcs.empty()) << label << " above the stock at h=" << slice.height_mm;
       continue;
     }
+    const double tolerance = angularResolution_mm / slice.radius_mm;
     ASSERT_EQ(arcs.size(), 1u) << label << " h=" << slice.height_mm;
     EXPECT_NEAR(arcs[0].entry, entry, tolerance) << label << " entry, h=" << slice.height_mm;
     EXPECT_NEAR(arcs[0].exit, exit, tolerance) << label << " exit, h=" << slice.height_mm;
@@ -55,9 +64,6 @@ void expectSingleArc(const ToolEngagement& engagement, double entry, double exit
 TEST(EngagementCalculator, UpAndDownMillingImmersionAngles) {
   const double resolution = 0.1;
   const double radius = 5.0;
-  // A sample may fall on the wrong side of a wall by up to half a cell: h / (2 R) rad, and the same
-  // again for the probe ray's offset; 1.5 h / R covers both.
-  const double tolerance = 1.5 * resolution / radius;
   for (double helix : {0.0, 30.0}) {
     const CuttingTool tool(ToolShape::Flat, 2 * radius, 3, helix, 20.0);
     for (double fraction : {0.25, 0.5, 0.75}) {
@@ -65,17 +71,17 @@ TEST(EngagementCalculator, UpAndDownMillingImmersionAngles) {
       const double swept = std::acos(1.0 - 2.0 * ae / (2 * radius));
       const std::string label = "ae/D=" + std::to_string(fraction) + " helix=" + std::to_string(helix);
       // Up milling: the material is on the +y side (phi = 0 points along axis x feed = +y).
-      expectSingleArc(engagementAfterCut(tool, {0, 20 + radius - ae, 0}, {60, 40, 10}, resolution), 0.0, swept,
-                      tolerance, "up " + label);
-      expectSingleArc(engagementAfterCut(tool, {0, 0, 0}, {60, 20 - radius + ae, 10}, resolution), kPi - swept, kPi,
-                      tolerance, "down " + label);
+      expectSingleArc(engagementAfterCut(tool, {0, 20 + radius - ae, 0}, {60, 40, 10}, resolution), 8.0, 0.0, swept,
+                      1.5 * resolution, "up " + label);
+      expectSingleArc(engagementAfterCut(tool, {0, 0, 0}, {60, 20 - radius + ae, 10}, resolution), 8.0, kPi - swept,
+                      kPi, 1.5 * resolution, "down " + label);
     }
   }
 }
 
 TEST(EngagementCalculator, SlotEngagesHalfTheCircle) {
   const CuttingTool tool(ToolShape::Flat, 10.0, 4, 45.0, 20.0);
-  expectSingleArc(engagementAfterCut(tool, {0, 0, 0}, {60, 40, 10}, 0.1), 0.0, kPi, 1.5 * 0.1 / 5.0, "slot");
+  expectSingleArc(engagementAfterCut(tool, {0, 0, 0}, {60, 40, 10}, 0.1), 8.0, 0.0, kPi, 1.5 * 0.1, "slot");
 }
 
 // Nothing assumes the feed along +x or the axis along +z. Feed along +y: phi = 0 points along
@@ -83,37 +89,13 @@ TEST(EngagementCalculator, SlotEngagesHalfTheCircle) {
 // (axis +y, cutting into the y = 40 face 8 mm deep) slotting along +x engages [0, pi].
 TEST(EngagementCalculator, OtherFeedDirectionsAndToolAxes) {
   const CuttingTool tool(ToolShape::Flat, 10.0, 3, 30.0, 20.0);
-  const double ae = 2.5, tolerance = 1.5 * 0.1 / 5.0;
-  {
-    DexelWorkpiece workpiece = DexelWorkpiece::box({0, 0, 0}, {30 - 5 + ae, 60, 10}, 0.1);
-    const Vector3 end(30, 30, 2);
-    removeLinearMove(workpiece, tool, Vector3::UnitZ(), {30, -10, 2}, end);
-    const EngagementCalculator calculator(tool, EngagementSettings{});
-    ToolEngagement engagement = calculator.makeEngagement();
-    calculator.compute(workpiece, ToolPose{end, Vector3::UnitZ()}, Vector3::UnitY(), engagement);
-    const std::vector<AngleInterval> arcs = unwrapped(engagement.slices[3]);
-    ASSERT_EQ(arcs.size(), 1u);
-    EXPECT_NEAR(arcs[0].entry, 0.0, tolerance);
-    EXPECT_NEAR(arcs[0].exit, std::acos(1.0 - 2.0 * ae / 10.0), tolerance);
-  }
-  {
-    DexelWorkpiece workpiece = DexelWorkpiece::box({0, 0, 0}, {60, 40, 40}, 0.1);
-    const Vector3 end(30, 32, 20);
-    removeLinearMove(workpiece, tool, Vector3::UnitY(), {-10, 32, 20}, end);
-    const EngagementCalculator calculator(tool, EngagementSettings{});
-    ToolEngagement engagement = calculator.makeEngagement();
-    calculator.compute(workpiece, ToolPose{end, Vector3::UnitY()}, Vector3::UnitX(), engagement);
-    for (const EngagementSlice& slice : engagement.slices) {
-      const std::vector<AngleInterval> arcs = unwrapped(slice);
-      if (slice.height_mm > 8.0) {
-        EXPECT_TRUE(arcs.empty()) << "h=" << slice.height_mm;
-        continue;
-      }
-      ASSERT_EQ(arcs.size(), 1u) << "h=" << slice.height_mm;
-      EXPECT_NEAR(arcs[0].entry, 0.0, tolerance);
-      EXPECT_NEAR(arcs[0].exit, kPi, tolerance);
-    }
-  }
+  const double ae = 2.5;
+  DexelWorkpiece alongY = DexelWorkpiece::box({0, 0, 0}, {30 - 5 + ae, 60, 10}, 0.1);
+  expectSingleArc(cutAndEngage(alongY, tool, Vector3::UnitZ(), {30, -10, 2}, {30, 30, 2}), 8.0, 0.0,
+                  std::acos(1.0 - 2.0 * ae / 10.0), 1.5 * 0.1, "feed +y");
+  DexelWorkpiece horizontal = DexelWorkpiece::box({0, 0, 0}, {60, 40, 40}, 0.1);
+  expectSingleArc(cutAndEngage(horizontal, tool, Vector3::UnitY(), {-10, 32, 20}, {30, 32, 20}), 8.0, 0.0, kPi,
+                  1.5 * 0.1, "horizontal spindle");
 }
 
 // Ball and bull-nose cutters slotting 3 mm deep: on every slice below the top face the slot
@@ -123,22 +105,8 @@ TEST(EngagementCalculator, RoundedCuttersSlot) {
   const CuttingTool bull(ToolShape::BullNose, 10.0, 4, 30.0, 20.0, 2.0);
   for (const CuttingTool& tool : {ball, bull}) {
     DexelWorkpiece workpiece = DexelWorkpiece::box({0, 0, 0}, {60, 40, 10}, 0.1);
-    const Vector3 end(30, 20, 7);
-    removeLinearMove(workpiece, tool, Vector3::UnitZ(), {-10, 20, 7}, end);
-    const EngagementCalculator calculator(tool, EngagementSettings{});
-    ToolEngagement engagement = calculator.makeEngagement();
-    calculator.compute(workpiece, ToolPose{end, Vector3::UnitZ()}, Vector3::UnitX(), engagement);
-    for (const EngagementSlice& slice : engagement.slices) {
-      const std::vector<AngleInterval> arcs = unwrapped(slice);
-      if (slice.height_mm > 3.0) {
-        EXPECT_TRUE(arcs.empty()) << tool.describe() << " h=" << slice.height_mm;
-        continue;
-      }
-      const double tolerance = 1.5 * 0.1 / slice.radius_mm;
-      ASSERT_EQ(arcs.size(), 1u) << tool.describe() << " h=" << slice.height_mm;
-      EXPECT_NEAR(arcs[0].entry, 0.0, tolerance) << tool.describe() << " h=" << slice.height_mm;
-      EXPECT_NEAR(arcs[0].exit, kPi, tolerance) << tool.describe() << " h=" << slice.height_mm;
-    }
+    expectSingleArc(cutAndEngage(workpiece, tool, Vector3::UnitZ(), {-10, 20, 7}, {30, 20, 7}), 3.0, 0.0, kPi,
+                    1.5 * 0.1, tool.describe());
   }
 }
 
@@ -149,11 +117,7 @@ TEST(EngagementCalculator, SeveralArcsPerSlice) {
   DexelWorkpiece workpiece = DexelWorkpiece::box({0, 0, 0}, {60, 40, 10}, 0.1);
   const CuttingTool slotter(ToolShape::Flat, 4.0, 2, 30.0, 20.0);
   removeLinearMove(workpiece, slotter, Vector3::UnitZ(), {-10, 20, 2}, {70, 20, 2});
-  const Vector3 end(30, 20, 2);
-  removeLinearMove(workpiece, tool, Vector3::UnitZ(), {-10, 20, 2}, end);
-  const EngagementCalculator calculator(tool, EngagementSettings{});
-  ToolEngagement engagement = calculator.makeEngagement();
-  calculator.compute(workpiece, ToolPose{end, Vector3::UnitZ()}, Vector3::UnitX(), engagement);
+  const ToolEngagement engagement = cutAndEngage(workpiece, tool, Vector3::UnitZ(), {-10, 20, 2}, {30, 20, 2});
   const double wall = std::acos(2.0 / 5.0);
   const double tolerance = 1.5 * 0.1 / 5.0;
   const std::vector<AngleInterval> arcs = unwrapped(engagement.slices[5]);
