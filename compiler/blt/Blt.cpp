@@ -105,7 +105,12 @@ bool sortBlocks(dae::Dae& dae, const IndexReduction& reduced, Blt& result, Diagn
     if (component.size() == 1) {
       const auto& node = reduced.nodes[static_cast<std::size_t>(block.unknowns[0])];
       dae::NodeId residual = reduced.equations[static_cast<std::size_t>(component[0])].residual;
-      dae::NodeId slope = g.partial(residual, node.variable, node.order);
+      dae::NodeId slope = g.constant(0);
+      try {
+        slope = g.partial(residual, node.variable, node.order);
+      } catch (const symbolic::DifferentiationError&) {
+        // Through a function without a derivative: not solved explicitly, left to the solver.
+      }
       bool freeOfUnknown = true;
       g.variables(slope, [&](std::uint32_t v, std::uint32_t order) {
         if (v == node.variable && order == node.order) freeOfUnknown = false;

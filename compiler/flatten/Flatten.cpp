@@ -594,6 +594,13 @@ class Flattener {
           for (const ast::Equation& body : branch.body) equation(body, env, iterators, flatBranch.body);
           kept.branches.push_back(std::move(flatBranch));
         }
+        for (const auto& branch : eq.branches) {
+          for (const ast::Equation& body : branch.body) {
+            if (!kept.branches.empty() && body.kind == ast::EquationKind::Connect)
+              throw UserError{"F012", body.span, "connect() inside an if-equation whose condition is not a parameter expression",
+                              "connections are fixed before simulation: make the condition a parameter expression (MLS 8.3.4)"};
+          }
+        }
         if (!kept.branches.empty()) out.push_back(std::move(kept));
         return;
       }
@@ -623,7 +630,9 @@ class Flattener {
         throw UserError{"T004", condition.span, "if-equation condition must be a Boolean, got " + instantiate::describe(v), ""};
       return v.boolean;
     } catch (const UserError& err) {
-      if (err.code == "T007" || err.code == "T009") return std::nullopt;
+      // Not a parameter expression (a variable, time, initial(), sample(), a user function): the
+      // if-equation stays and is decided during simulation.
+      if (err.code == "T007" || err.code == "T009" || err.code == "T010") return std::nullopt;
       throw;
     }
   }

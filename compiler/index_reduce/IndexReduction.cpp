@@ -52,7 +52,13 @@ class Reducer {
   std::vector<int> incidence(NodeId residual) {
     std::vector<int> nodes;
     dae_.graph.variables(residual, [&](std::uint32_t v, std::uint32_t order) {
-      if (!dae_.graph.isConstant(dae_.graph.partial(residual, v, order), 0)) nodes.push_back(ensureNode(v, order));
+      bool incident = true;
+      try {
+        incident = !dae_.graph.isConstant(dae_.graph.partial(residual, v, order), 0);
+      } catch (const symbolic::DifferentiationError&) {
+        // A call without a known derivative (a user function): the variable counts as present.
+      }
+      if (incident) nodes.push_back(ensureNode(v, order));
     });
     std::sort(nodes.begin(), nodes.end());
     return nodes;

@@ -333,6 +333,23 @@ ModNode Instantiator::splitForIndex(const ModNode& mod, const std::vector<long l
           const auto& row = c.rows.at(static_cast<std::size_t>(index[k] - 1));
           current = row.at(static_cast<std::size_t>(index[k + 1] - 1));
           ++k;
+        } else if (c.kind == ExprKind::Ref && !c.path.back().subscripts.empty()) {
+          // ks[2:3] or M[:, 1]: split the constant value (a subscript cannot simply be appended).
+          Value whole;
+          try {
+            whole = evaluate(c, mod.env, {});
+          } catch (const UserError&) {
+            throw UserError{"U001", c.span, "not supported: a subscripted non-constant array as a non-each modification of a component array",
+                            "write an array constructor {..} with one value per element, or use 'each'"};
+          }
+          for (std::size_t j = k; j < index.size(); ++j) {
+            if (whole.kind != Value::Kind::Array || index[j] > static_cast<long long>(whole.elements.size()))
+              throw UserError{"T001", c.span, "modification value does not match the size of the component array", ""};
+            Value element = whole.elements[static_cast<std::size_t>(index[j] - 1)];
+            whole = element;
+          }
+          current = toExpr(whole, c.span);
+          break;
         } else if (c.kind == ExprKind::Ref) {
           auto copy = std::make_shared<Expr>(c);
           for (std::size_t j = k; j < index.size(); ++j) {

@@ -33,5 +33,11 @@ end BallScrewDrive;
 //   state candidates: 9
 //   equations:        62 (0 initial)
 //   balanced:         yes
+//   aliases removed:  38
+//   index:            2 (4 equations differentiated)
+//   states:           7: motor.rotor.w, coupling.phi_rel, screwInertia.w, ballScrew.shaftTorsion.phi_rel, ballScrew.screw.flangeR.phi, ballScrew.axialCompliance.s_rel, table.v
+//   dummy derivatives: 4: der(motor.rotor.phi), der(screwInertia.phi), der(table.s), der(ballScrew.screw.flangeT.s)
+//   blocks:           21 (20 explicit assignments)
+//   implicit system:  8 equations, 1 algebraic loops (largest 8)
 // exit: 0
 // endResult

@@ -12,5 +12,11 @@
 //   state candidates: 1
 //   equations:        20 (1 initial)
 //   balanced:         yes
+//   aliases removed:  12
+//   index:            1 (0 equations differentiated)
+//   states:           1: velocityController.x
+//   dummy derivatives: 0: none
+//   blocks:           8 (8 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

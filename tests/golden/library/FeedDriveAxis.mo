@@ -15,5 +15,15 @@
 //   state candidates: 8
 //   equations:        95 (1 initial)
 //   balanced:         yes
+//   aliases removed:  53
+//   index:            2 (2 equations differentiated)
+//   states:           5: controller.velocityController.x, carriage.v, slideCompliance.s_rel, table.v, guideFriction.s_rel
+//   dummy derivatives: 2: der(carriage.s), der(table.s)
+//   blocks:           44 (44 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
+// /work/main/library/VMT/Mechanics/Translational/PartialRigid.mo:4:18: warning[S020]: 'carriage.s' has stateSelect = StateSelect.prefer but was not chosen as a state
+//  4 |   Units.Position s "absolute position of the component";
+//    |                  ^
+// help: the constraints leave fewer states than preferred; another variable of its constraint was chosen
 // exit: 0
 // endResult

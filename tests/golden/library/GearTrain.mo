@@ -4,14 +4,10 @@
 // Result:
 // class VMT.Examples.GearTrain "Servo motor with constant current driving a load inertia through a compliant gearbox"
 //   parameter Boolean motor.currentCommand = true "true: the input u is a current [A]; false: u is the force or torque command";
-//   parameter Real motor.k(min = 0) = motor.kT "motor constant: force (N/A) or torque (N.m/A) per ampere";
-//   parameter Real motor.effortMax(min = 0) = motor.tau_max "limit of the force or torque (from the peak current)";
+//   final parameter Real motor.k(min = 0) = motor.kT "motor constant: force (N/A) or torque (N.m/A) per ampere";
+//   final parameter Real motor.effortMax(min = 0) = motor.tau_max "limit of the force or torque (from the peak current)";
 //   Real motor.u "command: current [A] if currentCommand, else force [N] or torque [N.m]";
 //   Real motor.i(final quantity = "ElectricCurrent", final unit = "A") "motor current";
-//   Real motor.effortLimit.y "output signal";
-//   Real motor.effortLimit.u "input signal";
-//   parameter Real motor.effortLimit.uMax = motor.effortMax "upper limit";
-//   parameter Real motor.effortLimit.uMin = -motor.effortMax "lower limit";
 //   parameter Real motor.kT(final quantity = "TorqueConstant", final unit = "N.m/A", min = 0) = 1.2 "torque constant";
 //   parameter Real motor.tau_max(final quantity = "Torque", final unit = "N.m", min = 0) = 30 "torque limit (peak torque)";
 //   parameter Real motor.J_rotor(final quantity = "MomentOfInertia", final unit = "kg.m2", min = 0) = 0.0015 "rotor moment of inertia";
@@ -19,18 +15,6 @@
 //   Real motor.flange.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
 //   Real motor.tau(final quantity = "Torque", final unit = "N.m") "electromagnetic torque on the rotor";
 //   Real motor.w(final quantity = "AngularVelocity", final unit = "rad/s") "rotor angular velocity";
-//   Real motor.rotor.flange_a.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
-//   Real motor.rotor.flange_a.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
-//   Real motor.rotor.flange_b.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
-//   Real motor.rotor.flange_b.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
-//   Real motor.rotor.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg", start = 0, stateSelect = motor.rotor.stateSelect) "absolute rotation angle of the component";
-//   parameter Real motor.rotor.J(final quantity = "MomentOfInertia", final unit = "kg.m2", min = 0) = motor.J_rotor "moment of inertia";
-//   parameter StateSelect motor.rotor.stateSelect = StateSelect.default "priority of phi and w as states";
-//   Real motor.rotor.w(final quantity = "AngularVelocity", final unit = "rad/s", start = 0, stateSelect = motor.rotor.stateSelect) "absolute angular velocity";
-//   Real motor.rotor.a(final quantity = "AngularAcceleration", final unit = "rad/s2", start = 0) "absolute angular acceleration";
-//   Real motor.airGap.flange.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
-//   Real motor.airGap.flange.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
-//   Real motor.airGap.tau(unit = "N.m") "torque on the flange, positive in the direction of positive phi";
 //   Real current.y "output signal";
 //   parameter Real current.k = 5 "value of the output";
 //   Real gearbox.flange_a.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
@@ -46,7 +30,7 @@
 //   Real gearbox.inputInertia.flange_b.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
 //   Real gearbox.inputInertia.flange_b.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
 //   Real gearbox.inputInertia.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg", start = 0, stateSelect = gearbox.inputInertia.stateSelect) "absolute rotation angle of the component";
-//   parameter Real gearbox.inputInertia.J(final quantity = "MomentOfInertia", final unit = "kg.m2", min = 0) = gearbox.J_reflected "moment of inertia";
+//   final parameter Real gearbox.inputInertia.J(final quantity = "MomentOfInertia", final unit = "kg.m2", min = 0) = gearbox.J_reflected "moment of inertia";
 //   parameter StateSelect gearbox.inputInertia.stateSelect = StateSelect.default "priority of phi and w as states";
 //   Real gearbox.inputInertia.w(final quantity = "AngularVelocity", final unit = "rad/s", start = 0, stateSelect = gearbox.inputInertia.stateSelect) "absolute angular velocity";
 //   Real gearbox.inputInertia.a(final quantity = "AngularAcceleration", final unit = "rad/s2", start = 0) "absolute angular acceleration";
@@ -54,7 +38,7 @@
 //   Real gearbox.gear.flange_a.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
 //   Real gearbox.gear.flange_b.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
 //   Real gearbox.gear.flange_b.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
-//   parameter Real gearbox.gear.ratio = gearbox.ratio "transmission ratio, flange_a.phi/flange_b.phi (input speed over output speed)";
+//   final parameter Real gearbox.gear.ratio = gearbox.ratio "transmission ratio, flange_a.phi/flange_b.phi (input speed over output speed)";
 //   Real gearbox.outputCompliance.flange_a.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
 //   Real gearbox.outputCompliance.flange_a.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
 //   Real gearbox.outputCompliance.flange_b.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
@@ -63,8 +47,8 @@
 //   Real gearbox.outputCompliance.tau(final quantity = "Torque", final unit = "N.m") "torque of the component on flange_b (and -tau on flange_a)";
 //   parameter StateSelect gearbox.outputCompliance.stateSelect = StateSelect.prefer "priority of phi_rel and w_rel as states";
 //   Real gearbox.outputCompliance.w_rel(final quantity = "AngularVelocity", final unit = "rad/s", start = 0, fixed = true, stateSelect = gearbox.outputCompliance.stateSelect) "relative angular velocity, der(phi_rel)";
-//   parameter Real gearbox.outputCompliance.c(final quantity = "RotationalSpringConstant", final unit = "N.m/rad", min = 0) = gearbox.c "torsional stiffness";
-//   parameter Real gearbox.outputCompliance.d(final quantity = "RotationalDampingConstant", final unit = "N.m.s/rad", min = 0) = gearbox.d "damping coefficient";
+//   final parameter Real gearbox.outputCompliance.c(final quantity = "RotationalSpringConstant", final unit = "N.m/rad", min = 0) = gearbox.c "torsional stiffness";
+//   final parameter Real gearbox.outputCompliance.d(final quantity = "RotationalDampingConstant", final unit = "N.m.s/rad", min = 0) = gearbox.d "damping coefficient";
 //   parameter Real gearbox.outputCompliance.phi_rel0(final quantity = "Angle", final unit = "rad", displayUnit = "deg") = 0 "unstretched relative angle";
 //   Real load.flange_a.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
 //   Real load.flange_a.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
@@ -90,6 +74,23 @@
 //   Real loadSpeed.flange.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
 //   Real loadSpeed.flange.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
 //   Real loadSpeed.w(unit = "rad/s") "absolute angular velocity of the flange";
+// protected
+//   Real motor.effortLimit.y "output signal";
+//   Real motor.effortLimit.u "input signal";
+//   final parameter Real motor.effortLimit.uMax = motor.effortMax "upper limit";
+//   final parameter Real motor.effortLimit.uMin = -motor.effortMax "lower limit";
+//   Real motor.rotor.flange_a.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
+//   Real motor.rotor.flange_a.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
+//   Real motor.rotor.flange_b.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
+//   Real motor.rotor.flange_b.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
+//   Real motor.rotor.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg", start = 0, stateSelect = motor.rotor.stateSelect) "absolute rotation angle of the component";
+//   final parameter Real motor.rotor.J(final quantity = "MomentOfInertia", final unit = "kg.m2", min = 0) = motor.J_rotor "moment of inertia";
+//   parameter StateSelect motor.rotor.stateSelect = StateSelect.default "priority of phi and w as states";
+//   Real motor.rotor.w(final quantity = "AngularVelocity", final unit = "rad/s", start = 0, stateSelect = motor.rotor.stateSelect) "absolute angular velocity";
+//   Real motor.rotor.a(final quantity = "AngularAcceleration", final unit = "rad/s2", start = 0) "absolute angular acceleration";
+//   Real motor.airGap.flange.phi(final quantity = "Angle", final unit = "rad", displayUnit = "deg") "absolute rotation angle of the flange";
+//   Real motor.airGap.flange.tau(final quantity = "Torque", final unit = "N.m") "cut torque, positive into the component";
+//   Real motor.airGap.tau(unit = "N.m") "torque on the flange, positive in the direction of positive phi";
 // equation
 //   motor.effortLimit.u = if motor.currentCommand then motor.k * motor.u else motor.u;
 //   motor.i = motor.effortLimit.y / motor.k;

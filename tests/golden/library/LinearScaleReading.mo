@@ -65,13 +65,13 @@ end LinearScaleReading;
 //   scale.s = scale.head.s - scale.scale.s + scale.offset;
 //   scale.scale.f = 0;
 //   scale.head.f = 0;
+//   base.flange_b.f + spring.flange_a.f + scale.scale.f = 0.0;
 //   base.flange_b.s = spring.flange_a.s;
 //   base.flange_b.s = scale.scale.s;
-//   base.flange_b.f + spring.flange_a.f + scale.scale.f = 0.0;
-//   spring.flange_b.s = slide.flange_a.s;
 //   spring.flange_b.f + slide.flange_a.f = 0.0;
-//   slide.flange_b.s = scale.head.s;
+//   spring.flange_b.s = slide.flange_a.s;
 //   slide.flange_b.f + scale.head.f = 0.0;
+//   slide.flange_b.s = scale.head.s;
 //   base.flange_a.f = 0.0;
 // end LinearScaleReading;
 // exit: 0

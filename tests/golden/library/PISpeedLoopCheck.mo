@@ -11,5 +11,11 @@
 //   state candidates: 7
 //   equations:        45 (1 initial)
 //   balanced:         yes
+//   aliases removed:  26
+//   index:            2 (1 equations differentiated)
+//   states:           5: speedController.x, motor.rotor.w, coupling.phi_rel, load.phi, load.w
+//   dummy derivatives: 1: der(motor.rotor.phi)
+//   blocks:           20 (20 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

@@ -24,5 +24,11 @@ end PrescribedMotion;
 //   state candidates: 3
 //   equations:        24 (0 initial)
 //   balanced:         yes
+//   aliases removed:  9
+//   index:            3 (9 equations differentiated)
+//   states:           0: none
+//   dummy derivatives: 9: der(mass.s), der(mass.v), der(setpoint.sHalf), der(setpoint.tau), der(setpoint.tau3), der(der(mass.s)), der(der(setpoint.sHalf)), der(der(setpoint.tau)), der(der(setpoint.tau3))
+//   blocks:           24 (24 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

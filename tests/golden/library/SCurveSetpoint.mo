@@ -24,6 +24,7 @@
 //   output Real s(unit = "m") "position setpoint";
 //   output Real v(unit = "m/s") "velocity setpoint";
 //   output Real a(unit = "m/s2") "acceleration setpoint";
+// protected
 //   final parameter Real v1(final quantity = "Velocity", final unit = "m/s") = J * Tj ^ 2 / 2 "speed at the end of the first jerk phase";
 //   final parameter Real s1(final quantity = "Length", final unit = "m", min = 0) = J * Tj ^ 3 / 6 "distance at the end of the first jerk phase";
 //   final parameter Real v2(final quantity = "Velocity", final unit = "m/s") = v1 + Ar * Ta "speed at the end of the constant-acceleration phase";

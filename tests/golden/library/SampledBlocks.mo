@@ -28,7 +28,7 @@ end SampledBlocks;
 //   parameter Real hold.Ts(final quantity = "Time", final unit = "s", min = 0) = 0.01 "sample period";
 //   parameter Real hold.startTime(final quantity = "Time", final unit = "s") = 0 "time of the first sample";
 //   parameter Real hold.y_start = 0 "output before the first sample";
-//   parameter Real hold.k = 1 "gain";
+//   final parameter Real hold.k = 1 "gain";
 //   Real p.y(start = p.y_start, fixed = true) "output signal";
 //   Real p.u "input signal";
 //   parameter Real p.Ts(final quantity = "Time", final unit = "s", min = 0) = 0.002 "sample period";

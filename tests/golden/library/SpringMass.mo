@@ -44,12 +44,12 @@
 //   body.m * body.a = body.flange_a.f + body.flange_b.f;
 //   0 = positionSensor.flange.f;
 //   positionSensor.s = positionSensor.flange.s;
-//   ground.flange.s = suspension.flange_a.s;
 //   ground.flange.f + suspension.flange_a.f = 0.0;
-//   suspension.flange_b.s = body.flange_a.s;
+//   ground.flange.s = suspension.flange_a.s;
 //   suspension.flange_b.f + body.flange_a.f = 0.0;
-//   body.flange_b.s = positionSensor.flange.s;
+//   suspension.flange_b.s = body.flange_a.s;
 //   body.flange_b.f + positionSensor.flange.f = 0.0;
+//   body.flange_b.s = positionSensor.flange.s;
 //   annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-04));
 // end VMT.Examples.SpringMass;
 // exit: 0

@@ -9,5 +9,11 @@
 //   state candidates: 3
 //   equations:        19 (0 initial)
 //   balanced:         yes
+//   aliases removed:  12
+//   index:            2 (1 equations differentiated)
+//   states:           2: suspension.s_rel, body.v
+//   dummy derivatives: 1: der(body.s)
+//   blocks:           8 (8 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
 // exit: 0
 // endResult

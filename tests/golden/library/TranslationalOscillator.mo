@@ -62,6 +62,7 @@ end TranslationalOscillator;
 //   Real accelerationSensor.flange.s(final quantity = "Length", final unit = "m") "absolute position of the flange";
 //   Real accelerationSensor.flange.f(final quantity = "Force", final unit = "N") "cut force, positive into the component";
 //   Real accelerationSensor.a(unit = "m/s2") "absolute acceleration of the flange";
+// protected
 //   Real accelerationSensor.v(final quantity = "Velocity", final unit = "m/s") "absolute velocity of the flange";
 // equation
 //   ground.flange.s = ground.s0;
@@ -84,16 +85,16 @@ end TranslationalOscillator;
 //   0 = accelerationSensor.flange.f;
 //   accelerationSensor.v = der(accelerationSensor.flange.s);
 //   accelerationSensor.a = der(accelerationSensor.v);
+//   ground.flange.f + spring.flange_a.f + damper.flange_a.f = 0.0;
 //   ground.flange.s = spring.flange_a.s;
 //   ground.flange.s = damper.flange_a.s;
-//   ground.flange.f + spring.flange_a.f + damper.flange_a.f = 0.0;
+//   spring.flange_b.f + mass.flange_a.f + damper.flange_b.f = 0.0;
 //   spring.flange_b.s = mass.flange_a.s;
 //   spring.flange_b.s = damper.flange_b.s;
-//   spring.flange_b.f + mass.flange_a.f + damper.flange_b.f = 0.0;
 //   step.y = force.f;
+//   force.flange.f + mass.flange_b.f + accelerationSensor.flange.f = 0.0;
 //   force.flange.s = mass.flange_b.s;
 //   force.flange.s = accelerationSensor.flange.s;
-//   force.flange.f + mass.flange_b.f + accelerationSensor.flange.f = 0.0;
 // end TranslationalOscillator;
 // exit: 0
 // endResult
