@@ -41,9 +41,10 @@ Chord unite(const Chord& a, const Chord& b) {
 Vector2 perpendicular(const Vector2& u) { return {-u.y(), u.x()}; }
 double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-/// Chord of the line base + s dir (|dir| = 1) inside the disc (centre, radius).
-Chord lineDiscChord(const Vector2& base, const Vector2& dir, const Vector2& centre, double radius) {
-  const Vector2 w = base - centre;
+/// Chord of the line base + s dir (|dir| = 1) inside the ball (centre, radius): a disc in 2-D.
+template <class Vector>
+Chord lineBallChord(const Vector& base, const Vector& dir, const Vector& centre, double radius) {
+  const Vector w = base - centre;
   const double b = w.dot(dir);
   const double discriminant = b * b - (w.squaredNorm() - radius * radius);
   if (discriminant <= 0.0) return {};
@@ -77,13 +78,65 @@ Chord slabChord(double offset, double slope, double lo, double hi) {
 /// 0 <= u.(p - a) <= length, |n.(p - a)| <= radius.
 Chord lineCapsuleChord(const Vector2& base, const Vector2& dir, const Vector2& a, const Vector2& b, const Vector2& u,
                        double length, double radius) {
-  Chord chord = unite(lineDiscChord(base, dir, a, radius), lineDiscChord(base, dir, b, radius));
+  Chord chord = unite(lineBallChord(base, dir, a, radius), lineBallChord(base, dir, b, radius));
   if (length <= kNegligibleTravel_mm) return chord;
   const Vector2 n = perpendicular(u);
   const Vector2 fromA = base - a;
   const Chord band = intersect(slabChord(u.dot(fromA), u.dot(dir), 0.0, length),
                                slabChord(n.dot(fromA), n.dot(dir), -radius, radius));
   return unite(chord, band);
+}
+
+/// Chord of the 3-D line base + s dir (|dir| = 1) inside the capsule of radius `radius` around
+/// [a, b]: the end balls and the tube, whose squared distance from the axis is quadratic in s.
+Chord lineCapsuleChord(const Vector3& base, const Vector3& dir, const Vector3& a, const Vector3& b, double radius) {
+  const Chord ends = unite(lineBallChord(base, dir, a, radius), lineBallChord(base, dir, b, radius));
+  const double length = (b - a).norm();
+  if (length <= kNegligibleTravel_mm) return ends;
+  const Vector3 u = (b - a) / length;
+  const Vector3 fromA = base - a;
+  const double alongDir = dir.dot(u), alongBase = fromA.dot(u);
+  const double quadratic = 1.0 - alongDir * alongDir;
+  const double linear = fromA.dot(dir) - alongBase * alongDir;
+  const double constant = fromA.squaredNorm() - alongBase * alongBase - radius * radius;
+  Chord tube;
+  if (quadratic < 1e-15) {
+    if (constant <= 0.0) tube = {-kUnbounded_mm, kUnbounded_mm};
+  } else if (const double discriminant = linear * linear - quadratic * constant; discriminant > 0.0) {
+    const double root = std::sqrt(discriminant);
+    tube = {(-linear - root) / quadratic, (-linear + root) / quadratic};
+  }
+  return unite(ends, intersect(tube, slabChord(alongBase, alongDir, 0.0, length)));
+}
+
+/// Chord of the line base + s dir with the union over t in [t.lo, t.hi] of the discs of constant
+/// `radius` centred at c0 + t v. The chord's ends middle(t) -/+ sqrt(radius^2 - offset(t)^2), with
+/// middle and offset affine in t, are convex / concave: each extreme is at an end of the t-range
+/// where the line meets the disc, or where offset / sqrt(radius^2 - offset^2) = slope(middle) /
+/// slope(offset).
+Chord movingDiscChord(const Vector2& base, const Vector2& dir, const Vector2& c0, const Vector2& v, double radius,
+                      const Chord& t) {
+  const Vector2 normal = perpendicular(dir);
+  const double offset0 = normal.dot(c0 - base), offsetSlope = normal.dot(v);
+  const double middle0 = dir.dot(c0 - base), middleSlope = dir.dot(v);
+  const Chord domain = intersect(t, slabChord(offset0, offsetSlope, -radius, radius));
+  if (domain.lo > domain.hi) return {};
+  // Largest value over the domain of side * middle(t) + sqrt(radius^2 - offset(t)^2).
+  const auto reach = [&](double side) {
+    const auto value = [&](double at) {
+      const double offset = offset0 + offsetSlope * at;
+      return side * (middle0 + middleSlope * at) + std::sqrt(std::max(0.0, radius * radius - offset * offset));
+    };
+    double best = std::max(value(domain.lo), value(domain.hi));
+    const double norm = std::hypot(middleSlope, offsetSlope);
+    if (std::abs(offsetSlope) > 1e-15 && norm > 0.0) {
+      const double stationaryOffset = radius * side * middleSlope * (offsetSlope > 0.0 ? 1.0 : -1.0) / norm;
+      const double stationary = (stationaryOffset - offset0) / offsetSlope;
+      if (stationary > domain.lo && stationary < domain.hi) best = std::max(best, value(stationary));
+    }
+    return best;
+  };
+  return {-reach(-1.0), reach(1.0)};
 }
 
 double distanceToSegment(const Vector2& q, const Vector2& a, const Vector2& b) {
@@ -253,14 +306,14 @@ struct ArcPath {
   }
   // Points within `tubeRadius` of the arc: the two end discs and the annular sector.
   void subtractTransverse(DexelRay& ray, const TransverseLine& line, double tubeRadius, bool* hit) const {
-    subtractChord(ray, lineDiscChord(line.base, line.dir, start, tubeRadius), hit);
-    subtractChord(ray, lineDiscChord(line.base, line.dir, end, tubeRadius), hit);
-    const Chord outer = lineDiscChord(line.base, line.dir, centre, radius + tubeRadius);
+    subtractChord(ray, lineBallChord(line.base, line.dir, start, tubeRadius), hit);
+    subtractChord(ray, lineBallChord(line.base, line.dir, end, tubeRadius), hit);
+    const Chord outer = lineBallChord(line.base, line.dir, centre, radius + tubeRadius);
     if (outer.empty()) return;
     Chord wedge{-kUnbounded_mm, kUnbounded_mm};
     wedge = clipToHalfPlane(wedge, line.base, line.dir, centre, perpendicular(fromDirection));
     wedge = clipToHalfPlane(wedge, line.base, line.dir, centre, -perpendicular(toDirection));
-    const Chord inner = radius > tubeRadius ? lineDiscChord(line.base, line.dir, centre, radius - tubeRadius) : Chord{};
+    const Chord inner = radius > tubeRadius ? lineBallChord(line.base, line.dir, centre, radius - tubeRadius) : Chord{};
     if (inner.empty()) {
       subtractChord(ray, intersect(outer, wedge), hit);
     } else {
@@ -312,7 +365,35 @@ void removePlanarSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, const
   }
 }
 
+/// Chord of a transverse line with the solid swept by a bull-nose cutter over the path parameters
+/// `t` at which the line is within the flutes; heightAtStart is the line's height above the tip at
+/// t = 0, falling by tipTravel per unit t. The line meets the cutter's disc where the convex gap
+/// |offset(t)| - rho(h(t)) is non-positive; the chord's ends are convex / concave in t (the swept
+/// solid is convex), found by golden-section search and bisection.
+Chord bullNoseChord(const CuttingTool& tool, const TransverseLine& line, const Vector2& c0, const Vector2& planarTravel,
+                    double heightAtStart, double tipTravel, const Chord& t) {
+  if (t.lo > t.hi) return {};
+  const Vector2 normal = perpendicular(line.dir);
+  const auto offsetAt = [&](double at) { return normal.dot(c0 + at * planarTravel - line.base); };
+  const auto radiusAt = [&](double at) { return tool.profileRadius(heightAtStart - at * tipTravel); };
+  const auto gap = [&](double at) { return std::abs(offsetAt(at)) - radiusAt(at); };
+  const double closest = convexArgMinimum(gap, t.lo, t.hi);
+  if (gap(closest) > 0.0) return {};
+  const double tEnter = gap(t.lo) > 0.0 ? boundaryBetween(gap, t.lo, closest) : t.lo;
+  const double tLeave = gap(t.hi) > 0.0 ? boundaryBetween(gap, t.hi, closest) : t.hi;
+  const auto halfChord = [&](double at) {
+    const double offset = offsetAt(at);
+    const double radius = radiusAt(at);
+    return std::sqrt(std::max(0.0, radius * radius - offset * offset));
+  };
+  const auto middle = [&](double at) { return line.dir.dot(c0 + at * planarTravel - line.base); };
+  return {convexMinimum([&](double at) { return middle(at) - halfChord(at); }, tEnter, tLeave),
+          -convexMinimum([&](double at) { return -middle(at) - halfChord(at); }, tEnter, tLeave)};
+}
+
 /// Removes the convex solid swept by the cutter along a line with planar and axial components.
+/// Flat and ball cutters in closed form (moving discs, capsules); the bull-nose torus by convex
+/// search over the path parameter.
 void removeObliqueSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, const AxisFrame& frame,
                         const Vector3& startTip_W, const Vector3& endTip_W, RemovalStatistics* statistics) {
   const double toolRadius = tool.radius();
@@ -322,6 +403,15 @@ void removeObliqueSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, cons
   // Axial coordinates w = sign * x_m grow from the tip towards the shank.
   const double tipStart = frame.sign * startTip_W[frame.axis];
   const double tipTravel = frame.sign * (endTip_W[frame.axis] - startTip_W[frame.axis]);
+  // Path parameters t in [0, 1] at which the ray at axial coordinate w is between heights lo and hi.
+  const auto heightRange = [&](double w, double lo, double hi) {
+    return intersect({0.0, 1.0}, slabChord(w - tipStart, -tipTravel, lo, hi));
+  };
+  // Ball cutter: the sphere centres run along a segment, sweeping a capsule.
+  Vector3 axialOffset = Vector3::Zero();
+  axialOffset[frame.axis] = frame.sign * toolRadius;
+  const Vector3 sphereStart = startTip_W + axialOffset, sphereEnd = endTip_W + axialOffset;
+  const bool ball = tool.shape() == ToolShape::Ball, flat = tool.shape() == ToolShape::Flat;
 
   Vector3 boxMin = startTip_W.cwiseMin(endTip_W);
   Vector3 boxMax = startTip_W.cwiseMax(endTip_W);
@@ -343,10 +433,23 @@ void removeObliqueSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, cons
     const double t2 = std::min(1.0, (b + std::sqrt(discriminant)) / a);
     if (t1 > t2) return;
     const double top = tipStart + std::max(t1 * tipTravel, t2 * tipTravel) + length;
-    const auto bottomAt = [&](double t) {
-      return tipStart + t * tipTravel + tool.lowestHeightAtRadius((fromStart - t * planarTravel).norm());
-    };
-    const double bottom = convexMinimum(bottomAt, t1, t2);
+    double bottom;
+    if (flat) {
+      bottom = tipStart + std::min(t1 * tipTravel, t2 * tipTravel);
+    } else if (ball) {
+      Vector3 base = Vector3::Zero(), dir = Vector3::Zero();
+      base[frame.first] = centreFirst;
+      base[frame.second] = centreSecond;
+      dir[frame.axis] = 1.0;
+      const Chord capsule = lineCapsuleChord(base, dir, sphereStart, sphereEnd, toolRadius);
+      if (capsule.empty()) return;
+      bottom = std::min(frame.sign * capsule.lo, frame.sign * capsule.hi);
+    } else {
+      const auto bottomAt = [&](double t) {
+        return tipStart + t * tipTravel + tool.lowestHeightAtRadius((fromStart - t * planarTravel).norm());
+      };
+      bottom = convexMinimum(bottomAt, t1, t2);
+    }
     DexelWorkpiece::subtract(ray, std::min(frame.sign * bottom, frame.sign * top),
                              std::max(frame.sign * bottom, frame.sign * top));
     ++rayUpdates;
@@ -355,33 +458,24 @@ void removeObliqueSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, cons
     const DexelGrid& grid = workpiece.grid(axis);
     forEachRayInBox(workpiece, axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
       const TransverseLine line = transverseLine(frame, grid, centreFirst, centreSecond);
-      // Height above the tip h(t) = w - tipStart - t tipTravel must lie in [0, length].
       const double w = frame.sign * line.heightCoordinate;
-      double tA = (w - tipStart - length) / tipTravel;
-      double tB = (w - tipStart) / tipTravel;
-      if (tA > tB) std::swap(tA, tB);
-      tA = std::max(tA, 0.0);
-      tB = std::min(tB, 1.0);
-      if (tA > tB) return;
-      const Vector2 normal = perpendicular(line.dir);
-      const auto offsetAt = [&](double t) { return normal.dot(c0 + t * planarTravel - line.base); };
-      const auto radiusAt = [&](double t) { return tool.profileRadius(w - tipStart - t * tipTravel); };
-      // g <= 0 where the line meets the cutter's disc; g is convex because the profile is concave.
-      const auto gap = [&](double t) { return std::abs(offsetAt(t)) - radiusAt(t); };
-      const double closest = convexArgMinimum(gap, tA, tB);
-      if (gap(closest) > 0.0) return;
-      const double tEnter = gap(tA) > 0.0 ? boundaryBetween(gap, tA, closest) : tA;
-      const double tLeave = gap(tB) > 0.0 ? boundaryBetween(gap, tB, closest) : tB;
-      const auto halfChord = [&](double t) {
-        const double offset = offsetAt(t);
-        const double radius = radiusAt(t);
-        return std::sqrt(std::max(0.0, radius * radius - offset * offset));
-      };
-      const auto middle = [&](double t) { return line.dir.dot(c0 + t * planarTravel - line.base); };
-      const double lo = convexMinimum([&](double t) { return middle(t) - halfChord(t); }, tEnter, tLeave);
-      const double hi = -convexMinimum([&](double t) { return -middle(t) - halfChord(t); }, tEnter, tLeave);
-      DexelWorkpiece::subtract(ray, lo, hi);
-      ++rayUpdates;
+      Chord chord;
+      if (flat) {
+        chord = movingDiscChord(line.base, line.dir, c0, planarTravel, toolRadius, heightRange(w, 0.0, length));
+      } else if (ball) {
+        Vector3 base = Vector3::Zero(), dir = Vector3::Zero();
+        base[grid.firstAxis] = centreFirst;
+        base[grid.secondAxis] = centreSecond;
+        dir[axis] = 1.0;
+        chord = unite(lineCapsuleChord(base, dir, sphereStart, sphereEnd, toolRadius),
+                      movingDiscChord(line.base, line.dir, c0, planarTravel, toolRadius,
+                                      heightRange(w, toolRadius, length)));
+      } else {
+        chord = bullNoseChord(tool, line, c0, planarTravel, w - tipStart, tipTravel, heightRange(w, 0.0, length));
+      }
+      bool hit = false;
+      subtractChord(ray, chord, &hit);
+      rayUpdates += hit;
     });
   }
   if (statistics) {

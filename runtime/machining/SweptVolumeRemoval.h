@@ -12,8 +12,11 @@
 //  * Moves along the axis (plunge, retract): the cutter extended by the travel.
 //  * Oblique lines (ramps): the swept solid is convex (a convex cutter plus a segment), so along any
 //    ray it is one interval whose ends are the extremes over the path parameter t of the cutter's
-//    own chord; these are convex/concave functions of t, minimised by golden-section search to
-//    1e-12 of the move. Exact to round-off, but iterative.
+//    own chord, convex / concave functions of t. Flat end mills: the chord of a disc moving along
+//    the line, in closed form (an end of the t-range or a stationary point). Ball end mills: the
+//    same for the cylindrical part plus the chord of the capsule swept by the sphere. Bull-nose
+//    cutters (a torus, whose chord extremes have no simple closed form): golden-section search
+//    and bisection to 1e-12 of the move, exact to round-off but iterative.
 //  * Helical arcs are split into oblique chords whose deviation from the helix is below
 //    kHelixChordTolerance_mm: this is the one approximation.
 // The tool axis must be parallel to a world (grid) axis, either sign, so that every ray is either

@@ -141,6 +141,39 @@ TEST(SweptVolumeRemoval, BullNoseRampMatchesLowerEnvelope) {
   EXPECT_NEAR(removedVolume(stock, workpiece), exact, 1e-3 * exact);
 }
 
+// The closed forms for flat and ball ramps against the convex search used for bull-nose cutters:
+// a bull-nose cutter with r = R is a ball, with r -> 0 a flat end mill. Random ramps in all
+// directions, tool axis up and down, must remove the same volume from every grid.
+TEST(SweptVolumeRemoval, ClosedFormRampsAgreeWithConvexSearch) {
+  const double radius = 2.5;
+  const CuttingTool ball(ToolShape::Ball, 2 * radius, 2, 30.0, 12.0);
+  const CuttingTool ballAsBull(ToolShape::BullNose, 2 * radius, 2, 30.0, 12.0, radius);
+  const CuttingTool flat(ToolShape::Flat, 2 * radius, 2, 30.0, 12.0);
+  const CuttingTool flatAsBull(ToolShape::BullNose, 2 * radius, 2, 30.0, 12.0, 1e-9);
+  unsigned state = 7;
+  const auto uniform = [&](double lo, double hi) {
+    state = state * 1664525u + 1013904223u;
+    return lo + (hi - lo) * (state >> 8) / double(1u << 24);
+  };
+  for (const Vector3& axis : {Vector3(Vector3::UnitZ()), Vector3(-Vector3::UnitZ())}) {
+    const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {20, 20, 10}, 0.25);
+    DexelWorkpiece cutByBall = stock, cutByBallAsBull = stock, cutByFlat = stock, cutByFlatAsBull = stock;
+    for (int move = 0; move < 6; ++move) {
+      const Vector3 from(uniform(-2, 22), uniform(-2, 22), uniform(2, 8));
+      const Vector3 to(uniform(-2, 22), uniform(-2, 22), uniform(2, 8));
+      removeLinearMove(cutByBall, ball, axis, from, to);
+      removeLinearMove(cutByBallAsBull, ballAsBull, axis, from, to);
+      removeLinearMove(cutByFlat, flat, axis, from, to);
+      removeLinearMove(cutByFlatAsBull, flatAsBull, axis, from, to);
+    }
+    for (int grid = 0; grid < 3; ++grid) {
+      EXPECT_NEAR(cutByBall.gridVolume(grid), cutByBallAsBull.gridVolume(grid), 1e-6) << "grid " << grid;
+      EXPECT_NEAR(cutByFlat.gridVolume(grid), cutByFlatAsBull.gridVolume(grid), 1e-6) << "grid " << grid;
+    }
+    EXPECT_LT(cutByBall.volume(), stock.volume() - 100.0);
+  }
+}
+
 // Circular groove with a flat end mill (R = 2) on a circle of radius 10, depth 3. Full circle:
 // annulus pi ((10 + 2)^2 - (10 - 2)^2) * 3 = 240 pi. A 90 degree arc adds the two half discs at
 // its ends: (2 * (pi/2) * 10 * 2 + pi 2^2) * 3 = 72 pi, in both directions of rotation.
