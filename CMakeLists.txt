@@ -27,6 +27,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(compiler)
+add_subdirectory(runtime/solver)
 # --- machining engine ---
 add_subdirectory(runtime/machining)
 add_subdirectory(tests)

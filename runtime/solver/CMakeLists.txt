@@ -1,0 +1,27 @@
+# libvmtrt: the solver runtime linked into every executable vmtc generates. It simulates any
+# vmt::runtime::Model (Model.h) with SUNDIALS IDA, writes MAT v4 or CSV results and provides the
+# generated program's command line (runModel). It does not depend on the compiler.
+#
+# SUNDIALS 6.4 on Debian ships a working SUNDIALSConfig.cmake with imported targets (KLU included),
+# so find_package is used rather than hand-written find_library calls.
+find_package(SUNDIALS 6 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(vmtrt STATIC
+  IdaSession.cpp
+  DifferenceJacobian.cpp
+  Simulator.cpp
+  OutputSelection.cpp
+  MatWriter.cpp
+  CsvWriter.cpp
+  ProgressBar.cpp
+  CommandLine.cpp
+)
+# Generated code includes "solver/Model.h".
+target_include_directories(vmtrt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# SUNDIALS stays out of the public headers, so every dependency is private.
+target_link_libraries(vmtrt PRIVATE
+  SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsolklu SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
+  SUNDIALS::sunmatrixsparse CLI11::CLI11)
+
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../bench/runtime ${CMAKE_BINARY_DIR}/bench/runtime)

@@ -1,0 +1,327 @@
+// See Simulator.h for the stages; SimulationRun below is one run, one method per stage.
+#include "solver/Simulator.h"
+
+#include "solver/IdaSession.h"
+#include "solver/DifferenceJacobian.h"
+
+#include <ida/ida.h>
+#include <ida/ida_ls.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+
+namespace vmt::runtime {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string format(const char* pattern, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+// What IDA's callbacks see through user_data.
+struct CallbackData {
+  const Model* model;
+  const double* p;
+  long residualEvaluations = 0;
+  DifferenceJacobian* jacobian = nullptr;
+  void* ida = nullptr;
+};
+
+int residualCallback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
+  auto* data = static_cast<CallbackData*>(user);
+  ++data->residualEvaluations;
+  return data->model->residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, N_VGetArrayPointer(r));
+}
+
+int jacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J, void* user,
+                     N_Vector scratch1, N_Vector scratch2, N_Vector scratch3) {
+  auto* data = static_cast<CallbackData*>(user);
+  return data->jacobian->evaluate(t, cj, y, yp, r, J, data->ida, scratch1, scratch2, scratch3);
+}
+
+class SimulationRun {
+ public:
+  SimulationRun(const Model& model, const std::vector<double>& p, const SimulationOptions& options,
+                ResultWriter& writer)
+      : model_(model), p_(p), options_(options), writer_(writer), session_(model.size()),
+        outputs_(model.outputCount()) {
+    data_.model = &model;
+    data_.p = p.data();
+    data_.ida = session_.ida();
+    const double span = (options.stopTime - options.startTime) / options.interval;
+    lastOutput_ = std::max(1L, static_cast<long>(std::ceil(span - 1e-6)));
+  }
+
+  void setUp(SimulationStatistics& statistics);
+  void initialize();
+  SimulationStatus integrate(double& time, const std::atomic<bool>* stop, const Simulator::StepCallback& onStep,
+                             SimulationStatistics& statistics);
+  std::string initializationReport(const std::string& error) const;
+  std::string integrationReport(double time, const std::string& error);
+  void collect(SimulationStatistics& statistics) const;
+
+ private:
+  double outputTime(long k) const {
+    return k == lastOutput_ ? options_.stopTime : options_.startTime + static_cast<double>(k) * options_.interval;
+  }
+  void emit(double time, N_Vector y, N_Vector yp, SimulationStatistics& statistics);
+  std::string unknownName(std::size_t i, double time, const double* y, const double* yp);
+
+  const Model& model_;
+  const std::vector<double>& p_;
+  const SimulationOptions& options_;
+  ResultWriter& writer_;
+  IdaSession session_;
+  CallbackData data_;
+  std::unique_ptr<DifferenceJacobian> jacobian_;
+  std::vector<double> outputs_;
+  long lastOutput_;  // output points are 0 .. lastOutput_
+  Clock::time_point lastFlush_ = Clock::now();
+};
+
+void SimulationRun::setUp(SimulationStatistics& statistics) {
+  const std::size_t n = model_.size();
+  void* ida = session_.ida();
+  double* y = N_VGetArrayPointer(session_.y);
+  double* yp = N_VGetArrayPointer(session_.yp);
+  model_.startValues(p_.data(), y, yp);
+  model_.differentialIds(N_VGetArrayPointer(session_.id));
+
+  session_.check(IDAInit(ida, residualCallback, options_.startTime, session_.y, session_.yp), "IDAInit");
+  session_.check(IDASetUserData(ida, &data_), "IDASetUserData");
+  const auto& atol = options_.absoluteTolerance;
+  if (atol.size() == n && n != 1) {
+    std::copy(atol.begin(), atol.end(), N_VGetArrayPointer(session_.weights));
+    session_.check(IDASVtolerances(ida, options_.relativeTolerance, session_.weights), "IDASVtolerances");
+  } else {
+    const double scalar = atol.empty() ? options_.relativeTolerance : atol[0];
+    session_.check(IDASStolerances(ida, options_.relativeTolerance, scalar), "IDASStolerances");
+  }
+  session_.check(IDASetId(ida, session_.id), "IDASetId");
+  // No IDASetSuppressAlg: after index reduction the system is index 1, and the algebraic unknowns
+  // (dummy derivatives among them) must stay in the local error test, or the steps accepted with
+  // wrong algebraic values make the corrector fail (seen on the Cartesian pendulum).
+  session_.check(IDASetSuppressAlg(ida, SUNFALSE), "IDASetSuppressAlg");
+  if (options_.maxStep > 0) session_.check(IDASetMaxStep(ida, options_.maxStep), "IDASetMaxStep");
+  session_.check(IDASetStopTime(ida, options_.stopTime), "IDASetStopTime");
+
+  const auto size = static_cast<sunindextype>(n);
+  const bool dense = n <= options_.denseLimit;
+  jacobian_ = std::make_unique<DifferenceJacobian>(
+      dense ? DifferenceJacobian::Storage::Dense : DifferenceJacobian::Storage::Sparse, model_, p_.data(),
+      options_.startTime, y, yp, &data_.residualEvaluations);
+  data_.jacobian = jacobian_.get();
+  if (dense) {
+    SUNMatrix matrix = SUNDenseMatrix(size, size, session_.context());
+    session_.attachLinearSolver(matrix, SUNLinSol_Dense(session_.y, matrix, session_.context()));
+    statistics.linearSolver = "dense";
+  } else {
+    SUNMatrix matrix = SUNSparseMatrix(size, size, static_cast<sunindextype>(jacobian_->nonZeros()), CSC_MAT,
+                                       session_.context());
+    session_.attachLinearSolver(matrix, SUNLinSol_KLU(session_.y, matrix, session_.context()));
+    statistics.linearSolver = "KLU (" + std::to_string(jacobian_->nonZeros()) + " nonzeros, " +
+                              std::to_string(jacobian_->colors()) + " colors)";
+  }
+  session_.check(IDASetJacFn(ida, jacobianCallback), "IDASetJacFn");
+}
+
+// IDACalcIC takes its Newton step size from tout1 (h = 0.001 (tout1 - t0)), and a first output
+// point far away gives a step that fails on stiff models (Robertson with tout1 = 4e6). So a
+// failure is retried from the start values with tout1 a thousand times closer, three times.
+void SimulationRun::initialize() {
+  void* ida = session_.ida();
+  double reach = outputTime(1) - options_.startTime;
+  for (int attempt = 0;; ++attempt, reach *= 1e-3) {
+    const int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options_.startTime + reach);
+    if (flag >= 0 || attempt == 3) {
+      session_.check(flag, "IDACalcIC");
+      break;
+    }
+    session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
+  }
+  session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
+}
+
+void SimulationRun::emit(double time, N_Vector y, N_Vector yp, SimulationStatistics& statistics) {
+  const auto start = Clock::now();
+  model_.outputs(time, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), p_.data(), outputs_.data());
+  writer_.write(time, outputs_.data());
+  ++statistics.outputPoints;
+  if (secondsSince(lastFlush_) >= 1.0) {
+    writer_.flush();
+    lastFlush_ = Clock::now();
+  }
+  statistics.outputSeconds += secondsSince(start);
+}
+
+SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>* stop,
+                                          const Simulator::StepCallback& onStep, SimulationStatistics& statistics) {
+  void* ida = session_.ida();
+  emit(time, session_.y, session_.yp, statistics);
+  long steps = 0;
+  for (long next = 1; next <= lastOutput_;) {
+    const auto start = Clock::now();
+    const int flag = IDASolve(ida, options_.stopTime, &time, session_.y, session_.yp, IDA_ONE_STEP);
+    statistics.integrationSeconds += secondsSince(start);
+    session_.check(flag, "IDASolve");
+    ++steps;
+    for (; next <= lastOutput_ && (outputTime(next) <= time || flag == IDA_TSTOP_RETURN); ++next) {
+      session_.check(IDAGetDky(ida, outputTime(next), 0, session_.yOut), "IDAGetDky");
+      session_.check(IDAGetDky(ida, outputTime(next), 1, session_.ypOut), "IDAGetDky");
+      emit(outputTime(next), session_.yOut, session_.ypOut, statistics);
+    }
+    if (onStep) onStep(time, steps);
+    if (stop != nullptr && stop->load() && next <= lastOutput_) return SimulationStatus::Interrupted;
+  }
+  return SimulationStatus::Completed;
+}
+
+std::string SimulationRun::initializationReport(const std::string& error) const {
+  // The residual at the start values, largest rows first: the equations the initialization could
+  // not satisfy (or, if the residual itself fails there, the failure alone).
+  const std::size_t n = model_.size();
+  std::vector<double> y(n), yp(n), r(n);
+  model_.startValues(p_.data(), y.data(), yp.data());
+  std::string report = "initialization failed at t = " + format("%g", options_.startTime) + ": " + error;
+  if (model_.residual(options_.startTime, y.data(), yp.data(), p_.data(), r.data()) != 0)
+    return report + "\n  the residual fails at the start values";
+  std::vector<std::size_t> rows(n);
+  std::iota(rows.begin(), rows.end(), 0);
+  const std::size_t shown = std::min<std::size_t>(5, n);
+  std::partial_sort(rows.begin(), rows.begin() + static_cast<long>(shown), rows.end(),
+                    [&](std::size_t a, std::size_t b) { return std::fabs(r[a]) > std::fabs(r[b]); });
+  report += "\n  largest residuals at the start values:";
+  for (std::size_t k = 0; k < shown && r[rows[k]] != 0; ++k)
+    report += "\n    " + std::string(model_.equationSource(rows[k])) + ": residual " + format("%.6g", r[rows[k]]) +
+              " (row " + std::to_string(rows[k]) + ")";
+  return report;
+}
+
+// The output that reads unknown i: the one that equals y_i and follows a change of y_i exactly.
+// Only evaluated for the few unknowns of a failure report.
+std::string SimulationRun::unknownName(std::size_t i, double time, const double* y, const double* yp) {
+  const std::size_t n = model_.size();
+  std::vector<double> before(outputs_.size()), after(outputs_.size()), moved(y, y + n);
+  const double delta = 1.0 + std::fabs(y[i]);
+  moved[i] += delta;
+  model_.outputs(time, y, yp, p_.data(), before.data());
+  model_.outputs(time, moved.data(), yp, p_.data(), after.data());
+  const OutputInfo* info = model_.outputInfo();
+  for (std::size_t k = 0; k < outputs_.size(); ++k)
+    if (info[k].aliasOf < 0 && before[k] == y[i] && after[k] == moved[i]) return info[k].name;
+  return "y[" + std::to_string(i) + "]";
+}
+
+std::string SimulationRun::integrationReport(double time, const std::string& error) {
+  const std::size_t n = model_.size();
+  std::string report = "simulation failed at t = " + format("%.10g", time) + ": " + error;
+  if (IDAGetErrWeights(session_.ida(), session_.weights) < 0 ||
+      IDAGetEstLocalErrors(session_.ida(), session_.localErrors) < 0)
+    return report;
+  const double* weights = N_VGetArrayPointer(session_.weights);
+  const double* errors = N_VGetArrayPointer(session_.localErrors);
+  const double* y = N_VGetArrayPointer(session_.y);
+  const double* yp = N_VGetArrayPointer(session_.yp);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const std::size_t shown = std::min<std::size_t>(5, n);
+  auto weighted = [&](std::size_t i) { return std::fabs(errors[i]) * weights[i]; };
+  std::partial_sort(order.begin(), order.begin() + static_cast<long>(shown), order.end(),
+                    [&](std::size_t a, std::size_t b) { return weighted(a) > weighted(b); });
+  report += "\n  largest weighted local errors:";
+  for (std::size_t k = 0; k < shown; ++k) {
+    const std::size_t i = order[k];
+    report += "\n    " + unknownName(i, time, y, yp) + " = " + format("%.10g", y[i]) + "  (weighted error " +
+              format("%.3g", weighted(i)) + ", equation " + model_.equationSource(i) + ")";
+  }
+  return report;
+}
+
+void SimulationRun::collect(SimulationStatistics& statistics) const {
+  void* ida = session_.ida();
+  IDAGetNumSteps(ida, &statistics.steps);
+  IDAGetNumJacEvals(ida, &statistics.jacobianEvaluations);
+  IDAGetNumErrTestFails(ida, &statistics.errorTestFailures);
+  IDAGetNumNonlinSolvConvFails(ida, &statistics.nonlinearConvergenceFailures);
+  statistics.residualEvaluations = data_.residualEvaluations;
+}
+
+}  // namespace
+
+bool SimulationOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  if (!std::isfinite(startTime) || !std::isfinite(stopTime) || !(stopTime > startTime))
+    return fail("the stop time must be greater than the start time");
+  if (!(interval > 0) || !std::isfinite(interval)) return fail("the output interval must be positive");
+  if (!(relativeTolerance > 0) || relativeTolerance >= 1) return fail("the relative tolerance must be in (0, 1)");
+  for (double a : absoluteTolerance)
+    if (!(a > 0)) return fail("absolute tolerances must be positive");
+  if (!(maxStep >= 0)) return fail("the maximum step must not be negative");
+  return true;
+}
+
+Simulator::Simulator(const Model& model, std::vector<double> parameters, SimulationOptions options)
+    : model_(model), parameters_(std::move(parameters)), options_(std::move(options)) {
+  if (parameters_.size() != model.parameterCount())
+    throw std::invalid_argument("Simulator: " + std::to_string(parameters_.size()) + " parameter values for " +
+                                std::to_string(model.parameterCount()) + " parameters");
+}
+
+SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* stop, const StepCallback& onStep) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+  const std::size_t atolCount = options_.absoluteTolerance.size();
+  if (atolCount > 1 && atolCount != model_.size())
+    throw std::invalid_argument("absolute tolerances: " + std::to_string(atolCount) + " values for " +
+                                std::to_string(model_.size()) + " unknowns");
+
+  SimulationResult result;
+  result.time = options_.startTime;
+  auto& statistics = result.statistics;
+  const auto start = Clock::now();
+  SimulationRun run(model_, parameters_, options_, writer);
+  try {
+    run.setUp(statistics);
+    run.initialize();
+  } catch (const SolverError& e) {
+    result.status = SimulationStatus::Failed;
+    result.message = run.initializationReport(e.what());
+    run.collect(statistics);
+    statistics.initializationSeconds = secondsSince(start);
+    return result;
+  }
+  statistics.initializationSeconds = secondsSince(start);
+
+  try {
+    result.status = run.integrate(result.time, stop, onStep, statistics);
+    if (result.status == SimulationStatus::Interrupted)
+      result.message = "interrupted at t = " + format("%.10g", result.time);
+  } catch (const SolverError& e) {
+    result.status = SimulationStatus::Failed;
+    result.message = run.integrationReport(result.time, e.what());
+  }
+  writer.flush();
+  run.collect(statistics);
+  return result;
+}
+
+}  // namespace vmt::runtime

@@ -1,0 +1,91 @@
+// Simulates a Model with SUNDIALS IDA, from the start time to the stop time, writing every output
+// point to a ResultWriter.
+//
+// The Model is constant (MuJoCo's mjModel); the Simulator holds everything mutable (IDA's state,
+// the parameter values, the output buffer), allocated in run() before the first step, so that the
+// step loop allocates nothing. run() does, in order:
+//   1. IDA set-up: IDAInit, tolerances, IDASetId from Model::differentialIds, IDASetSuppressAlg
+//      (algebraic unknowns out of the error test, as idaSlCrank_dns does for index-2 mechanics),
+//      max step, IDASetStopTime(stop) so the model is never evaluated beyond the stop time, and a
+//      linear solver: dense LU up to `denseLimit` unknowns, KLU with a probed sparsity pattern and
+//      colored finite differences above (DifferenceJacobian).
+//   2. Consistent initialization: IDACalcIC(IDA_YA_YDP_INIT) computes the algebraic unknowns and
+//      the derivatives of the states from the start values. Its failure names the residual rows
+//      that stay largest, by Model::equationSource.
+//   3. Integration in IDA_ONE_STEP mode: every output point t0 + k*interval (and the stop time
+//      exactly) inside a step is interpolated with IDAGetDky, so output costs no extra steps and
+//      the stop request and the progress callback are checked after every step.
+//   4. On a solver failure: a report with the time and the five unknowns with the largest
+//      weighted local error (|ele_i| * ewt_i): name, value, and equationSource of their row.
+// Whatever happens, the points reached so far are in the writer, flushed.
+#pragma once
+
+#include "solver/Model.h"
+#include "solver/ResultWriter.h"
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace vmt::runtime {
+
+struct SimulationOptions {
+  double startTime = 0;             // [s]
+  double stopTime = 1;              // [s]
+  double interval = 0.002;          // output spacing [s]; the stop time is always an output point
+  double relativeTolerance = 1e-6;
+  // Empty: relativeTolerance for every unknown (nominal value 1, as OpenModelica); one entry: for
+  // every unknown; size() entries: per unknown.
+  std::vector<double> absoluteTolerance;
+  double maxStep = 0;               // [s]; 0: no limit
+  std::size_t denseLimit = 50;      // dense LU up to this many unknowns, KLU above
+
+  bool IsValid(std::string* error) const;
+};
+
+struct SimulationStatistics {
+  long steps = 0;
+  long residualEvaluations = 0;  // every call of Model::residual, Jacobians and initialization included
+  long jacobianEvaluations = 0;
+  long errorTestFailures = 0;
+  long nonlinearConvergenceFailures = 0;
+  long outputPoints = 0;
+  double initializationSeconds = 0;  // wall time: set-up, sparsity probing, IDACalcIC
+  double integrationSeconds = 0;     // wall time in IDASolve
+  double outputSeconds = 0;          // wall time in Model::outputs and the writer
+  std::string linearSolver;          // "dense" or "KLU (nnz, colors)"
+};
+
+enum class SimulationStatus { Completed, Failed, Interrupted };
+
+struct SimulationResult {
+  SimulationStatus status = SimulationStatus::Completed;
+  double time = 0;      // the last time reached
+  std::string message;  // the failure report; empty when completed
+  SimulationStatistics statistics;
+};
+
+class Simulator {
+ public:
+  // `parameters` holds Model::parameterCount() values (Model::parameters already applied).
+  Simulator(const Model& model, std::vector<double> parameters, SimulationOptions options);
+
+  // Called after every step with the time reached and the step count.
+  using StepCallback = std::function<void(double time, long steps)>;
+
+  // Throws std::invalid_argument for invalid options; every solver problem is a Failed result.
+  // Setting *stop (from a signal handler) ends the run after the current step, as Interrupted.
+  SimulationResult run(ResultWriter& writer, const std::atomic<bool>* stop = nullptr,
+                       const StepCallback& onStep = {});
+
+  const Model& model() const { return model_; }
+  const std::vector<double>& parameters() const { return parameters_; }
+
+ private:
+  const Model& model_;
+  std::vector<double> parameters_;
+  SimulationOptions options_;
+};
+
+}  // namespace vmt::runtime
