@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "flat/Printer.h"
+
 namespace vmt::codegen {
 
 using dae::NodeId;
@@ -21,10 +23,7 @@ struct Unsupported {
 
 std::string literal(double v) {
   if (v != v) return "std::numeric_limits<double>::quiet_NaN()";
-  char buffer[64];
-  auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  std::string text(buffer, r.ptr);
-  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  std::string text = flat::formatReal(v);
   if (text == "inf") return "std::numeric_limits<double>::infinity()";
   if (text == "-inf") return "(-std::numeric_limits<double>::infinity())";
   return v < 0 ? "(" + text + ")" : text;

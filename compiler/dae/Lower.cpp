@@ -11,6 +11,7 @@ namespace vmt::dae {
 
 using ast::Expr;
 using ast::ExprKind;
+using flat::forEachIndex;
 using flat::Shape;
 using symbolic::Builtin;
 using symbolic::Op;
@@ -40,17 +41,6 @@ std::string indexSuffix(const std::vector<long long>& index) {
   return text + "]";
 }
 
-void forEachIndex(const Shape& shape, const std::function<void(const std::vector<long long>&)>& f) {
-  long long total = flat::product(shape);
-  std::vector<long long> index(shape.size(), 1);
-  for (long long n = 0; n < total; ++n) {
-    f(index);
-    for (std::size_t k = shape.size(); k-- > 0;) {
-      if (++index[k] <= shape[k]) break;
-      index[k] = 1;
-    }
-  }
-}
 
 class Lowerer {
  public:

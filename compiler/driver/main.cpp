@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -56,14 +57,11 @@ int report(const vmt::DiagnosticSink& sink, const vmt::SourceManager& sources, i
   return code;
 }
 
-int runFlatten(const Options& options) {
-  vmt::SourceManager sources;
-  vmt::DiagnosticSink sink;
-  vmt::flat::ModelCounts counts;
-  auto model = frontEnd(options, sources, sink, counts);
-  if (!model) return report(sink, sources, 1);
-  vmt::flat::printModel(std::cout, *model);
-  return report(sink, sources, 0);
+// Renders a span as "file.mo:line" for the equation-source table of generated code.
+std::function<std::string(const vmt::Span&)> spanLocation(const vmt::SourceManager& sources) {
+  return [&sources](const vmt::Span& span) {
+    return span.valid() ? sources.file(span.file).path + ":" + std::to_string(span.begin.line) : std::string("?");
+  };
 }
 
 int runCheck(const Options& options) {
@@ -113,10 +111,7 @@ int runDump(const Options& options, const std::string& what) {
   auto analysis = vmt::structure::analyze(*model, sink, what == "cpp" ? "blt" : what);
   if (!analysis) return report(sink, sources, 1);
   if (what == "cpp") {
-    auto location = [&](const vmt::Span& span) {
-      return span.valid() ? sources.file(span.file).path + ":" + std::to_string(span.begin.line) : std::string("?");
-    };
-    auto source = vmt::codegen::generate(*model, *analysis, location, sink);
+    auto source = vmt::codegen::generate(*model, *analysis, spanLocation(sources), sink);
     if (!source) return report(sink, sources, 1);
     std::cout << *source;
     return report(sink, sources, 0);
@@ -154,10 +149,7 @@ std::string buildModel(const Options& options) {
   if (!model || sink.hasErrors()) return report(sink, sources, 1), "";
   auto analysis = vmt::structure::analyze(*model, sink);
   if (!analysis) return report(sink, sources, 1), "";
-  auto location = [&](const vmt::Span& span) {
-    return span.valid() ? sources.file(span.file).path + ":" + std::to_string(span.begin.line) : std::string("?");
-  };
-  auto source = vmt::codegen::generate(*model, *analysis, location, sink);
+  auto source = vmt::codegen::generate(*model, *analysis, spanLocation(sources), sink);
   if (!source) return report(sink, sources, 1), "";
   report(sink, sources, 0);
 
@@ -270,7 +262,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (*flatten) return runFlatten(options);
+    if (*flatten) return runDump(options, "flat");
     if (*build) return runBuild(options);
     if (*simulate) {
       for (const auto& [option, value] : forwarded) {

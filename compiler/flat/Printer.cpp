@@ -294,18 +294,10 @@ class ModelWriter {
         out_ << indent << "end for;\n";
         break;
       case ast::EquationKind::If:
-      case ast::EquationKind::When: {
-        const char* keyword = eq.kind == ast::EquationKind::If ? "if" : "when";
-        for (std::size_t i = 0; i < eq.branches.size(); ++i) {
-          const auto& branch = eq.branches[i];
-          if (i == 0) out_ << indent << keyword << ' ' << toString(branch.condition) << " then\n";
-          else if (branch.condition) out_ << indent << "else" << keyword << ' ' << toString(branch.condition) << " then\n";
-          else out_ << indent << "else\n";
-          equations(branch.body, indent + "  ");
-        }
-        out_ << indent << "end " << keyword << ";\n";
+      case ast::EquationKind::When:
+        branches(eq.kind == ast::EquationKind::If ? "if" : "when", eq.branches, indent,
+                 [&](const auto& body, const std::string& inner) { equations(body, inner); });
         break;
-      }
     }
   }
 
@@ -334,19 +326,24 @@ class ModelWriter {
         out_ << indent << "end while;\n";
         break;
       case ast::StatementKind::If:
-      case ast::StatementKind::When: {
-        const char* keyword = st.kind == ast::StatementKind::If ? "if" : "when";
-        for (std::size_t i = 0; i < st.branches.size(); ++i) {
-          const auto& branch = st.branches[i];
-          if (i == 0) out_ << indent << keyword << ' ' << toString(branch.condition) << " then\n";
-          else if (branch.condition) out_ << indent << "else" << keyword << ' ' << toString(branch.condition) << " then\n";
-          else out_ << indent << "else\n";
-          statements(branch.body, indent + "  ");
-        }
-        out_ << indent << "end " << keyword << ";\n";
+      case ast::StatementKind::When:
+        branches(st.kind == ast::StatementKind::If ? "if" : "when", st.branches, indent,
+                 [&](const auto& body, const std::string& inner) { statements(body, inner); });
         break;
-      }
     }
+  }
+
+  // if/elseif/else and when/elsewhen, for equations and statements alike.
+  template <typename Branches, typename PrintBody>
+  void branches(const char* keyword, const Branches& list, const std::string& indent, PrintBody printBody) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const auto& branch = list[i];
+      if (i == 0) out_ << indent << keyword << ' ' << toString(branch.condition) << " then\n";
+      else if (branch.condition) out_ << indent << "else" << keyword << ' ' << toString(branch.condition) << " then\n";
+      else out_ << indent << "else\n";
+      printBody(branch.body, indent + "  ");
+    }
+    out_ << indent << "end " << keyword << ";\n";
   }
 
   void function(const Function& f, const std::string& indent) {

@@ -6,6 +6,7 @@
 // Shapes that depend on run-time values are nullopt.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -32,5 +33,8 @@ class ShapeInference {
 };
 
 long long product(const Shape& shape);
+
+// Calls f for every index tuple (1-based) of `shape` in row-major order.
+void forEachIndex(const Shape& shape, const std::function<void(const std::vector<long long>&)>& f);
 
 }  // namespace vmt::flat

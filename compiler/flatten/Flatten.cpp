@@ -185,6 +185,10 @@ class Flattener {
     scope->cls = cls;
     Instance& instance = *scope;
     functionScopes_.push_back(std::move(scope));
+    if (!cls->equations.empty() || !cls->initialEquations.empty()) {
+      sink_.error("T021", cls->equations.empty() ? cls->initialEquations[0].span : cls->equations[0].span,
+                  "function '" + name + "' has an equation section", "functions compute with algorithm sections only (MLS 12.2)");
+    }
     try {
       collectFunction(instance, cls);
     } catch (const UserError& err) {

@@ -4,12 +4,14 @@
 #include <functional>
 
 #include "flat/Printer.h"
+#include "flat/Shapes.h"
 
 namespace vmt::instantiate {
 
 using ast::ClassDef;
 using ast::Expr;
 using ast::ExprKind;
+using flat::forEachIndex;
 
 namespace {
 
@@ -36,19 +38,6 @@ std::string joinIndex(const std::vector<long long>& index) {
   return text + "]";
 }
 
-// Calls f for every index tuple of `dims` in row-major order.
-void forEachIndex(const std::vector<long long>& dims, const std::function<void(const std::vector<long long>&)>& f) {
-  long long total = 1;
-  for (long long d : dims) total *= d;
-  std::vector<long long> index(dims.size(), 1);
-  for (long long n = 0; n < total; ++n) {
-    f(index);
-    for (std::size_t k = dims.size(); k-- > 0;) {
-      if (++index[k] <= dims[k]) break;
-      index[k] = 1;
-    }
-  }
-}
 
 }  // namespace
 

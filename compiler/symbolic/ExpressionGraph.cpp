@@ -1,5 +1,7 @@
 #include "symbolic/ExpressionGraph.h"
 
+#include "flat/Printer.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -17,14 +19,6 @@ const char* const kBuiltinNames[] = {
 static_assert(sizeof(kBuiltinNames) / sizeof(kBuiltinNames[0]) == BuiltinCount);
 
 bool isCommutative(Op op) { return op == Op::Add || op == Op::Mul || op == Op::And || op == Op::Or; }
-
-std::string number(double v) {
-  char buffer[64];
-  auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  std::string text(buffer, r.ptr);
-  if (text.find_first_of(".en") == std::string::npos) text += ".0";
-  return text;
-}
 
 }  // namespace
 
@@ -403,7 +397,7 @@ std::string ExpressionGraph::toString(NodeId id, const std::function<std::string
     return simple ? s(a) : "(" + s(a) + ")";
   };
   switch (n.op) {
-    case Op::Constant: return number(n.value);
+    case Op::Constant: return flat::formatReal(n.value);
     case Op::Variable: return variableName(n.index, n.order);
     case Op::Parameter: return parameterName(n.index);
     case Op::Time: return "time";
