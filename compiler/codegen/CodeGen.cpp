@@ -1,5 +1,6 @@
 #include "codegen/CodeGen.h"
 
+#include <algorithm>
 #include <charconv>
 #include <functional>
 #include <map>
@@ -71,6 +72,10 @@ class Generator {
     out << "  std::size_t outputCount() const override { return " << d_.variables.size() << "; }\n"
         << "  const OutputInfo* outputInfo() const override { return " << (d_.variables.empty() ? "nullptr" : "kOutputs") << "; }\n";
     outputs(out);
+    out << "\n private:\n";
+    locals(out);
+    // Scratch for the explicit unknowns: allocated once with the model, never in a residual call.
+    out << "  mutable double work_[" << std::max<std::size_t>(1, locals_.size()) << "] = {};\n";
     out << "};\n\nconst GeneratedModel kModel;\n\n}  // namespace\n\n"
         << "int main(int argc, char** argv) { return vmt::runtime::runModel(kModel, argc, argv); }\n";
     return out.str();
@@ -87,16 +92,26 @@ class Generator {
       ++slots_;
     }
     states_ = slots_;
-    for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
-      if (!r_.isState[u] && ypSlot_[u] < 0) ySlot_[u] = slots_++;
-    }
+    // Explicit blocks for algebraic unknowns become assignments computed before the residual rows
+    // (in BLT order, so each uses only what is already known); the solver never sees them.
+    localSlot_.assign(r_.nodes.size(), -1);
     for (const auto& block : a_.blt.blocks) {
-      for (int e : block.equations) order_.push_back(e);
+      int u = block.unknowns[0];
+      if (block.isExplicit && ypSlot_[static_cast<std::size_t>(u)] < 0) {
+        localSlot_[static_cast<std::size_t>(u)] = static_cast<int>(locals_.size());
+        locals_.push_back({u, block.solution, block.equations[0]});
+      } else {
+        for (int e : block.equations) order_.push_back(e);
+      }
+    }
+    for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
+      if (!r_.isState[u] && ypSlot_[u] < 0 && localSlot_[u] < 0) ySlot_[u] = slots_++;
     }
   }
 
   std::string variableToken(std::uint32_t v, std::uint32_t order) const {
     int u = r_.node(v, order);
+    if (u >= 0 && localSlot_[static_cast<std::size_t>(u)] >= 0) return "w[" + std::to_string(localSlot_[static_cast<std::size_t>(u)]) + "]";
     if (u >= 0 && ySlot_[static_cast<std::size_t>(u)] >= 0) return "y[" + std::to_string(ySlot_[static_cast<std::size_t>(u)]) + "]";
     if (u >= 0 && ypSlot_[static_cast<std::size_t>(u)] >= 0) return "yp[" + std::to_string(ypSlot_[static_cast<std::size_t>(u)]) + "]";
     throw Unsupported{"internal: " + d_.variableName(v, order) + " has no place in the solver vector"};
@@ -288,39 +303,68 @@ class Generator {
     out << "    for (std::size_t i = 0; i < " << slots_ << "; ++i) yp[i] = 0.0;\n  }\n";
   }
 
-  void residual(std::ostream& out) const {
-    out << "  int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {\n"
-        << "    (void)t; (void)y; (void)yp; (void)p;\n";
-    // Every interior node reachable from a residual, once, in node order (children first).
-    std::set<NodeId> interior;
-    std::vector<NodeId> stack;
-    for (int e : order_) stack.push_back(r_.equations[static_cast<std::size_t>(e)].residual);
-    while (!stack.empty()) {
-      NodeId id = stack.back();
-      stack.pop_back();
-      if (isLeaf(id) || !interior.insert(id).second) continue;
-      for (NodeId c : d_.graph.node(id).args) stack.push_back(c);
-    }
+  // Emits `target = value;` for each (target, node), computing every interior node once as a
+  // numbered temporary, in node order (children first) and only before its first use.
+  void statements(std::ostream& out, const std::vector<std::pair<std::string, NodeId>>& assignments,
+                  const std::vector<std::string>& comments) const {
+    std::set<NodeId> emitted;
     std::map<NodeId, std::string> token;
     auto tokenOf = [&](NodeId id) { return isLeaf(id) ? leafToken(id) : token.at(id); };
-    for (NodeId id : interior) {
-      const Node& n = d_.graph.node(id);
-      std::vector<std::string> children;
-      for (NodeId c : n.args) children.push_back(tokenOf(c));
-      std::string name = "t" + std::to_string(id);
-      out << "    const double " << name << " = " << operation(n, children) << ";\n";
-      token[id] = name;
+    for (std::size_t k = 0; k < assignments.size(); ++k) {
+      std::set<NodeId> needed;
+      std::vector<NodeId> stack{assignments[k].second};
+      while (!stack.empty()) {
+        NodeId id = stack.back();
+        stack.pop_back();
+        if (isLeaf(id) || emitted.count(id) || !needed.insert(id).second) continue;
+        for (NodeId c : d_.graph.node(id).args) stack.push_back(c);
+      }
+      for (NodeId id : needed) {
+        const Node& n = d_.graph.node(id);
+        std::vector<std::string> children;
+        for (NodeId c : n.args) children.push_back(tokenOf(c));
+        std::string name = "t" + std::to_string(id);
+        out << "    const double " << name << " = " << operation(n, children) << ";\n";
+        token[id] = name;
+        emitted.insert(id);
+      }
+      out << "    " << assignments[k].first << " = " << tokenOf(assignments[k].second) << ";  // " << comments[k] << '\n';
     }
+  }
+
+  void locals(std::ostream& out) const {
+    out << "  // The explicitly solved unknowns, in BLT order.\n"
+        << "  void locals(double t, const double* y, const double* yp, const double* p, double* w) const {\n"
+        << "    (void)t; (void)y; (void)yp; (void)p; (void)w;\n";
+    std::vector<std::pair<std::string, NodeId>> assignments;
+    std::vector<std::string> comments;
+    for (std::size_t k = 0; k < locals_.size(); ++k) {
+      const auto& node = r_.nodes[static_cast<std::size_t>(locals_[k].node)];
+      assignments.push_back({"w[" + std::to_string(k) + "]", locals_[k].solution});
+      comments.push_back(d_.variableName(node.variable, node.order) + " from " +
+                         d_.equations[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(locals_[k].equation)].source)].text);
+    }
+    statements(out, assignments, comments);
+    out << "  }\n";
+  }
+
+  void residual(std::ostream& out) const {
+    out << "  int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {\n"
+        << "    double* w = work_;\n    locals(t, y, yp, p, w);\n";
+    std::vector<std::pair<std::string, NodeId>> assignments;
+    std::vector<std::string> comments;
     for (std::size_t k = 0; k < order_.size(); ++k) {
       const auto& eq = r_.equations[static_cast<std::size_t>(order_[k])];
-      out << "    r[" << k << "] = " << tokenOf(eq.residual) << ";  // " << d_.equations[static_cast<std::size_t>(eq.source)].text << '\n';
+      assignments.push_back({"r[" + std::to_string(k) + "]", eq.residual});
+      comments.push_back(d_.equations[static_cast<std::size_t>(eq.source)].text);
     }
+    statements(out, assignments, comments);
     out << "    return 0;\n  }\n";
   }
 
   void outputs(std::ostream& out) const {
     out << "  void outputs(double t, const double* y, const double* yp, const double* p, double* out) const override {\n"
-        << "    (void)t; (void)y; (void)yp; (void)p; (void)out;\n";
+        << "    double* w = work_;\n    locals(t, y, yp, p, w);\n";
     for (std::uint32_t v = 0; v < d_.variables.size(); ++v) {
       if (a_.aliases.value[v] != dae::kNoNode) {
         out << "    out[" << v << "] = " << inlineExpression(a_.aliases.value[v]) << ";  // " << d_.variables[v].name << '\n';
@@ -337,7 +381,14 @@ class Generator {
   const index_reduce::IndexReduction& r_;
   const std::function<std::string(const Span&)>& location_;
   std::vector<int> ySlot_, ypSlot_;
-  std::vector<int> order_;  // residual rows: equations in BLT order
+  struct Local {
+    int node;
+    NodeId solution;
+    int equation;
+  };
+  std::vector<int> localSlot_;  // per node: index into locals_, or -1
+  std::vector<Local> locals_;   // explicitly solved algebraic unknowns, in BLT order
+  std::vector<int> order_;      // residual rows: the other equations in BLT order
   int slots_ = 0;
   int states_ = 0;
 };

@@ -75,7 +75,8 @@ def gear(vmtc, tmp):
 def pendulum(vmtc, tmp):
     # Reference: an independent solve of the angle form theta'' = -(g/L) sin(theta) with scipy
     # (theta from the downward vertical; released at theta = pi/2 at rest), x = L sin theta,
-    # y = -L cos theta.
+    # y = -L cos theta. Run at rtol 1e-6 (see docs/architecture.md: tighter tolerances make IDA
+    # struggle on this index-reduced system), compared to 1e-5.
     from scipy.integrate import solve_ivp
     L, g = 1.0, 9.81
     rows = simulate(vmtc, "Pendulum", os.path.join(tmp, "pendulum.csv"))
