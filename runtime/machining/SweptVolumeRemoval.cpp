@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -365,6 +366,117 @@ void removePlanarSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, const
   }
 }
 
+/// The planar projection of `arc` between fractions u0 <= u1, in pieces of at most 90 degrees.
+struct ArcPieces {
+  std::array<ArcPath, 5> paths{};
+  int count = 0;
+};
+
+ArcPieces arcPieces(const AxisFrame& frame, const ArcMove& arc, double u0, double u1) {
+  ArcPieces pieces;
+  const double radius = arc.radius();
+  const double sweep = std::abs(arc.sweep_rad) * (u1 - u0);
+  pieces.count = std::clamp(static_cast<int>(std::ceil(sweep / (0.5 * std::numbers::pi) - 1e-9)), 1, 5);
+  const Vector2 centre = frame.planar(arc.centre_W);
+  for (int piece = 0; piece < pieces.count; ++piece) {
+    ArcPath& path = pieces.paths[piece];
+    path.centre = centre;
+    path.radius = radius;
+    path.start = frame.planar(arc.pointAt(u0 + (u1 - u0) * piece / pieces.count));
+    path.end = frame.planar(arc.pointAt(u0 + (u1 - u0) * (piece + 1) / pieces.count));
+    const Vector2 startDirection = (path.start - centre) / radius;
+    const Vector2 endDirection = (path.end - centre) / radius;
+    path.fromDirection = arc.sweep_rad > 0.0 ? startDirection : endDirection;
+    path.toDirection = arc.sweep_rad > 0.0 ? endDirection : startDirection;
+  }
+  return pieces;
+}
+
+/// Removes the solid swept by a flat end mill along a helix (an arc with axial travel). The tip
+/// height is linear in the path fraction u and the cutter's section is a disc of radius R at every
+/// height, so at a given height the swept section is the planar sweep of the sub-arc of fractions
+/// at which that height is within the flutes; an axial ray is inside the tool for the fractions at
+/// which the arc passes within R of it (up to two intervals of u), from the lowest to the highest
+/// tip over each.
+void removeFlatHelix(DexelWorkpiece& workpiece, const CuttingTool& tool, const AxisFrame& frame, const ArcMove& arc,
+                     RemovalStatistics* statistics) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  const double toolRadius = tool.radius();
+  const double length = tool.fluteLength();
+  const double tipStart = frame.sign * arc.startTip_W[frame.axis];
+  const double tipTravel = frame.sign * arc.axialTravel_mm;
+  const Vector2 centre = frame.planar(arc.centre_W);
+  const double arcRadius = arc.radius();
+  const Vector2 startRadius = frame.planar(arc.startTip_W) - centre;
+  const double startAngle = std::atan2(startRadius.y(), startRadius.x());
+  const double sweep = std::abs(arc.sweep_rad);
+  const double direction = arc.sweep_rad > 0.0 ? 1.0 : -1.0;
+
+  const ArcPieces whole = arcPieces(frame, arc, 0.0, 1.0);
+  Vector2 planarLo = whole.paths[0].start, planarHi = whole.paths[0].start;
+  for (int piece = 0; piece < whole.count; ++piece) {
+    Vector2 lo, hi;
+    whole.paths[piece].bounds(&lo, &hi);
+    planarLo = planarLo.cwiseMin(lo);
+    planarHi = planarHi.cwiseMax(hi);
+  }
+  Vector3 boxMin, boxMax;
+  const double lowestTip = std::min(tipStart, tipStart + tipTravel), highestTop = std::max(tipStart, tipStart + tipTravel) + length;
+  boxMin[frame.axis] = std::min(frame.sign * lowestTip, frame.sign * highestTop);
+  boxMax[frame.axis] = std::max(frame.sign * lowestTip, frame.sign * highestTop);
+  boxMin[frame.first] = planarLo.x() - toolRadius;
+  boxMin[frame.second] = planarLo.y() - toolRadius;
+  boxMax[frame.first] = planarHi.x() + toolRadius;
+  boxMax[frame.second] = planarHi.y() + toolRadius;
+  std::uint64_t rayUpdates = 0;
+
+  forEachRayInBox(workpiece, frame.axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+    const Vector2 fromCentre = Vector2(centreFirst, centreSecond) - centre;
+    const double distance = fromCentre.norm();
+    // The arc point at angle theta is within R of the ray where cos(theta - angle of ray) >= kappa.
+    double halfWidth = kTwoPi;
+    double rayAngle = 0.0;
+    if (distance > 1e-12) {
+      const double kappa = (arcRadius * arcRadius + distance * distance - toolRadius * toolRadius) / (2.0 * arcRadius * distance);
+      if (kappa > 1.0) return;
+      halfWidth = kappa <= -1.0 ? kTwoPi : std::acos(kappa);
+      rayAngle = direction * (std::atan2(fromCentre.y(), fromCentre.x()) - startAngle);
+      rayAngle -= kTwoPi * std::floor(rayAngle / kTwoPi);
+    } else if (arcRadius > toolRadius) {
+      return;
+    }
+    bool hit = false;
+    for (int turn = -1; turn <= 1; ++turn) {
+      const double u0 = std::max(0.0, (rayAngle - halfWidth + kTwoPi * turn) / sweep);
+      const double u1 = std::min(1.0, (rayAngle + halfWidth + kTwoPi * turn) / sweep);
+      if (u0 > u1) continue;
+      const double bottom = tipStart + std::min(u0 * tipTravel, u1 * tipTravel);
+      const double top = tipStart + std::max(u0 * tipTravel, u1 * tipTravel) + length;
+      DexelWorkpiece::subtract(ray, std::min(frame.sign * bottom, frame.sign * top),
+                               std::max(frame.sign * bottom, frame.sign * top));
+      hit = true;
+    }
+    rayUpdates += hit;
+  });
+  for (int axis : {frame.first, frame.second}) {
+    const DexelGrid& grid = workpiece.grid(axis);
+    forEachRayInBox(workpiece, axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+      const TransverseLine line = transverseLine(frame, grid, centreFirst, centreSecond);
+      const double w = frame.sign * line.heightCoordinate;
+      const Chord within = intersect({0.0, 1.0}, slabChord(w - tipStart, -tipTravel, 0.0, length));
+      if (within.lo > within.hi) return;
+      const ArcPieces pieces = arcPieces(frame, arc, within.lo, within.hi);
+      bool hit = false;
+      for (int piece = 0; piece < pieces.count; ++piece) pieces.paths[piece].subtractTransverse(ray, line, toolRadius, &hit);
+      rayUpdates += hit;
+    });
+  }
+  if (statistics) {
+    ++statistics->moves;
+    statistics->rayUpdates += rayUpdates;
+  }
+}
+
 /// Chord of a transverse line with the solid swept by a bull-nose cutter over the path parameters
 /// `t` at which the line is within the flutes; heightAtStart is the line's height above the tip at
 /// t = 0, falling by tipTravel per unit t. The line meets the cutter's disc where the convex gap
@@ -531,7 +643,8 @@ void removeArcMove(DexelWorkpiece& workpiece, const CuttingTool& tool, const Vec
     return;
   }
   if (std::abs(arc.axialTravel_mm) > kNegligibleTravel_mm) {
-    // Helix: chords whose sagitta r (1 - cos(step / 2)) stays below the tolerance.
+    if (tool.shape() == ToolShape::Flat) return removeFlatHelix(workpiece, tool, frame, arc, statistics);
+    // Other cutters on a helix: chords whose sagitta r (1 - cos(step / 2)) stays below the tolerance.
     const double tolerance = std::min(kHelixChordTolerance_mm, 0.5 * arcRadius);
     const int chords = std::max(1, static_cast<int>(std::ceil(sweep / (2.0 * std::acos(1.0 - tolerance / arcRadius)))));
     for (int chord = 0; chord < chords; ++chord)
@@ -539,20 +652,10 @@ void removeArcMove(DexelWorkpiece& workpiece, const CuttingTool& tool, const Vec
                        statistics);
     return;
   }
-  const int pieces = std::max(1, static_cast<int>(std::ceil(sweep / (0.5 * std::numbers::pi) - 1e-9)));
-  const Vector2 centre = frame.planar(arc.centre_W);
-  for (int piece = 0; piece < pieces; ++piece) {
-    ArcPath path{};
-    path.centre = centre;
-    path.radius = arcRadius;
-    path.start = frame.planar(arc.pointAt(double(piece) / pieces));
-    path.end = frame.planar(arc.pointAt(double(piece + 1) / pieces));
-    const Vector2 startDirection = (path.start - centre) / arcRadius;
-    const Vector2 endDirection = (path.end - centre) / arcRadius;
-    path.fromDirection = arc.sweep_rad > 0.0 ? startDirection : endDirection;
-    path.toDirection = arc.sweep_rad > 0.0 ? endDirection : startDirection;
-    removePlanarSweep(workpiece, tool, frame, path, arc.startTip_W[frame.axis], tool.fluteLength(), statistics);
-  }
+  const ArcPieces pieces = arcPieces(frame, arc, 0.0, 1.0);
+  for (int piece = 0; piece < pieces.count; ++piece)
+    removePlanarSweep(workpiece, tool, frame, pieces.paths[piece], arc.startTip_W[frame.axis], tool.fluteLength(),
+                      statistics);
 }
 
 }  // namespace vmt::machining

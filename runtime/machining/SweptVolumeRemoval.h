@@ -17,8 +17,11 @@
 //    same for the cylindrical part plus the chord of the capsule swept by the sphere. Bull-nose
 //    cutters (a torus, whose chord extremes have no simple closed form): golden-section search
 //    and bisection to 1e-12 of the move, exact to round-off but iterative.
-//  * Helical arcs are split into oblique chords whose deviation from the helix is below
-//    kHelixChordTolerance_mm: this is the one approximation.
+//  * Helical arcs with a flat end mill: the cutter's section is the same disc at every height, so at
+//    a given height the sweep is the planar sweep of the sub-arc during which that height is within
+//    the flutes (exact); axial rays take the lowest and highest tip over the sub-arcs that pass
+//    within R of them. Ball and bull-nose cutters on a helix are the one approximation: oblique
+//    chords whose deviation from the helix is below kHelixChordTolerance_mm.
 // The tool axis must be parallel to a world (grid) axis, either sign, so that every ray is either
 // parallel or perpendicular to it; this covers 3-axis machines with vertical or horizontal spindles.
 #pragma once
@@ -31,7 +34,7 @@
 
 namespace vmt::machining {
 
-/// Largest distance (mm) between a helical arc and the chords that replace it.
+/// Largest distance (mm) between a helical arc and the chords that replace it (ball, bull-nose).
 inline constexpr double kHelixChordTolerance_mm = 1e-3;
 
 /// Work done by removals, for benchmarks and progress reports.

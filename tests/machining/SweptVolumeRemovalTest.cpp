@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -222,6 +223,52 @@ TEST(SweptVolumeRemoval, BullNoseSlotKeepsItsFillets) {
   DexelWorkpiece workpiece = stock;
   removeLinearMove(workpiece, tool, kUp, {-5, 5, 6}, {15, 5, 6});
   EXPECT_NEAR(removedVolume(stock, workpiece), exact, 0.05 * 2 * (4.0 + 0.5 * kPi) * 10.0 * 0.2);
+}
+
+// One full turn of a flat end mill (R = 2) on a helix of radius Rc = 8 descending p = 2 mm from the
+// top face. A point at radius r and angle phi past the start is under the cutter for the turn
+// fractions within alpha(r) = acos((Rc^2 + r^2 - R^2) / (2 Rc r)) of phi / 2 pi, and ends at the
+// depth of the last of them: p for phi <= alpha or phi >= 2 pi - alpha, p (phi + alpha) / 2 pi in
+// between. Integrating over phi: V = p * integral over r in [Rc - R, Rc + R] of
+// r (pi + 2 alpha - alpha^2 / pi) dr, evaluated by the midpoint rule.
+TEST(SweptVolumeRemoval, FlatHelixMatchesItsDepthIntegral) {
+  const double arcRadius = 8.0, radius = 2.0, pitch = 2.0;
+  constexpr int kSteps = 20000;
+  double exact = 0.0;
+  for (int i = 0; i < kSteps; ++i) {
+    const double r = arcRadius - radius + (i + 0.5) * 2 * radius / kSteps;
+    const double alpha =
+        std::acos(std::clamp((arcRadius * arcRadius + r * r - radius * radius) / (2 * arcRadius * r), -1.0, 1.0));
+    exact += pitch * r * (kPi + 2 * alpha - alpha * alpha / kPi) * 2 * radius / kSteps;
+  }
+  const CuttingTool tool(ToolShape::Flat, 2 * radius, 2, 0.0, 15.0);
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {30, 30, 10}, 0.1);
+  DexelWorkpiece workpiece = stock;
+  ArcMove helix;
+  helix.startTip_W = {15 + arcRadius, 15, 10};
+  helix.centre_W = {15, 15, 0};
+  helix.sweep_rad = 2 * kPi;
+  helix.axialTravel_mm = -pitch;
+  removeArcMove(workpiece, tool, kUp, helix);
+  EXPECT_NEAR(removedVolume(stock, workpiece), exact, 2e-3 * exact);
+}
+
+// The flat-helix sweep is the limit of ever finer chords (each removed exactly as a ramp); with
+// 800 chords (sagitta 0.06 um) every grid agrees to 1e-3 mm^3.
+TEST(SweptVolumeRemoval, FlatHelixIsTheLimitOfChords) {
+  const CuttingTool tool(ToolShape::Flat, 4.0, 2, 0.0, 15.0);
+  const DexelWorkpiece stock = DexelWorkpiece::box({0, 0, 0}, {30, 30, 10}, 0.2);
+  DexelWorkpiece exact = stock, chorded = stock;
+  ArcMove helix;
+  helix.startTip_W = {23, 15, 10};
+  helix.centre_W = {15, 15, 0};
+  helix.sweep_rad = -2 * kPi;
+  helix.axialTravel_mm = -2.0;
+  removeArcMove(exact, tool, kUp, helix);
+  constexpr int kChords = 800;
+  for (int k = 0; k < kChords; ++k)
+    removeLinearMove(chorded, tool, kUp, helix.pointAt(double(k) / kChords), helix.pointAt(double(k + 1) / kChords));
+  for (int grid = 0; grid < 3; ++grid) EXPECT_NEAR(exact.gridVolume(grid), chorded.gridVolume(grid), 1e-3) << "grid " << grid;
 }
 
 // A helical arc (ramp down 2 mm along a full circle, then a flat circle at the bottom) removes the
