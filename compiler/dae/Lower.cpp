@@ -251,8 +251,19 @@ class Lowerer {
         return result;
       }
       case ExprKind::Array:
-        if (!e.iterators.empty()) throw LowerError{e.span, "not supported: array comprehensions in equations"};
         if (index.empty()) throw LowerError{e.span, "an array is used where a scalar is expected"};
+        if (e.iterators.size() == 1) {
+          // {expr for i in range}: element k is expr with i bound to the k-th value of the range.
+          const Expr& range = *e.iterators[0].range;
+          if (range.kind != ExprKind::Range) throw LowerError{range.span, "not supported: this comprehension range in equations"};
+          long long start = integer(*range.children.front());
+          long long step = range.children.size() == 3 ? integer(*range.children[1]) : 1;
+          iterators_.emplace_back(e.iterators[0].name, start + (index[0] - 1) * step);
+          NodeId element = at(*e.children[0], std::vector<long long>(index.begin() + 1, index.end()));
+          iterators_.pop_back();
+          return element;
+        }
+        if (!e.iterators.empty()) throw LowerError{e.span, "not supported: comprehensions over several iterators in equations"};
         return at(*e.children.at(static_cast<std::size_t>(index[0] - 1)), std::vector<long long>(index.begin() + 1, index.end()));
       case ExprKind::Matrix: {
         if (index.size() != 2) throw LowerError{e.span, "a matrix is used where a scalar or vector is expected"};
