@@ -208,6 +208,25 @@ AxisFrame makeAxisFrame(const Vector3& axis_W) {
   return frame;
 }
 
+/// World box of a sweep: planar bounds of the path widened by the tool radius, and the range
+/// [axialLo, axialHi] of world coordinates along the tool axis.
+struct SweepBox {
+  Vector3 min;
+  Vector3 max;
+};
+
+SweepBox sweepBox(const AxisFrame& frame, const Vector2& planarLo, const Vector2& planarHi, double toolRadius,
+                  double axialLo, double axialHi) {
+  SweepBox box;
+  box.min[frame.axis] = axialLo;
+  box.max[frame.axis] = axialHi;
+  box.min[frame.first] = planarLo.x() - toolRadius;
+  box.min[frame.second] = planarLo.y() - toolRadius;
+  box.max[frame.first] = planarHi.x() + toolRadius;
+  box.max[frame.second] = planarHi.y() + toolRadius;
+  return box;
+}
+
 /// Calls visit(ray, centreFirst, centreSecond) for every non-empty ray of grid `axis` crossing the
 /// world box [boxMin, boxMax].
 template <class Visit>
@@ -332,16 +351,11 @@ void removePlanarSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, const
   const double toolRadius = tool.radius();
   Vector2 planarLo, planarHi;
   path.bounds(&planarLo, &planarHi);
-  Vector3 boxMin, boxMax;
-  boxMin[frame.axis] = std::min(tipCoordinate, tipCoordinate + frame.sign * length);
-  boxMax[frame.axis] = std::max(tipCoordinate, tipCoordinate + frame.sign * length);
-  boxMin[frame.first] = planarLo.x() - toolRadius;
-  boxMin[frame.second] = planarLo.y() - toolRadius;
-  boxMax[frame.first] = planarHi.x() + toolRadius;
-  boxMax[frame.second] = planarHi.y() + toolRadius;
+  const SweepBox box = sweepBox(frame, planarLo, planarHi, toolRadius, std::min(tipCoordinate, tipCoordinate + frame.sign * length),
+                                std::max(tipCoordinate, tipCoordinate + frame.sign * length));
   std::uint64_t rayUpdates = 0;
 
-  forEachRayInBox(workpiece, frame.axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+  forEachRayInBox(workpiece, frame.axis, box.min, box.max, [&](DexelRay& ray, double centreFirst, double centreSecond) {
     const double distance = path.distance({centreFirst, centreSecond});
     if (distance > toolRadius) return;
     const double a = tipCoordinate + frame.sign * tool.lowestHeightAtRadius(distance);
@@ -351,7 +365,7 @@ void removePlanarSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, const
   });
   for (int axis : {frame.first, frame.second}) {
     const DexelGrid& grid = workpiece.grid(axis);
-    forEachRayInBox(workpiece, axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+    forEachRayInBox(workpiece, axis, box.min, box.max, [&](DexelRay& ray, double centreFirst, double centreSecond) {
       const TransverseLine line = transverseLine(frame, grid, centreFirst, centreSecond);
       const double height = frame.sign * (line.heightCoordinate - tipCoordinate);
       if (height < 0.0 || height > length) return;
@@ -420,17 +434,12 @@ void removeFlatHelix(DexelWorkpiece& workpiece, const CuttingTool& tool, const A
     planarLo = planarLo.cwiseMin(lo);
     planarHi = planarHi.cwiseMax(hi);
   }
-  Vector3 boxMin, boxMax;
   const double lowestTip = std::min(tipStart, tipStart + tipTravel), highestTop = std::max(tipStart, tipStart + tipTravel) + length;
-  boxMin[frame.axis] = std::min(frame.sign * lowestTip, frame.sign * highestTop);
-  boxMax[frame.axis] = std::max(frame.sign * lowestTip, frame.sign * highestTop);
-  boxMin[frame.first] = planarLo.x() - toolRadius;
-  boxMin[frame.second] = planarLo.y() - toolRadius;
-  boxMax[frame.first] = planarHi.x() + toolRadius;
-  boxMax[frame.second] = planarHi.y() + toolRadius;
+  const SweepBox box = sweepBox(frame, planarLo, planarHi, toolRadius, std::min(frame.sign * lowestTip, frame.sign * highestTop),
+                                std::max(frame.sign * lowestTip, frame.sign * highestTop));
   std::uint64_t rayUpdates = 0;
 
-  forEachRayInBox(workpiece, frame.axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+  forEachRayInBox(workpiece, frame.axis, box.min, box.max, [&](DexelRay& ray, double centreFirst, double centreSecond) {
     const Vector2 fromCentre = Vector2(centreFirst, centreSecond) - centre;
     const double distance = fromCentre.norm();
     // The arc point at angle theta is within R of the ray where cos(theta - angle of ray) >= kappa.
@@ -460,7 +469,7 @@ void removeFlatHelix(DexelWorkpiece& workpiece, const CuttingTool& tool, const A
   });
   for (int axis : {frame.first, frame.second}) {
     const DexelGrid& grid = workpiece.grid(axis);
-    forEachRayInBox(workpiece, axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+    forEachRayInBox(workpiece, axis, box.min, box.max, [&](DexelRay& ray, double centreFirst, double centreSecond) {
       const TransverseLine line = transverseLine(frame, grid, centreFirst, centreSecond);
       const double w = frame.sign * line.heightCoordinate;
       const Chord within = intersect({0.0, 1.0}, slabChord(w - tipStart, -tipTravel, 0.0, length));
@@ -525,16 +534,13 @@ void removeObliqueSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, cons
   const Vector3 sphereStart = startTip_W + axialOffset, sphereEnd = endTip_W + axialOffset;
   const bool ball = tool.shape() == ToolShape::Ball, flat = tool.shape() == ToolShape::Flat;
 
-  Vector3 boxMin = startTip_W.cwiseMin(endTip_W);
-  Vector3 boxMax = startTip_W.cwiseMax(endTip_W);
-  boxMin[frame.first] -= toolRadius;
-  boxMin[frame.second] -= toolRadius;
-  boxMax[frame.first] += toolRadius;
-  boxMax[frame.second] += toolRadius;
-  (frame.sign > 0 ? boxMax : boxMin)[frame.axis] += frame.sign * length;
+  const double tipEnd = tipStart + tipTravel;
+  const SweepBox box = sweepBox(frame, c0.cwiseMin(c0 + planarTravel), c0.cwiseMax(c0 + planarTravel), toolRadius,
+                                std::min(frame.sign * std::min(tipStart, tipEnd), frame.sign * (std::max(tipStart, tipEnd) + length)),
+                                std::max(frame.sign * std::min(tipStart, tipEnd), frame.sign * (std::max(tipStart, tipEnd) + length)));
   std::uint64_t rayUpdates = 0;
 
-  forEachRayInBox(workpiece, frame.axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+  forEachRayInBox(workpiece, frame.axis, box.min, box.max, [&](DexelRay& ray, double centreFirst, double centreSecond) {
     // Path parameters at which the ray is within the tool radius: a quadratic in t.
     const Vector2 fromStart = Vector2(centreFirst, centreSecond) - c0;
     const double a = planarTravel.squaredNorm();
@@ -568,7 +574,7 @@ void removeObliqueSweep(DexelWorkpiece& workpiece, const CuttingTool& tool, cons
   });
   for (int axis : {frame.first, frame.second}) {
     const DexelGrid& grid = workpiece.grid(axis);
-    forEachRayInBox(workpiece, axis, boxMin, boxMax, [&](DexelRay& ray, double centreFirst, double centreSecond) {
+    forEachRayInBox(workpiece, axis, box.min, box.max, [&](DexelRay& ray, double centreFirst, double centreSecond) {
       const TransverseLine line = transverseLine(frame, grid, centreFirst, centreSecond);
       const double w = frame.sign * line.heightCoordinate;
       Chord chord;
