@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <set>
 
 #include "match/Matching.h"
@@ -48,15 +49,41 @@ class Reducer {
     return id;
   }
 
-  // Incidence by partial derivatives: x + y - x does not contain x.
+  // Counts the leaf occurrences of each variable in the expression tree of `id` (shared nodes
+  // counted once per use), noting those under piecewise-constant functions. Returns false when
+  // the tree is too large to walk cheaply.
+  bool countOccurrences(NodeId id, std::map<std::pair<std::uint32_t, std::uint32_t>, int>& count, int& budget, bool flat) {
+    if (--budget < 0) return false;
+    const symbolic::Node& n = dae_.graph.node(id);
+    if (n.op == symbolic::Op::Variable) {
+      count[{n.index, n.order}] += flat ? 2 : 1;  // under sign(), floor(), ...: must be checked
+      return true;
+    }
+    bool piecewiseConstant = n.op == symbolic::Op::Call &&
+                             (n.index == symbolic::Sign || n.index == symbolic::Floor || n.index == symbolic::Ceil ||
+                              n.index == symbolic::Integer || n.index == symbolic::Div_ || n.index >= symbolic::BuiltinCount);
+    for (NodeId a : n.args) {
+      if (!countOccurrences(a, count, budget, flat || piecewiseConstant)) return false;
+    }
+    return true;
+  }
+
+  // Incidence: a variable is in an equation when the partial derivative is not identically zero,
+  // so x + y - x does not contain x. A variable that occurs once, outside piecewise-constant
+  // functions, cannot cancel, so only repeated occurrences pay for a symbolic partial.
   std::vector<int> incidence(NodeId residual) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> occurrences;
+    int budget = 4096;
+    bool counted = countOccurrences(residual, occurrences, budget, false);
     std::vector<int> nodes;
     dae_.graph.variables(residual, [&](std::uint32_t v, std::uint32_t order) {
       bool incident = true;
-      try {
-        incident = !dae_.graph.isConstant(dae_.graph.partial(residual, v, order), 0);
-      } catch (const symbolic::DifferentiationError&) {
-        // A call without a known derivative (a user function): the variable counts as present.
+      if (!counted || occurrences[{v, order}] > 1) {
+        try {
+          incident = !dae_.graph.isConstant(dae_.graph.partial(residual, v, order), 0);
+        } catch (const symbolic::DifferentiationError&) {
+          // A call without a known derivative (a user function): the variable counts as present.
+        }
       }
       if (incident) nodes.push_back(ensureNode(v, order));
     });
