@@ -5,7 +5,8 @@
 // probed sparsity pattern), writing to a writer that discards the points so that only the solver
 // is timed. Medians over repeats, since the machine is shared.
 //
-// Usage: runtime_bench [N ...] [--repeats R] [--stop-time T]   (default N = 6400 25600, R = 3, T = 10)
+// Usage: runtime_bench [N ...] [--repeats R] [--stop-time T] [--interval DT]
+//        (defaults: N = 6400 25600, R = 3, T = 10, DT = 0.01)
 #include "solver/Simulator.h"
 
 #include <algorithm>
@@ -80,24 +81,28 @@ double residualSeconds(const Cascade& model) {
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
   int repeats = 3;
-  double stopTime = 10;
+  double stopTime = 10, interval = 0.01;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--repeats") == 0 && a + 1 < argc) repeats = std::atoi(argv[++a]);
     else if (std::strcmp(argv[a], "--stop-time") == 0 && a + 1 < argc) stopTime = std::atof(argv[++a]);
+    else if (std::strcmp(argv[a], "--interval") == 0 && a + 1 < argc) interval = std::atof(argv[++a]);
     else sizes.push_back(static_cast<std::size_t>(std::atol(argv[a])));
   }
   if (sizes.empty()) sizes = {6400, 25600};
 
-  std::printf("cascade x_i' = -x_i + x_{i-1}, t = 0..%g, rtol 1e-6, atol 1e-6, output every 0.01 s, %d repeats\n",
-              stopTime, repeats);
-  std::printf("%8s %8s %10s %12s %12s %12s %12s %10s  %s\n", "N", "steps", "residuals", "init [s]",
+  std::printf("cascade x_i' = -x_i + x_{i-1}, t = 0..%g, rtol 1e-6, atol 1e-6, output every %g s, %d repeats\n",
+              stopTime, interval, repeats);
+  // residuals: those of the integration (the set-up's probing is in init); us/residual: integration
+  // wall time per such residual (the whole solver's cost spread over them); us/res (solo): one
+  // Model::residual call alone.
+  std::printf("%8s %8s %10s %10s %10s %10s %12s %14s %10s  %s\n", "N", "steps", "residuals", "init [s]", "output [s]",
               "ms/step", "us/residual", "us/res (solo)", "jacobians", "linear solver");
   for (std::size_t n : sizes) {
     const Cascade model(n);
     vmt::runtime::SimulationOptions options;
     options.stopTime = stopTime;
-    options.interval = 0.01;
-    std::vector<double> perStep, perResidual, init;
+    options.interval = interval;
+    std::vector<double> perStep, perResidual, init, output;
     vmt::runtime::SimulationResult result;
     for (int k = 0; k < repeats; ++k) {
       DiscardingWriter writer;
@@ -108,14 +113,16 @@ int main(int argc, char** argv) {
       }
       const auto& s = result.statistics;
       perStep.push_back(s.integrationSeconds / static_cast<double>(s.steps));
-      perResidual.push_back(s.integrationSeconds / static_cast<double>(s.residualEvaluations));
+      perResidual.push_back(s.integrationSeconds /
+                            static_cast<double>(s.residualEvaluations - s.initializationResidualEvaluations));
       init.push_back(s.initializationSeconds);
+      output.push_back(s.outputSeconds);
     }
     std::vector<double> solo;
     for (int k = 0; k < repeats; ++k) solo.push_back(residualSeconds(model));
     const auto& s = result.statistics;
-    std::printf("%8zu %8ld %10ld %12.3f %12.4f %12.2f %12.2f %10ld  %s\n", n, s.steps, s.residualEvaluations,
-                median(init), 1e3 * median(perStep), 1e6 * median(perResidual), 1e6 * median(solo),
+    std::printf("%8zu %8ld %10ld %10.3f %10.3f %10.4f %12.2f %14.2f %10ld  %s\n", n, s.steps,
+                s.residualEvaluations - s.initializationResidualEvaluations, median(init), median(output), 1e3 * median(perStep), 1e6 * median(perResidual), 1e6 * median(solo),
                 s.jacobianEvaluations, s.linearSolver.c_str());
   }
   return 0;

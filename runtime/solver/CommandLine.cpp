@@ -119,7 +119,8 @@ void printStatistics(const Model& model, const SimulationResult& result, const s
   std::printf("%s: %s at t = %.10g\n", model.name(), status, result.time);
   std::printf("  output points              %ld -> %s\n", s.outputPoints, path.c_str());
   std::printf("  steps                      %ld\n", s.steps);
-  std::printf("  residual evaluations       %ld\n", s.residualEvaluations);
+  std::printf("  residual evaluations       %ld (initialization %ld)\n", s.residualEvaluations,
+              s.initializationResidualEvaluations);
   std::printf("  Jacobian evaluations       %ld\n", s.jacobianEvaluations);
   std::printf("  error test failures        %ld\n", s.errorTestFailures);
   std::printf("  nonlinear conv. failures   %ld\n", s.nonlinearConvergenceFailures);

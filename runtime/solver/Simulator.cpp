@@ -159,7 +159,6 @@ void SimulationRun::initialize() {
 }
 
 void SimulationRun::emit(double time, N_Vector y, N_Vector yp, SimulationStatistics& statistics) {
-  const auto start = Clock::now();
   model_.outputs(time, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), p_.data(), outputs_.data());
   writer_.write(time, outputs_.data());
   ++statistics.outputPoints;
@@ -167,7 +166,6 @@ void SimulationRun::emit(double time, N_Vector y, N_Vector yp, SimulationStatist
     writer_.flush();
     lastFlush_ = Clock::now();
   }
-  statistics.outputSeconds += secondsSince(start);
 }
 
 SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>* stop,
@@ -181,11 +179,13 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
     statistics.integrationSeconds += secondsSince(start);
     session_.check(flag, "IDASolve");
     ++steps;
+    const auto outputStart = Clock::now();
     for (; next <= lastOutput_ && (outputTime(next) <= time || flag == IDA_TSTOP_RETURN); ++next) {
       session_.check(IDAGetDky(ida, outputTime(next), 0, session_.yOut), "IDAGetDky");
       session_.check(IDAGetDky(ida, outputTime(next), 1, session_.ypOut), "IDAGetDky");
       emit(outputTime(next), session_.yOut, session_.ypOut, statistics);
     }
+    statistics.outputSeconds += secondsSince(outputStart);
     if (onStep) onStep(time, steps);
     if (stop != nullptr && stop->load() && next <= lastOutput_) return SimulationStatus::Interrupted;
   }
@@ -310,6 +310,8 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
     return result;
   }
   statistics.initializationSeconds = secondsSince(start);
+  run.collect(statistics);
+  statistics.initializationResidualEvaluations = statistics.residualEvaluations;
 
   try {
     result.status = run.integrate(result.time, stop, onStep, statistics);

@@ -47,13 +47,14 @@ struct SimulationOptions {
 struct SimulationStatistics {
   long steps = 0;
   long residualEvaluations = 0;  // every call of Model::residual, Jacobians and initialization included
+  long initializationResidualEvaluations = 0;  // of those, the set-up's (sparsity probing) and IDACalcIC's
   long jacobianEvaluations = 0;
   long errorTestFailures = 0;
   long nonlinearConvergenceFailures = 0;
   long outputPoints = 0;
   double initializationSeconds = 0;  // wall time: set-up, sparsity probing, IDACalcIC
   double integrationSeconds = 0;     // wall time in IDASolve
-  double outputSeconds = 0;          // wall time in Model::outputs and the writer
+  double outputSeconds = 0;          // wall time: interpolation (IDAGetDky), Model::outputs, writer
   std::string linearSolver;          // "dense" or "KLU (nnz, colors)"
 };
 
