@@ -38,13 +38,8 @@ foreach(library sundials_ida sundials_nvecserial sundials_sunlinsolklu sundials_
   find_library(VMT_LIB_${library} ${library} REQUIRED)
   string(APPEND VMT_SUNDIALS_LINK " ${VMT_LIB_${library}}")
 endforeach()
-if(TARGET vmtrt)
-  target_compile_definitions(vmtc PRIVATE
-    VMT_CXX="${CMAKE_CXX_COMPILER}"
-    VMT_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime"
-    VMT_RUNTIME_LINK="$<TARGET_FILE:vmtrt>${VMT_SUNDIALS_LINK} -lm")
-  add_dependencies(vmtc vmtrt)
-else()
-  target_compile_definitions(vmtc PRIVATE VMT_CXX="${CMAKE_CXX_COMPILER}" VMT_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime"
-                                          VMT_RUNTIME_LINK="${VMT_SUNDIALS_LINK}")
-endif()
+target_compile_definitions(vmtc PRIVATE
+  VMT_CXX="${CMAKE_CXX_COMPILER}"
+  VMT_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime"
+  VMT_RUNTIME_LINK="$<TARGET_FILE:vmtrt>${VMT_SUNDIALS_LINK} -lm")
+add_dependencies(vmtc vmtrt)
