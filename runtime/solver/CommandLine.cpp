@@ -125,7 +125,7 @@ void printStatistics(const Model& model, const SimulationResult& result, const s
   std::printf("  error test failures        %ld\n", s.errorTestFailures);
   std::printf("  nonlinear conv. failures   %ld\n", s.nonlinearConvergenceFailures);
   std::printf("  linear solver              %s\n", s.linearSolver.c_str());
-  std::printf("  wall time                  %.3f s (initialization %.3f, integration %.3f, output %.3f)\n",
+  std::printf("  wall time                  %.3g s (initialization %.3g, integration %.3g, output %.3g)\n",
               s.initializationSeconds + s.integrationSeconds + s.outputSeconds, s.initializationSeconds,
               s.integrationSeconds, s.outputSeconds);
 }

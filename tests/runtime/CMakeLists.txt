@@ -5,12 +5,17 @@ add_executable(runtime_tests SimulatorTest.cpp CommandLineTest.cpp)
 target_link_libraries(runtime_tests PRIVATE vmtrt GTest::gtest_main)
 gtest_discover_tests(runtime_tests)
 
+# Replaces the global operator new to count allocations in the step loop: a program of its own.
+add_executable(runtime_allocation_tests AllocationTest.cpp)
+target_link_libraries(runtime_allocation_tests PRIVATE vmtrt GTest::gtest_main)
+gtest_discover_tests(runtime_allocation_tests)
+
 # A generated program's stand-in, and a writer killed before closing its file.
 add_executable(linear_decay_model LinearDecayMain.cpp)
 target_link_libraries(linear_decay_model PRIVATE vmtrt)
 add_executable(mat_truncation_fixture MatTruncationFixture.cpp)
 target_link_libraries(mat_truncation_fixture PRIVATE vmtrt)
-add_dependencies(runtime_tests linear_decay_model mat_truncation_fixture)
+add_dependencies(runtime_tests linear_decay_model mat_truncation_fixture runtime_allocation_tests)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME runtime_mat_scipy
