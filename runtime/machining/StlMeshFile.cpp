@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
@@ -39,6 +40,9 @@ Mesh readMesh(const std::string& path) {
   PMP::orient_polygon_soup(points, triangles);
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, triangles, mesh);
+  // Orienting splits edges shared by four triangles (two solids touching along an edge, as two
+  // dexel columns can); stitching pairs their copies again into a closed 2-manifold.
+  PMP::stitch_borders(mesh);
   return mesh;
 }
 

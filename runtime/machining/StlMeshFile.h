@@ -2,7 +2,8 @@
 // it, to keep CGAL's compile time in one translation unit).
 //
 // Reading repairs the triangle soup (merges duplicate points, drops degenerate triangles), orients
-// it and builds a halfedge mesh. Stock from a mesh is accepted only if that mesh is closed: each
+// it, builds a halfedge mesh and stitches the edges that orienting had to split (an edge shared by
+// four triangles, where two solids touch along a line, becomes two manifold edges). Stock from a mesh is accepted only if that mesh is closed: each
 // ray of the three dexel grids is intersected with the mesh through an AABB tree, and the sorted
 // crossings pair up into material intervals (a ray grazing an edge, which would give an odd count,
 // is nudged by a millionth of a cell and cast again).

@@ -41,6 +41,24 @@ TEST(StlMeshFile, StockFromClosedMesh) {
   for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(stock.gridVolume(axis), 1000.0, 1e-9);
 }
 
+// Columns that touch only along an edge (diagonal neighbours, or one ending where its neighbour
+// starts) give edges shared by four triangles; the mesh must still read back closed, with the
+// volume of the columns (four unit-height cells of 0.5 x 0.5 mm: 1 mm^3).
+TEST(StlMeshFile, ColumnsTouchingAlongEdges) {
+  DexelWorkpiece workpiece({0, 0, 0}, {2, 2, 4}, 0.5);
+  DexelGrid& grid = workpiece.grid(2);
+  grid.ray(0, 0).push_back({0.0, 1.0});
+  grid.ray(1, 1).push_back({0.0, 1.0});
+  grid.ray(3, 0).push_back({0.0, 1.0});
+  grid.ray(3, 1).push_back({1.0, 2.0});
+  const std::string path = temporaryPath("touching.stl");
+  writeBinaryStl(meshDexelGrid(workpiece), path);
+  const StlMeshSummary summary = inspectStlFile(path);
+  EXPECT_TRUE(summary.closed) << summary.borderEdges << " border edges";
+  EXPECT_NEAR(summary.volume_mm3, 1.0, 1e-9);
+  std::filesystem::remove(path);
+}
+
 TEST(StlMeshFile, MachinedPartRoundTrip) {
   DexelWorkpiece workpiece = DexelWorkpiece::box({0, 0, 0}, {30, 30, 10}, 0.2);
   const CuttingTool flat(ToolShape::Flat, 6.0, 3, 30.0, 20.0);
