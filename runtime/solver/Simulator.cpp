@@ -97,6 +97,10 @@ class SimulationRun {
 
 void SimulationRun::setUp(SimulationStatistics& statistics) {
   const std::size_t n = model_.size();
+  if (n == 0) {  // outputs depend on time and parameters only: IDA has nothing to do
+    statistics.linearSolver = "none (no unknowns)";
+    return;
+  }
   void* ida = session_.ida();
   double* y = N_VGetArrayPointer(session_.y);
   double* yp = N_VGetArrayPointer(session_.yp);
@@ -145,6 +149,7 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
 // point far away gives a step that fails on stiff models (Robertson with tout1 = 4e6). So a
 // failure is retried from the start values with tout1 a thousand times closer, three times.
 void SimulationRun::initialize() {
+  if (model_.size() == 0) return;
   void* ida = session_.ida();
   double reach = outputTime(1) - options_.startTime;
   for (int attempt = 0;; ++attempt, reach *= 1e-3) {
@@ -172,6 +177,13 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
                                           const Simulator::StepCallback& onStep, SimulationStatistics& statistics) {
   void* ida = session_.ida();
   emit(time, session_.y, session_.yp, statistics);
+  if (model_.size() == 0) {
+    for (long next = 1; next <= lastOutput_; ++next) {
+      time = outputTime(next);
+      emit(time, session_.y, session_.yp, statistics);
+    }
+    return SimulationStatus::Completed;
+  }
   long steps = 0;
   for (long next = 1; next <= lastOutput_;) {
     const auto start = Clock::now();

@@ -125,6 +125,18 @@ TEST(Simulator, StopTimeIsAnOutputPointOffTheGrid) {
   EXPECT_EQ(writer.times[3], 0.25);
 }
 
+TEST(Simulator, ModelWithoutUnknownsOnlyTabulatesOutputs) {
+  const ExplicitModel model;
+  SimulationOptions options;
+  options.interval = 0.25;
+  RecordingWriter writer;
+  const SimulationResult result = simulate(model, options, writer);
+  ASSERT_EQ(result.status, SimulationStatus::Completed) << result.message;
+  EXPECT_EQ(result.statistics.steps, 0);
+  ASSERT_EQ(writer.times.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_DOUBLE_EQ(writer.values[k][0], std::sin(2 * writer.times[k]));
+}
+
 TEST(Simulator, ResidualFailureReportsTimeUnknownAndEquation) {
   const FailingModel model;
   SimulationOptions options;

@@ -5,6 +5,8 @@
 
 #include "solver/Model.h"
 
+#include <cmath>
+
 
 namespace vmt::runtime::test {
 
@@ -143,6 +145,34 @@ class InconsistentModel final : public Model {
   }
   void outputs(double, const double* y, const double*, const double*, double* out) const override {
     out[0] = y[0], out[1] = y[1];
+  }
+};
+
+// No unknowns at all: the output s = sin(w t) is explicit in time and the parameter w.
+class ExplicitModel final : public Model {
+ public:
+  const char* name() const override { return "Explicit"; }
+  Experiment experiment() const override { return {0, 1, 0.25, 1e-6}; }
+  std::size_t parameterCount() const override { return 1; }
+  const ParameterInfo* parameterInfo() const override {
+    static const ParameterInfo info[] = {{"w", "angular frequency", "rad/s"}};
+    return info;
+  }
+  void parameters(double* p, const bool* overridden) const override {
+    if (!overridden[0]) p[0] = 2;
+  }
+  std::size_t size() const override { return 0; }
+  void differentialIds(double*) const override {}
+  void startValues(const double*, double*, double*) const override {}
+  int residual(double, const double*, const double*, const double*, double*) const override { return 0; }
+  const char* equationSource(std::size_t) const override { return "Explicit.mo"; }
+  std::size_t outputCount() const override { return 1; }
+  const OutputInfo* outputInfo() const override {
+    static const OutputInfo info[] = {{"s", "", "", -1, false}};
+    return info;
+  }
+  void outputs(double t, const double*, const double*, const double* p, double* out) const override {
+    out[0] = std::sin(p[0] * t);
   }
 };
 
