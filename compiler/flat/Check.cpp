@@ -14,6 +14,17 @@ using ast::ExprKind;
 
 namespace {
 
+std::string shapeText(const Shape& shape) {
+  if (shape.empty()) return "scalar";
+  std::string text = "[";
+  for (std::size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
+  return text + "]";
+}
+
+class TypeInference;
+void checkOperands(const Expr& e, const TypeInference& types, DiagnosticSink& sink);
+void checkBindingTypes(const FlatModel& model, const TypeInference& types, DiagnosticSink& sink);
+
 // The kind of value an expression has; Unknown where the flat model alone cannot tell.
 enum class Kind { Unknown, Integer, Real, Boolean, String, Enumeration };
 
@@ -166,6 +177,8 @@ class EquationCounter {
           for (const auto& c : eq.lhs->children) n += c ? product(shapes_.of(*c).value_or(Shape{})) : 0;
           return n;
         }
+        checkOperands(*eq.lhs, types_, sink_);
+        checkOperands(*eq.rhs, types_, sink_);
         Kind leftKind = types_.of(*eq.lhs), rightKind = types_.of(*eq.rhs);
         if (!TypeInference::compatible(leftKind, rightKind) && !TypeInference::compatible(rightKind, leftKind)) {
           sink_.error("T020", eq.span, std::string("the two sides of this equation have different types: ") +
@@ -173,7 +186,7 @@ class EquationCounter {
                       "both sides of an equation must have the same type (MLS 8.3.1)");
         }
         if (left && right && *left != *right && !(left->empty() && right->empty())) {
-          sink_.error("T012", eq.span, "the two sides of this equation have different sizes: " + describe(*left) + " and " + describe(*right),
+          sink_.error("T012", eq.span, "the two sides of this equation have different sizes: " + shapeText(*left) + " and " + shapeText(*right),
                       "both sides of an equation must have the same dimensions (MLS 10.6)");
         }
         if (left) return product(*left);
@@ -219,19 +232,117 @@ class EquationCounter {
     return 0;
   }
 
-  static std::string describe(const Shape& shape) {
-    if (shape.empty()) return "scalar";
-    std::string text = "[";
-    for (std::size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
-    return text + "]";
-  }
-
   const ShapeInference& shapes_;
   const TypeInference& types_;
   DiagnosticSink& sink_;
 };
 
-void checkBindings(const FlatModel& model, const TypeInference& types, DiagnosticSink& sink) {
+// Operands of arithmetic must be numeric (or String for +), of and/or/not Boolean (MLS 3.4, 3.5).
+void checkOperands(const Expr& e, const TypeInference& types, DiagnosticSink& sink) {
+  for (const auto& c : e.children) {
+    if (c) checkOperands(*c, types, sink);
+  }
+  for (const auto& row : e.rows) {
+    for (const auto& c : row) checkOperands(*c, types, sink);
+  }
+  for (const auto& a : e.namedArgs) checkOperands(*a.value, types, sink);
+  auto numeric = [](Kind k) { return k == Kind::Integer || k == Kind::Real || k == Kind::Unknown; };
+  auto boolean = [](Kind k) { return k == Kind::Boolean || k == Kind::Unknown; };
+  if (e.kind == ExprKind::Unary && e.op == ast::Op::Not && !boolean(types.of(*e.children[0]))) {
+    sink.error("T023", e.span, std::string("'not' needs a Boolean operand, not ") + TypeInference::name(types.of(*e.children[0])), "");
+  }
+  if (e.kind == ExprKind::Unary && (e.op == ast::Op::Neg || e.op == ast::Op::Plus) && !numeric(types.of(*e.children[0]))) {
+    sink.error("T023", e.span, std::string("unary minus needs a number, not ") + TypeInference::name(types.of(*e.children[0])), "");
+  }
+  if (e.kind == ExprKind::If) {
+    for (std::size_t i = 0; i + 1 < e.children.size(); i += 2) {
+      if (!boolean(types.of(*e.children[i])))
+        sink.error("T023", e.children[i]->span, std::string("the condition of an if-expression must be Boolean, not ") +
+                   TypeInference::name(types.of(*e.children[i])), "write a relation such as x > 0");
+    }
+  }
+  if (e.kind != ExprKind::Binary) return;
+  Kind a = types.of(*e.children[0]), b = types.of(*e.children[1]);
+  switch (e.op) {
+    case ast::Op::And: case ast::Op::Or:
+      if (!boolean(a) || !boolean(b))
+        sink.error("T023", e.span, std::string("'and'/'or' need Boolean operands, not ") + TypeInference::name(boolean(a) ? b : a),
+                   "compare numbers with a relation first, e.g. x > 0");
+      return;
+    case ast::Op::Less: case ast::Op::LessEq: case ast::Op::Greater: case ast::Op::GreaterEq: case ast::Op::Equal:
+    case ast::Op::NotEqual:
+      if (a != Kind::Unknown && b != Kind::Unknown && !TypeInference::compatible(a, b) && !TypeInference::compatible(b, a))
+        sink.error("T023", e.span, std::string("cannot compare ") + TypeInference::name(a) + " with " + TypeInference::name(b), "");
+      return;
+    case ast::Op::Add:
+      if (a == Kind::String && b == Kind::String) return;
+      [[fallthrough]];
+    default:
+      if (!numeric(a) || !numeric(b))
+        sink.error("T023", e.span, std::string("arithmetic needs numbers, not ") + TypeInference::name(numeric(a) ? b : a),
+                   "Boolean and String values cannot be used in arithmetic (MLS 3.4)");
+  }
+}
+
+// Names of the non-parameter variables an expression uses (time included).
+// Names an expression uses whose variability is above `limit` (time counts as continuous).
+void referencesAbove(const Expr& e, ast::Variability limit, const std::map<std::string, ast::Variability>& variability,
+                     std::vector<std::string>& out) {
+  if (e.kind == ExprKind::Ref) {
+    const std::string& name = e.path[0].name;
+    auto it = variability.find(name);
+    // Variability order: Constant < Parameter < Discrete < Continuous (the enum runs the other way).
+    auto rank = [](ast::Variability v) { return v == ast::Variability::Constant ? 0 : v == ast::Variability::Parameter ? 1 : 2; };
+    if (name == "time" || (it != variability.end() && rank(it->second) > rank(limit))) out.push_back(name);
+  }
+  for (const auto& c : e.children) {
+    if (c) referencesAbove(*c, limit, variability, out);
+  }
+  for (const auto& row : e.rows) {
+    for (const auto& c : row) referencesAbove(*c, limit, variability, out);
+  }
+  for (const auto& a : e.namedArgs) referencesAbove(*a.value, limit, variability, out);
+}
+
+void checkBindings(const FlatModel& model, const TypeInference& types, const ShapeInference& shapes, DiagnosticSink& sink) {
+  std::map<std::string, ast::Variability> variability;
+  for (const Variable& v : model.variables) variability[v.name] = v.variability;
+  for (const Variable& v : model.variables) {
+    if (!v.binding) continue;
+    checkOperands(*v.binding, types, sink);
+    Span at = v.binding->span.valid() ? v.binding->span : v.span;
+    if (auto shape = shapes.of(*v.binding); shape && *shape != v.dimensions) {
+      sink.error("T012", at, "'" + v.name + "' has size " + shapeText(v.dimensions) + " but its declaration equation has size " + shapeText(*shape),
+                 "a declaration equation must have the dimensions of its variable (MLS 10.6)");
+    }
+    if (v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant) {
+      std::vector<std::string> used;
+      referencesAbove(*v.binding, v.variability, variability, used);
+      if (!used.empty()) {
+        bool constant = v.variability == ast::Variability::Constant;
+        auto it = variability.find(used[0]);
+        bool usesParameter = it != variability.end() && it->second == ast::Variability::Parameter;
+        sink.error("T022", at, std::string(constant ? "constant" : "parameter") + " '" + v.name + "' depends on '" + used[0] +
+                   (usesParameter ? "', a parameter" : "', which changes during simulation"),
+                   constant ? "a constant's value may use only constants (MLS 3.8)"
+                            : "a parameter's value may use only parameters and constants (MLS 3.8)");
+      }
+    }
+  }
+  for (const Variable& v : model.variables) {
+    for (const Attribute& a : v.attributes) {
+      if (a.each || v.dimensions.empty()) continue;
+      if (auto shape = shapes.of(*a.value); shape && !shape->empty() && *shape != v.dimensions) {
+        sink.error("T012", a.value->span.valid() ? a.value->span : v.span,
+                   "attribute '" + a.name + "' of '" + v.name + "' has size " + shapeText(*shape) + " but the variable has size " + shapeText(v.dimensions),
+                   "give one value per element, or write 'each " + a.name + " = ...'");
+      }
+    }
+  }
+  checkBindingTypes(model, types, sink);
+}
+
+void checkBindingTypes(const FlatModel& model, const TypeInference& types, DiagnosticSink& sink) {
   for (const Variable& v : model.variables) {
     Kind target = TypeInference::kindOfType(v.typeName);
     if (v.binding && !TypeInference::compatible(target, types.of(*v.binding))) {
@@ -311,7 +422,7 @@ ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink) {
   }
   ShapeInference shapes(model);
   TypeInference types(model);
-  checkBindings(model, types, sink);
+  checkBindings(model, types, shapes, sink);
   EquationCounter counter(shapes, types, sink);
   counts.equations = counter.count(model.equations);
   counts.initialEquations = counter.count(model.initialEquations);

@@ -74,9 +74,11 @@ std::optional<Shape> ShapeInference::of(const Expr& e) const {
           if (!s) return std::nullopt;
           if (s->empty())
             width += 1;
-          else if (s->size() == 1)
-            width += (*s)[0];
-          else {
+          else if (s->size() == 1) {
+            // A vector in a matrix constructor is a column (MLS 10.4.2: promoted to n x 1).
+            height = (*s)[0];
+            width += 1;
+          } else {
             height = (*s)[0];
             width += (*s)[1];
           }
