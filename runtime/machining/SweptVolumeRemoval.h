@@ -2,7 +2,7 @@
 // ray it crosses.
 //
 // No discrete tool positions are stamped. For each ray the interval (or intervals) of the line that
-// lies inside the swept solid is computed in closed form and subtracted:
+// lies inside the swept solid is computed (in closed form unless said otherwise) and subtracted:
 //  * Moves perpendicular to the tool axis (planar 3-axis cutting, lines and arcs): at height h above
 //    the tip the cutter's cross-section is a disc of radius rho(h), so the swept solid's section is
 //    the set of points within rho(h) of the 2-D path. A ray parallel to the axis at distance delta
