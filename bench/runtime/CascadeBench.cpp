@@ -3,7 +3,8 @@
 // the model of the published OpenModelica scaling figures (0.32 ms/step at N = 6400, 1.22 ms/step
 // at N = 25600). The Simulator runs as a generated program would (KLU above 50 unknowns, with the
 // probed sparsity pattern), writing to a writer that discards the points so that only the solver
-// is timed. Medians over repeats, since the machine is shared.
+// is timed. Medians over repeats, and the fastest repeat of ms/step, since the machine is shared
+// (on a loaded machine the minimum is the better estimate of the cost itself).
 //
 // Usage: runtime_bench [N ...] [--repeats R] [--stop-time T] [--interval DT]
 //        (defaults: N = 6400 25600, R = 3, T = 10, DT = 0.01)
@@ -95,8 +96,8 @@ int main(int argc, char** argv) {
   // residuals: those of the integration (the set-up's probing is in init); us/residual: integration
   // wall time per such residual (the whole solver's cost spread over them); us/res (solo): one
   // Model::residual call alone.
-  std::printf("%8s %8s %10s %10s %10s %10s %12s %14s %10s  %s\n", "N", "steps", "residuals", "init [s]", "output [s]",
-              "ms/step", "us/residual", "us/res (solo)", "jacobians", "linear solver");
+  std::printf("%8s %8s %10s %10s %10s %10s %10s %12s %14s %10s  %s\n", "N", "steps", "residuals", "init [s]",
+              "output [s]", "ms/step", "(fastest)", "us/residual", "us/res (solo)", "jacobians", "linear solver");
   for (std::size_t n : sizes) {
     const Cascade model(n);
     vmt::runtime::SimulationOptions options;
@@ -121,9 +122,10 @@ int main(int argc, char** argv) {
     std::vector<double> solo;
     for (int k = 0; k < repeats; ++k) solo.push_back(residualSeconds(model));
     const auto& s = result.statistics;
-    std::printf("%8zu %8ld %10ld %10.3f %10.3f %10.4f %12.2f %14.2f %10ld  %s\n", n, s.steps,
-                s.residualEvaluations - s.initializationResidualEvaluations, median(init), median(output), 1e3 * median(perStep), 1e6 * median(perResidual), 1e6 * median(solo),
-                s.jacobianEvaluations, s.linearSolver.c_str());
+    std::printf("%8zu %8ld %10ld %10.3f %10.3f %10.4f %10.4f %12.2f %14.2f %10ld  %s\n", n, s.steps,
+                s.residualEvaluations - s.initializationResidualEvaluations, median(init), median(output),
+                1e3 * median(perStep), 1e3 * *std::min_element(perStep.begin(), perStep.end()),
+                1e6 * median(perResidual), 1e6 * median(solo), s.jacobianEvaluations, s.linearSolver.c_str());
   }
   return 0;
 }

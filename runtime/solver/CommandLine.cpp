@@ -30,16 +30,24 @@ static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT handler needs 
 
 extern "C" void onInterrupt(int) { interruptRequested.store(true); }
 
-// SIGINT requests a stop while it exists; the previous handler comes back however the run ends.
+// SIGINT (and SIGTERM, what batch systems send) requests a stop while this exists; the previous
+// handlers come back however the run ends.
 class InterruptHandler {
  public:
-  InterruptHandler() : previous_(std::signal(SIGINT, onInterrupt)) { interruptRequested.store(false); }
-  ~InterruptHandler() { std::signal(SIGINT, previous_); }
+  InterruptHandler()
+      : previousInterrupt_(std::signal(SIGINT, onInterrupt)), previousTerminate_(std::signal(SIGTERM, onInterrupt)) {
+    interruptRequested.store(false);
+  }
+  ~InterruptHandler() {
+    std::signal(SIGINT, previousInterrupt_);
+    std::signal(SIGTERM, previousTerminate_);
+  }
   InterruptHandler(const InterruptHandler&) = delete;
   InterruptHandler& operator=(const InterruptHandler&) = delete;
 
  private:
-  void (*previous_)(int);
+  void (*previousInterrupt_)(int);
+  void (*previousTerminate_)(int);
 };
 
 // Thrown for a bad command line (exit code 2).

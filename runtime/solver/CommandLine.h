@@ -4,8 +4,8 @@
 // Options (defaults from Model::experiment()):
 //   --start-time T0  --stop-time T  --interval DT | --intervals N  --tolerance RTOL  --max-step H
 //   -p name=value (repeatable)  -r out.mat|out.csv (default <model>_res.mat)  --vars REGEX  --quiet
-// Exit codes: 0 completed, 1 simulation failed or was interrupted (the result file keeps every
-// point reached), 2 bad command line. Diagnostics go to stderr as "<model>: error: ...", the
+// Exit codes: 0 completed, 1 simulation failed or was interrupted by SIGINT/SIGTERM (the result
+// file keeps every point reached), 2 bad command line. Diagnostics go to stderr as "<model>: error: ...", the
 // statistics summary to stdout (not with --quiet), the progress bar to stderr when it is a tty.
 #pragma once
 
