@@ -217,6 +217,12 @@ struct StepRecorder {
   }
 };
 
+bool engaged(const ToolEngagement& engagement) {
+  for (const EngagementSlice& slice : engagement.slices)
+    if (slice.intervalCount > 0) return true;
+  return false;
+}
+
 struct Options {
   std::string stock, material, gcode, forcesPath, stlPath, axis = "+z";
   std::vector<std::string> tools;
@@ -268,6 +274,7 @@ int run(const Options& options) {
   const auto wallStart = std::chrono::steady_clock::now();
   double time = 0.0;
   int lastPercent = -1;
+  int lastRapidWarning = -1;
   for (std::size_t index = 1; index < moves.size(); ++index) {
     const ToolpathMove& move = moves[index];
     if (move.tool != toolNumber) {
@@ -308,6 +315,10 @@ int run(const Options& options) {
       }
       time += length / steps / speed;
       recorder.record(process, time, move, (to - from).normalized(), speed);
+      if (move.kind == MoveKind::Rapid && move.line != lastRapidWarning && engaged(process.engagement())) {
+        std::cerr << options.gcode << ":" << move.line << ": warning: rapid move (G0) cuts material\n";
+        lastRapidWarning = move.line;
+      }
     }
     const int percent = static_cast<int>(100.0 * index / (moves.size() - 1));
     if (!options.quiet && percent / 5 != lastPercent / 5) {

@@ -52,3 +52,7 @@ add_test(NAME vmt_cut_missing_tool
   COMMAND vmt-cut --stock box:0,0,-20,60,50,0 --tool T1=flat:D=10 --material Al7075-T6 --resolution 0.2 --quiet
           --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/pocket.nc)
 set_tests_properties(vmt_cut_missing_tool PROPERTIES PASS_REGULAR_EXPRESSION "pocket.nc:28: error: no --tool for T2")
+add_test(NAME vmt_cut_rapid_into_material
+  COMMAND vmt-cut --stock box:0,0,-20,60,50,0 ${VMT_CUT_COMMON} --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/rapid_cut.nc)
+set_tests_properties(vmt_cut_rapid_into_material PROPERTIES PASS_REGULAR_EXPRESSION
+  "rapid_cut.nc:5: warning: rapid move \\(G0\\) cuts material")
