@@ -118,10 +118,12 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
     session_.check(IDASStolerances(ida, options_.relativeTolerance, scalar), "IDASStolerances");
   }
   session_.check(IDASetId(ida, session_.id), "IDASetId");
-  // No IDASetSuppressAlg: after index reduction the system is index 1, and the algebraic unknowns
-  // (dummy derivatives among them) must stay in the local error test, or the steps accepted with
-  // wrong algebraic values make the corrector fail (seen on the Cartesian pendulum).
-  session_.check(IDASetSuppressAlg(ida, SUNFALSE), "IDASetSuppressAlg");
+  // Suppression on by default, measured on the index-reduced Cartesian pendulum
+  // (tests/e2e/Pendulum.mo) with DifferenceJacobian: suppressed, rtol 1e-6 / 1e-8 / 1e-10 take
+  // 50 / 101 / 191 steps to t = 0.4 and the run reaches t = 1.78; kept in the test, 117 / 28889
+  // steps and a failure at 1e-10, and the run stops at t = 0.59. The price, on index-1 Robertson:
+  // y3 is 1.2 % off at t = 0.4 instead of 0.002 %.
+  session_.check(IDASetSuppressAlg(ida, options_.suppressAlgebraic ? SUNTRUE : SUNFALSE), "IDASetSuppressAlg");
   if (options_.maxStep > 0) session_.check(IDASetMaxStep(ida, options_.maxStep), "IDASetMaxStep");
   session_.check(IDASetStopTime(ida, options_.stopTime), "IDASetStopTime");
 

@@ -5,7 +5,8 @@
 // the parameter values, the output buffer), allocated in run() before the first step, so that the
 // step loop allocates nothing. run() does, in order:
 //   1. IDA set-up: IDAInit, tolerances, IDASetId from Model::differentialIds, IDASetSuppressAlg
-//      (algebraic unknowns out of the error test, as idaSlCrank_dns does for index-2 mechanics),
+//      (algebraic unknowns out of the error test, as idaSlCrank_dns does for index-2 mechanics;
+//      an option, on by default),
 //      max step, IDASetStopTime(stop) so the model is never evaluated beyond the stop time, and a
 //      linear solver: dense LU up to `denseLimit` unknowns, KLU with a probed sparsity pattern and
 //      colored finite differences above (DifferenceJacobian).
@@ -39,6 +40,10 @@ struct SimulationOptions {
   // every unknown; size() entries: per unknown.
   std::vector<double> absoluteTolerance;
   double maxStep = 0;               // [s]; 0: no limit
+  // IDASetSuppressAlg: algebraic unknowns out of the local error test. IDA's guide discourages it
+  // for index-1 systems and encourages it from index 2 on; generated systems are index 1 after
+  // index reduction, but it is what makes the index-reduced pendulum work (Simulator.cpp).
+  bool suppressAlgebraic = true;
   std::size_t denseLimit = 50;      // dense LU up to this many unknowns, KLU above
 
   bool IsValid(std::string* error) const;

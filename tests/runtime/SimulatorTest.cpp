@@ -55,9 +55,10 @@ constexpr RobertsonPoint kRobertsonReference[] = {
 };
 
 // Each reference time is a run's stop time, which the simulator reaches exactly. Tolerance per
-// component: 1 % of the reference plus the example's absolute tolerance (our Jacobian is a
+// component: `relative` of the reference plus the example's absolute tolerance (our Jacobian is a
 // difference quotient and our steps end at each stop time, so the runs are not step-identical).
-void expectRobertson(std::size_t denseLimit) {
+// The example keeps y3 in the error test, so `suppressAlgebraic` false is its configuration.
+void expectRobertson(std::size_t denseLimit, bool suppressAlgebraic, double relative) {
   const Robertson model;
   const double atol[] = {1e-8, 1e-6, 1e-6};
   for (const auto& reference : kRobertsonReference) {
@@ -67,21 +68,25 @@ void expectRobertson(std::size_t denseLimit) {
     options.relativeTolerance = 1e-4;
     options.absoluteTolerance = {atol[0], atol[1], atol[2]};
     options.denseLimit = denseLimit;
+    options.suppressAlgebraic = suppressAlgebraic;
     RecordingWriter writer;
     const SimulationResult result = simulate(model, options, writer);
     ASSERT_EQ(result.status, SimulationStatus::Completed) << "stop time " << reference.t << ": " << result.message;
     ASSERT_EQ(writer.times.back(), reference.t);
     const double expected[] = {reference.y1, reference.y2, reference.y3};
     for (int i = 0; i < 3; ++i)
-      EXPECT_NEAR(writer.values.back()[i], expected[i], 0.01 * expected[i] + atol[i]) << "y" << i + 1 << " at t = " << reference.t;
+      EXPECT_NEAR(writer.values.back()[i], expected[i], relative * expected[i] + atol[i]) << "y" << i + 1 << " at t = " << reference.t;
   }
 }
 
-TEST(Simulator, RobertsonMatchesIdaRobertsDnsDense) { expectRobertson(50); }
+TEST(Simulator, RobertsonMatchesIdaRobertsDnsDense) { expectRobertson(50, false, 0.01); }
 
 // The KLU path with the probed pattern: y2 y3 vanishes at the start values, so only the displaced
 // probing point finds those entries.
-TEST(Simulator, RobertsonMatchesIdaRobertsDnsKlu) { expectRobertson(0); }
+TEST(Simulator, RobertsonMatchesIdaRobertsDnsKlu) { expectRobertson(0, false, 0.01); }
+
+// The default, y3 out of the error test, costs accuracy on this index-1 problem (1.2 % on y3).
+TEST(Simulator, RobertsonWithSuppressedAlgebraicError) { expectRobertson(50, true, 0.02); }
 
 void expectLinearDecay(std::size_t denseLimit) {
   const LinearDecay model;
