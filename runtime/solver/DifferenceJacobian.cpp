@@ -127,14 +127,14 @@ int DifferenceJacobian::evaluate(double t, double cj, N_Vector y, N_Vector yp, N
   }
 
   for (std::size_t c = 0; c + 1 < colorStart_.size(); ++c) {
-    std::fill(retry_.begin(), retry_.end(), 1);
+    for (std::size_t k = colorStart_[c]; k < colorStart_[c + 1]; ++k) retry_[colorColumns_[k]] = 1;
     if (const int flag = differenceColumns(c, /*robust=*/false, point); flag != 0) return flag;
     // A column whose differences all vanish lost its increment to rounding (y_j = 0 beside O(1)
     // terms with a tiny absolute tolerance): redo it with IDA's larger increment.
     bool anyLost = false;
     for (std::size_t k = colorStart_[c]; k < colorStart_[c + 1]; ++k) {
       const std::size_t j = colorColumns_[k];
-      retry_[j] = std::all_of(&point.values[columnStart_[j]], &point.values[columnStart_[j + 1]],
+      retry_[j] = std::all_of(point.values + columnStart_[j], point.values + columnStart_[j + 1],
                               [](double v) { return v == 0; });
       anyLost = anyLost || retry_[j];
     }
