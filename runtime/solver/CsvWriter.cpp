@@ -41,7 +41,7 @@ void CsvWriter::write(double time, const double* outputs) {
   std::fprintf(file_, "%.17g", time);
   for (const auto& column : columns_) {
     const double value = outputs[stored_[column.index]];
-    std::fprintf(file_, ",%.17g", column.negated ? -value : value);
+    std::fprintf(file_, ",%.17g", column.negated ? 0.0 - value : value);  // 0 - 0 is +0, not "-0"
   }
   std::fputc('\n', file_);
 }
