@@ -1,12 +1,12 @@
+# Debian's python3 carries python3-scipy (installed by scripts/setup); prefer it over others on PATH.
+if(EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 add_subdirectory(compiler)
 add_subdirectory(machining)
 add_subdirectory(runtime)
 
 # Golden-file tests: one ctest test per .mo file under tests/golden/<suite>/.
-# Debian's python3 carries python3-scipy (installed by scripts/setup); prefer it over others on PATH.
-if(EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3)
-endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 file(GLOB golden_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*/*.mo)
 foreach(file IN LISTS golden_files)

@@ -92,13 +92,25 @@ bool Loader::loadFile(const std::string& path) {
   return true;
 }
 
+// How a library file is named in diagnostics: relative to the working directory when it is near
+// (library/VMT/... from the repository, ../../library/... from tests/golden), so messages and
+// golden files do not depend on where the repository is checked out.
+static std::string displayPath(const std::string& path) {
+  std::error_code error;
+  fs::path relative = fs::path(path).lexically_relative(fs::current_path(error));
+  if (error || relative.empty()) return path;
+  int ups = 0;
+  for (const auto& part : relative) ups += part == "..";
+  return ups <= 3 ? relative.string() : path;
+}
+
 ast::ClassDefPtr Loader::parseSingleClass(const std::string& path, const std::string& expectedName) {
   std::string text;
   if (!readFile(path, text)) {
     sink_.error("L001", {}, "cannot read file '" + path + "'", "check the library directory");
     return nullptr;
   }
-  std::int32_t id = sources_.addFile(path, std::move(text));
+  std::int32_t id = sources_.addFile(displayPath(path), std::move(text));
   auto definition = parser::parseFile(sources_, id, sink_);
   if (!definition) return nullptr;
   ast::ClassDefPtr found;

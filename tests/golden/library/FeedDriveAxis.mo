@@ -21,7 +21,7 @@
 //   dummy derivatives: 2: der(carriage.s), der(table.s)
 //   blocks:           44 (44 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
-// /work/main/library/VMT/Mechanics/Translational/PartialRigid.mo:4:18: warning[S020]: 'carriage.s' has stateSelect = StateSelect.prefer but was not chosen as a state
+// ../../library/VMT/Mechanics/Translational/PartialRigid.mo:4:18: warning[S020]: 'carriage.s' has stateSelect = StateSelect.prefer but was not chosen as a state
 //  4 |   Units.Position s "absolute position of the component";
 //    |                  ^
 // help: the constraints leave fewer states than preferred; another variable of its constraint was chosen

@@ -18,7 +18,7 @@
 //   dummy derivatives: 5: der(motor.rotor.w), der(load.phi), der(bearingFriction.phi_rel), der(der(motor.rotor.phi)), der(gearbox.gear.flange_b.phi)
 //   blocks:           23 (22 explicit assignments)
 //   implicit system:  6 equations, 1 algebraic loops (largest 6)
-// /work/main/library/VMT/Mechanics/Rotational/PartialCompliant.mo:4:15: warning[S020]: 'bearingFriction.phi_rel' has stateSelect = StateSelect.prefer but was not chosen as a state
+// ../../library/VMT/Mechanics/Rotational/PartialCompliant.mo:4:15: warning[S020]: 'bearingFriction.phi_rel' has stateSelect = StateSelect.prefer but was not chosen as a state
 //  4 |   Units.Angle phi_rel "relative rotation angle, flange_b.phi - flange_a.phi";
 //    |               ^~~~~~~
 // help: the constraints leave fewer states than preferred; another variable of its constraint was chosen
