@@ -6,7 +6,8 @@
 // destructor (the RAII shape of sundials::Context), so an exception anywhere in the simulator
 // leaks nothing. checkIda() is the single place where a SUNDIALS return flag becomes an error:
 // it names the call, IDA's flag name and the last message IDA reported, which IdaSession captures
-// instead of letting SUNDIALS print it to stderr.
+// instead of letting SUNDIALS print it to stderr. The vectors get faster weighted RMS norms than
+// the packaged ones (IdaSession.cpp), which IDA's internal clones inherit.
 #pragma once
 
 #include <ida/ida.h>
@@ -40,9 +41,6 @@ class IdaSession {
   void* ida() const { return ida_; }
   // Takes ownership of both; IDASetLinearSolver is called here.
   void attachLinearSolver(SUNMatrix matrix, SUNLinearSolver solver);
-
-  // The last error message IDA reported ("" if none).
-  const std::string& lastMessage() const { return lastMessage_; }
 
   // Solution vectors and scratch space, each of the session's size.
   // yOut, ypOut receive interpolated output points; weights, localErrors the failure report's data.

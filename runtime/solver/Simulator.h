@@ -6,13 +6,13 @@
 // step loop allocates nothing. run() does, in order:
 //   1. IDA set-up: IDAInit, tolerances, IDASetId from Model::differentialIds, IDASetSuppressAlg
 //      (algebraic unknowns out of the error test, as idaSlCrank_dns does for index-2 mechanics;
-//      an option, on by default),
-//      max step, IDASetStopTime(stop) so the model is never evaluated beyond the stop time, and a
-//      linear solver: dense LU up to `denseLimit` unknowns, KLU with a probed sparsity pattern and
-//      colored finite differences above (DifferenceJacobian).
+//      an option, on by default), max step, IDASetStopTime(stop) so the model is never evaluated
+//      beyond the stop time, and a linear solver: dense LU up to `denseLimit` unknowns, KLU with
+//      a probed sparsity pattern above, the Jacobian by DifferenceJacobian for both (colored for
+//      KLU). A model without unknowns skips IDA and only tabulates its outputs.
 //   2. Consistent initialization: IDACalcIC(IDA_YA_YDP_INIT) computes the algebraic unknowns and
-//      the derivatives of the states from the start values. Its failure names the residual rows
-//      that stay largest, by Model::equationSource.
+//      the derivatives of the states from the start values, retried with a closer tout1 if it
+//      fails. A final failure names the residual rows that stay largest, by equationSource.
 //   3. Integration in IDA_ONE_STEP mode: every output point t0 + k*interval (and the stop time
 //      exactly) inside a step is interpolated with IDAGetDky, so output costs no extra steps and
 //      the stop request and the progress callback are checked after every step.
