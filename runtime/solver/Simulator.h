@@ -85,9 +85,6 @@ class Simulator {
   SimulationResult run(ResultWriter& writer, const std::atomic<bool>* stop = nullptr,
                        const StepCallback& onStep = {});
 
-  const Model& model() const { return model_; }
-  const std::vector<double>& parameters() const { return parameters_; }
-
  private:
   const Model& model_;
   std::vector<double> parameters_;
