@@ -55,6 +55,8 @@ struct UsageError {
   std::string message;
 };
 
+// Levenshtein distance. The compiler's diagnostics have their own; generated programs do not link
+// the front end.
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
