@@ -8,6 +8,8 @@ gtest_discover_tests(runtime_tests)
 # Replaces the global operator new to count allocations in the step loop: a program of its own.
 add_executable(runtime_allocation_tests AllocationTest.cpp)
 target_link_libraries(runtime_allocation_tests PRIVATE vmtrt GTest::gtest_main)
+# GCC sees the replaced delete's free() inlined next to new-expressions and warns of a mismatch.
+target_compile_options(runtime_allocation_tests PRIVATE -Wno-mismatched-new-delete)
 gtest_discover_tests(runtime_allocation_tests)
 
 # A generated program's stand-in, and a writer killed before closing its file.
