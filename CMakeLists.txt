@@ -41,5 +41,6 @@ endforeach()
 target_compile_definitions(vmtc PRIVATE
   VMT_CXX="${CMAKE_CXX_COMPILER}"
   VMT_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime"
+  VMT_RUNTIME_LIBRARY="$<TARGET_FILE:vmtrt>"
   VMT_RUNTIME_LINK="$<TARGET_FILE:vmtrt>${VMT_SUNDIALS_LINK} -lm")
 add_dependencies(vmtc vmtrt)

@@ -156,7 +156,12 @@ std::string buildModel(const Options& options) {
   std::string compile = std::string(VMT_CXX) + " -std=c++20 -O2 -I" + shellQuote(VMT_RUNTIME_INCLUDE_DIR);
   std::string link = std::string(VMT_RUNTIME_LINK);
   std::ostringstream hash;
-  hash << std::hex << std::setw(16) << std::setfill('0') << std::hash<std::string>{}(*source + compile + link);
+  // The runtime library's size and time stamp are in the key too: a rebuilt runtime relinks.
+  std::string runtime = VMT_RUNTIME_LIBRARY;
+  std::error_code ignored;
+  std::string runtimeStamp = std::to_string(std::filesystem::file_size(runtime, ignored)) + ":" +
+                             std::to_string(std::filesystem::last_write_time(runtime, ignored).time_since_epoch().count());
+  hash << std::hex << std::setw(16) << std::setfill('0') << std::hash<std::string>{}(*source + compile + link + runtimeStamp);
   std::filesystem::path dir = cacheDirectory() / hash.str();
   std::filesystem::path exe = dir / "model";
   if (std::filesystem::exists(exe)) return exe.string();

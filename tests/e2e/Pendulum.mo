@@ -8,5 +8,5 @@ equation
   m * der(vx) = -x * F / L;
   m * der(vy) = -y * F / L - m * g;
   x ^ 2 + y ^ 2 = L ^ 2;
-  annotation(experiment(StopTime = 0.4, Interval = 0.01, Tolerance = 1e-6));
+  annotation(experiment(StopTime = 0.4, Interval = 0.01, Tolerance = 1e-8));
 end Pendulum;

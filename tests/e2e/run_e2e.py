@@ -75,8 +75,7 @@ def gear(vmtc, tmp):
 def pendulum(vmtc, tmp):
     # Reference: an independent solve of the angle form theta'' = -(g/L) sin(theta) with scipy
     # (theta from the downward vertical; released at theta = pi/2 at rest), x = L sin theta,
-    # y = -L cos theta. Run at rtol 1e-6 (see docs/architecture.md: tighter tolerances make IDA
-    # struggle on this index-reduced system), compared to 1e-5.
+    # y = -L cos theta. Run at rtol 1e-8, compared to 1e-6.
     from scipy.integrate import solve_ivp
     L, g = 1.0, 9.81
     rows = simulate(vmtc, "Pendulum", os.path.join(tmp, "pendulum.csv"))
@@ -84,8 +83,8 @@ def pendulum(vmtc, tmp):
     reference = solve_ivp(lambda t, s: [s[1], -g / L * math.sin(s[0])], (0, times[-1]), [math.pi / 2, 0],
                           t_eval=times, rtol=1e-11, atol=1e-12)
     for r, theta in zip(rows, reference.y[0]):
-        check(f"x({r['time']})", r["x"], L * math.sin(theta), 1e-5)
-        check(f"y({r['time']})", r["y"], -L * math.cos(theta), 1e-5)
+        check(f"x({r['time']})", r["x"], L * math.sin(theta), 1e-6)
+        check(f"y({r['time']})", r["y"], -L * math.cos(theta), 1e-6)
     return len(rows)
 
 
