@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <map>
+#include <unordered_map>
 #include <optional>
 
 #include "flat/Printer.h"
@@ -454,8 +455,8 @@ class Lowerer {
   const flat::FlatModel& model_;
   Dae& dae_;
   flat::ShapeInference shapes_;
-  std::map<std::string, const flat::Variable*> flatVariables_;
-  std::map<std::string, long long> enumLiterals_;
+  std::unordered_map<std::string, const flat::Variable*> flatVariables_;
+  std::unordered_map<std::string, long long> enumLiterals_;
   std::vector<std::pair<std::string, long long>> iterators_;
 };
 

@@ -1,6 +1,7 @@
 #include "flat/Check.h"
 
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <set>
 
@@ -141,9 +142,9 @@ class TypeInference {
     return Kind::Unknown;
   }
 
-  std::map<std::string, Kind> variables_;
+  std::unordered_map<std::string, Kind> variables_;
   std::set<std::string> enumerations_;
-  std::map<std::string, Kind> outputs_;
+  std::unordered_map<std::string, Kind> outputs_;
 };
 
 
@@ -286,7 +287,7 @@ void checkOperands(const Expr& e, const TypeInference& types, DiagnosticSink& si
 
 // Names of the non-parameter variables an expression uses (time included).
 // Names an expression uses whose variability is above `limit` (time counts as continuous).
-void referencesAbove(const Expr& e, ast::Variability limit, const std::map<std::string, ast::Variability>& variability,
+void referencesAbove(const Expr& e, ast::Variability limit, const std::unordered_map<std::string, ast::Variability>& variability,
                      std::vector<std::string>& out) {
   if (e.kind == ExprKind::Ref) {
     const std::string& name = e.path[0].name;
@@ -305,7 +306,7 @@ void referencesAbove(const Expr& e, ast::Variability limit, const std::map<std::
 }
 
 void checkBindings(const FlatModel& model, const TypeInference& types, const ShapeInference& shapes, DiagnosticSink& sink) {
-  std::map<std::string, ast::Variability> variability;
+  std::unordered_map<std::string, ast::Variability> variability;
   for (const Variable& v : model.variables) variability[v.name] = v.variability;
   for (const Variable& v : model.variables) {
     if (!v.binding) continue;
@@ -408,7 +409,7 @@ ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink) {
   ModelCounts counts;
   std::set<std::string> derivatives;
   collectDerivatives(model.equations, derivatives);
-  std::map<std::string, long long> sizes;
+  std::unordered_map<std::string, long long> sizes;
   for (const Variable& v : model.variables) {
     long long n = v.scalarCount();
     sizes[v.name] = n;

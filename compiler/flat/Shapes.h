@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,8 +29,8 @@ class ShapeInference {
   std::optional<Shape> binary(const ast::Expr& e) const;
   std::optional<Shape> call(const ast::Expr& e) const;
 
-  std::map<std::string, Shape> dims_;
-  std::map<std::string, Shape> outputs_;
+  std::unordered_map<std::string, Shape> dims_;
+  std::unordered_map<std::string, Shape> outputs_;
 };
 
 long long product(const Shape& shape);
