@@ -13,17 +13,8 @@ import sys
 import tempfile
 import time
 
-CASCADE = """
-model Cascade
-  parameter Integer n = 10000;
-  Real x[n](each start = 1);
-equation
-  der(x[1]) = -x[1];
-  for i in 2:n loop
-    der(x[i]) = x[i - 1] - x[i];
-  end for;
-end Cascade;
-"""
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import benchlib  # noqa: E402
 
 DENSE = """
 model Dense
@@ -54,11 +45,11 @@ def build(vmtc, source, model, tmp):
 
 def main():
     args = sys.argv[1:]
-    vmtc = args[0] if args and not args[0].startswith("--") else os.path.join(os.path.dirname(__file__), "../../build/bin/vmtc")
+    vmtc, _, _ = benchlib.arguments()
     dense_max = int(args[args.index("--dense-max") + 1]) if "--dense-max" in args else 500
     print(f"{'model':14} {'build s':>8} {'source MB':>10}  note")
     with tempfile.TemporaryDirectory() as tmp:
-        cases = [("cascade 10^4", CASCADE, "Cascade")]
+        cases = [("cascade 10^4", benchlib.CASCADE.replace("{n}", "10000"), "Cascade")]
         cases += [(f"dense {n}x{n}", DENSE.replace("{n}", str(n)), "Dense") for n in (100, 500) if n <= dense_max]
         for label, source, model in cases:
             seconds, size, note = build(vmtc, source, model, tmp)

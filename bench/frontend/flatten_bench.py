@@ -16,6 +16,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import benchlib  # noqa: E402
+
 CHAIN = """
 package Chain
   connector Flange
@@ -77,32 +80,23 @@ def run_once(vmtc, path, model):
 
 
 def main():
-    args = sys.argv[1:]
-    vmtc = args[0] if args and not args[0].startswith("--") else os.path.join(os.path.dirname(__file__), "../../build/bin/vmtc")
-    repeat = int(args[args.index("--repeat") + 1]) if "--repeat" in args else 3
-    limit = int(args[args.index("--max") + 1]) if "--max" in args else 100000
+    vmtc, repeat, limit = benchlib.arguments()
     print(f"{'family':8} {'equations':>10} {'median s':>10} {'peak MiB':>9} {'time ratio':>11}")
+    previous = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for family, template, model, per_element in (("chain", CHAIN, "Chain.Model", 5), ("array", ARRAY, "ArrayModel", 2)):
-            previous = None
-            for equations in (1000, 10000, 100000):
-                if equations > limit:
-                    break
-                n = equations // per_element
-                path = os.path.join(tmp, f"{family}{n}.mo")
-                with open(path, "w") as f:
-                    f.write(template.replace("{n}", str(n)))
-                times = [run_once(vmtc, path, model) for _ in range(repeat)]
-                # ru_maxrss of RUSAGE_CHILDREN is the largest child so far: measure in a fresh process.
-                measure = subprocess.run(["/usr/bin/env", "python3", "-c",
-                    "import resource,subprocess,sys;subprocess.run(sys.argv[1:],stdout=subprocess.DEVNULL);"
-                    "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)", vmtc, "flatten", path, "-m", model],
-                    capture_output=True, text=True)
-                peak_mib = int(measure.stdout.strip()) / 1024
-                median = statistics.median(times)
-                ratio = f"{median / previous:.1f}x" if previous else "-"
-                previous = median
-                print(f"{family:8} {equations:>10} {median:>10.3f} {peak_mib:>9.1f} {ratio:>11}")
+        families = (("chain", CHAIN, "Chain.Model", 5), ("array", ARRAY, "ArrayModel", 2))
+        for family, equations, path, model in benchlib.model_files(tmp, families, limit):
+            times = [run_once(vmtc, path, model) for _ in range(repeat)]
+            # ru_maxrss of RUSAGE_CHILDREN is the largest child so far: measure in a fresh process.
+            measure = subprocess.run(["/usr/bin/env", "python3", "-c",
+                "import resource,subprocess,sys;subprocess.run(sys.argv[1:],stdout=subprocess.DEVNULL);"
+                "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)", vmtc, "flatten", path, "-m", model],
+                capture_output=True, text=True)
+            peak_mib = int(measure.stdout.strip()) / 1024
+            median = statistics.median(times)
+            ratio = f"{median / previous[family]:.1f}x" if family in previous else "-"
+            previous[family] = median
+            print(f"{family:8} {equations:>10} {median:>10.3f} {peak_mib:>9.1f} {ratio:>11}")
 
 
 if __name__ == "__main__":

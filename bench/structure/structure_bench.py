@@ -15,17 +15,8 @@ import subprocess
 import sys
 import tempfile
 
-CASCADE = """
-model Cascade
-  parameter Integer n = {n};
-  Real x[n](each start = 1);
-equation
-  der(x[1]) = -x[1];
-  for i in 2:n loop
-    der(x[i]) = x[i - 1] - x[i];
-  end for;
-end Cascade;
-"""
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import benchlib  # noqa: E402
 
 RIGID = """
 model RigidChain
@@ -58,28 +49,19 @@ def timings(vmtc, path, model):
 
 
 def main():
-    args = sys.argv[1:]
-    vmtc = args[0] if args and not args[0].startswith("--") else os.path.join(os.path.dirname(__file__), "../../build/bin/vmtc")
-    repeat = int(args[args.index("--repeat") + 1]) if "--repeat" in args else 3
-    limit = int(args[args.index("--max") + 1]) if "--max" in args else 100000
+    vmtc, repeat, limit = benchlib.arguments()
     print(f"{'model':8} {'equations':>10} {'lower ms':>9} {'alias ms':>9} {'index ms':>9} {'blt ms':>8} {'total ms':>9} {'ratio':>6}")
+    previous = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for family, template, model, per in (("cascade", CASCADE, "Cascade", 1), ("rigid", RIGID, "RigidChain", 3)):
-            previous = None
-            for equations in (1000, 10000, 100000):
-                if equations > limit:
-                    break
-                n = equations // per
-                path = os.path.join(tmp, f"{family}{n}.mo")
-                with open(path, "w") as f:
-                    f.write(template.replace("{n}", str(n)))
-                runs = [timings(vmtc, path, model) for _ in range(repeat)]
-                median = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
-                total = sum(median.values())
-                ratio = f"{total / previous:.1f}x" if previous else "-"
-                previous = total
-                print(f"{family:8} {equations:>10} {median.get('lower', 0):>9.1f} {median.get('alias', 0):>9.1f} "
-                      f"{median.get('index_reduce', 0):>9.1f} {median.get('blt', 0):>8.1f} {total:>9.1f} {ratio:>6}")
+        families = (("cascade", benchlib.CASCADE, "Cascade", 1), ("rigid", RIGID, "RigidChain", 3))
+        for family, equations, path, model in benchlib.model_files(tmp, families, limit):
+            runs = [timings(vmtc, path, model) for _ in range(repeat)]
+            median = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
+            total = sum(median.values())
+            ratio = f"{total / previous[family]:.1f}x" if family in previous else "-"
+            previous[family] = total
+            print(f"{family:8} {equations:>10} {median.get('lower', 0):>9.1f} {median.get('alias', 0):>9.1f} "
+                  f"{median.get('index_reduce', 0):>9.1f} {median.get('blt', 0):>8.1f} {total:>9.1f} {ratio:>6}")
 
 
 if __name__ == "__main__":
