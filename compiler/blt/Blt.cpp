@@ -78,6 +78,11 @@ bool sortBlocks(dae::Dae& dae, const IndexReduction& reduced, Blt& result, Diagn
     for (int u : eq.incidence) {
       if (reduced.isUnknown(u)) row.push_back(u);
     }
+    // A when-equation determines the variable on its left (MLS 8.3.5): offer that one first.
+    int assigned = dae.equations[static_cast<std::size_t>(eq.source)].assigned;
+    int own = assigned >= 0 ? reduced.node(static_cast<std::uint32_t>(assigned), 0) : -1;
+    auto it = std::find(row.begin(), row.end(), own);
+    if (it != row.end()) std::rotate(row.begin(), it, it + 1);
     graph.adjacency.push_back(std::move(row));
   }
   match::Matching matching = match::maximumMatching(graph);
@@ -117,9 +122,12 @@ bool sortBlocks(dae::Dae& dae, const IndexReduction& reduced, Blt& result, Diagn
       });
       if (freeOfUnknown && !g.isConstant(slope, 0)) {
         // residual = slope * u + rest  ->  u = -rest / slope
-        dae::NodeId rest = g.substitute(residual, [&](std::uint32_t v, std::uint32_t order) {
-          return v == node.variable && order == node.order ? g.constant(0) : g.variable(v, order);
-        });
+        dae::NodeId rest = g.substitute(
+            residual,
+            [&](std::uint32_t v, std::uint32_t order) {
+              return v == node.variable && order == node.order ? g.constant(0) : g.variable(v, order);
+            },
+            false);
         block.isExplicit = true;
         block.solution = g.div(g.neg(rest), slope);
       }

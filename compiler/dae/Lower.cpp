@@ -419,10 +419,29 @@ class Lowerer {
         }
         return;
       }
-      case ast::EquationKind::When:
+      case ast::EquationKind::When: {
         // Every branch determines the same variables (MLS 8.3.5.2): the first gives the structure.
-        if (!eq.branches.empty()) equations(eq.branches[0].body, out, true);
+        if (eq.branches.empty()) return;
+        std::size_t first = out.size();
+        equations(eq.branches[0].body, out, true);
+        const Expr& condition = *eq.branches[0].condition;
+        bool sampled = eq.branches.size() == 1 && condition.kind == ExprKind::Call && condition.path[0].name == "sample" &&
+                       condition.children.size() == 2;
+        std::size_t k = first;
+        for (const ast::Equation& body : eq.branches[0].body) {
+          if (body.kind != ast::EquationKind::Simple || k >= out.size()) continue;
+          if (body.lhs->kind == ExprKind::Ref) {
+            std::string name = flat::toString(body.lhs->path);
+            if (auto v = dae_.variableIndex.find(name); v != dae_.variableIndex.end()) out[k].assigned = static_cast<int>(v->second);
+          }
+          if (sampled) {
+            out[k].sampleStart = at(*condition.children[0], {});
+            out[k].sampleInterval = at(*condition.children[1], {});
+          }
+          ++k;
+        }
         return;
+      }
       case ast::EquationKind::Call:
       case ast::EquationKind::Connect:
         return;  // assert, terminate and reinit add no residual

@@ -336,7 +336,8 @@ NodeId ExpressionGraph::partial(NodeId id, std::uint32_t index, std::uint32_t or
   return result;
 }
 
-NodeId ExpressionGraph::substitute(NodeId root, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement) {
+NodeId ExpressionGraph::substitute(NodeId root, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement,
+                                   bool insidePre) {
   std::unordered_map<NodeId, NodeId> done;
   std::function<NodeId(NodeId)> visit = [&](NodeId id) -> NodeId {
     if (auto it = done.find(id); it != done.end()) return it->second;
@@ -354,6 +355,7 @@ NodeId ExpressionGraph::substitute(NodeId root, const std::function<NodeId(std::
       case Op::If: result = ifThenElse(visit(n.args[0]), visit(n.args[1]), visit(n.args[2])); break;
       case Op::Not: result = logicalNot(visit(n.args[0])); break;
       case Op::Call: {
+        if (n.index == Pre && !insidePre) break;
         std::vector<NodeId> args;
         for (NodeId a : n.args) args.push_back(visit(a));
         result = call(n.index, std::move(args));

@@ -133,6 +133,7 @@ void printStatistics(const Model& model, const SimulationResult& result, const s
               s.initializationResidualEvaluations);
   std::printf("  Jacobian evaluations       %ld\n", s.jacobianEvaluations);
   std::printf("  error test failures        %ld\n", s.errorTestFailures);
+  std::printf("  time events                %ld\n", s.events);
   std::printf("  nonlinear conv. failures   %ld\n", s.nonlinearConvergenceFailures);
   std::printf("  linear solver              %s\n", s.linearSolver.c_str());
   std::printf("  wall time                  %.3g s (initialization %.3g, integration %.3g, output %.3g)\n",

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 
 namespace vmt::runtime {
 
@@ -67,6 +68,18 @@ class Model {
   virtual const OutputInfo* outputInfo() const = 0;
   // Fills out[k] for every output k that is not an alias.
   virtual void outputs(double t, const double* y, const double* yp, const double* p, double* out) const = 0;
+
+  // Time events (when sample(start, interval) ...). A model with discrete variables keeps their
+  // values itself (they change only at events, never inside the solver's iterations).
+  // Sets the discrete variables to their start values; called once before initialization.
+  virtual void initializeDiscrete(const double* /*p*/) const {}
+  // The first event time after t (or at t when `inclusive`), +infinity when there is none.
+  virtual double nextTimeEvent(double /*t*/, bool /*inclusive*/, const double* /*p*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
+  // At an event time: evaluates the when-equations due at t from the values before the event and
+  // updates the discrete variables; returns true when one of them changed.
+  virtual bool timeEvent(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/) const { return false; }
 };
 
 }  // namespace vmt::runtime

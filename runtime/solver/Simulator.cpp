@@ -75,6 +75,7 @@ class SimulationRun {
   std::string initializationReport(const std::string& error) const;
   std::string integrationReport(double time, const std::string& error);
   void collect(SimulationStatistics& statistics) const;
+  void handleEvent(double time, SimulationStatistics& statistics);
 
  private:
   double outputTime(long k) const {
@@ -104,6 +105,7 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
   void* ida = session_.ida();
   double* y = N_VGetArrayPointer(session_.y);
   double* yp = N_VGetArrayPointer(session_.yp);
+  model_.initializeDiscrete(p_.data());
   model_.startValues(p_.data(), y, yp);
   model_.differentialIds(N_VGetArrayPointer(session_.id));
 
@@ -187,23 +189,48 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
     return SimulationStatus::Completed;
   }
   long steps = 0;
+  // Time events: integration stops exactly at each one (IDA's stop time), the model updates its
+  // discrete variables, and the solver restarts from consistent values.
+  double event = model_.nextTimeEvent(time, true, p_.data());
+  if (event <= time) {
+    handleEvent(time, statistics);
+    event = model_.nextTimeEvent(time, false, p_.data());
+  }
+  session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
   for (long next = 1; next <= lastOutput_;) {
     const auto start = Clock::now();
     const int flag = IDASolve(ida, options_.stopTime, &time, session_.y, session_.yp, IDA_ONE_STEP);
     statistics.integrationSeconds += secondsSince(start);
     session_.check(flag, "IDASolve");
     ++steps;
+    const bool atStop = flag == IDA_TSTOP_RETURN && time >= options_.stopTime;
     const auto outputStart = Clock::now();
-    for (; next <= lastOutput_ && (outputTime(next) <= time || flag == IDA_TSTOP_RETURN); ++next) {
+    for (; next <= lastOutput_ && (outputTime(next) <= time || atStop); ++next) {
       session_.check(IDAGetDky(ida, outputTime(next), 0, session_.yOut), "IDAGetDky");
       session_.check(IDAGetDky(ida, outputTime(next), 1, session_.ypOut), "IDAGetDky");
       emit(outputTime(next), session_.yOut, session_.ypOut, statistics);
     }
     statistics.outputSeconds += secondsSince(outputStart);
+    if (flag == IDA_TSTOP_RETURN && !atStop && time >= event) {
+      handleEvent(time, statistics);
+      event = model_.nextTimeEvent(time, false, p_.data());
+      session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
+    }
     if (onStep) onStep(time, steps);
     if (stop != nullptr && stop->load() && next <= lastOutput_) return SimulationStatus::Interrupted;
   }
   return SimulationStatus::Completed;
+}
+
+void SimulationRun::handleEvent(double time, SimulationStatistics& statistics) {
+  ++statistics.events;
+  void* ida = session_.ida();
+  if (!model_.timeEvent(time, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp), p_.data())) return;
+  // The discrete change makes the algebraic unknowns and the derivatives jump: restart IDA there.
+  session_.check(IDAReInit(ida, time, session_.y, session_.yp), "IDAReInit");
+  const double reach = std::max(1e-12 * std::max(1.0, std::abs(time)), 1e-6 * options_.interval);
+  session_.check(IDACalcIC(ida, IDA_YA_YDP_INIT, time + reach), "IDACalcIC");
+  session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
 }
 
 std::string SimulationRun::initializationReport(const std::string& error) const {

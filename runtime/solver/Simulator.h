@@ -57,6 +57,7 @@ struct SimulationStatistics {
   long errorTestFailures = 0;
   long nonlinearConvergenceFailures = 0;
   long outputPoints = 0;
+  long events = 0;                   // time events handled (sample instants)
   double initializationSeconds = 0;  // wall time: set-up, sparsity probing, IDACalcIC
   double integrationSeconds = 0;     // wall time in IDASolve
   double outputSeconds = 0;          // wall time: interpolation (IDAGetDky), Model::outputs, writer

@@ -3,7 +3,7 @@
 
 Each case names its reference: an analytic solution, a published benchmark value, or an
 independent solve (scipy's solve_ivp on a different formulation). Usage:
-    run_e2e.py VMTC CASE      (CASE: rlc, cascade, gear, pendulum, robertson, mat)
+    run_e2e.py VMTC CASE      (CASE: rlc, cascade, gear, pendulum, robertson, sampled_pi)
 """
 import csv
 import math
@@ -102,7 +102,30 @@ def robertson(vmtc, tmp):
     return len(reference)
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson}
+def sampled_pi(vmtc, tmp):
+    # Reference: the exact discrete-time recursion of a zero-order-hold PI loop around x' = -x + u
+    # (plant sampled exactly: x(t) = x_k e^-(t - kTs) + u_k (1 - e^-(t - kTs)) between samples;
+    # at t_k: I_k = I_{k-1} + Ts/Ti (r - x_k), u_k = k (r - x_k + I_k)). Samples at 0, Ts, 2Ts, ...
+    Ts, k, Ti, r = 0.1, 2, 0.5, 1
+    rows = simulate(vmtc, "SampledPI", os.path.join(tmp, "sampled.csv"))
+    xs, us, integral, x = [], [], 0.0, 0.0
+    for _ in range(11):
+        integral += Ts / Ti * (r - x)
+        u = k * (r - x + integral)
+        xs.append(x)
+        us.append(u)
+        x = x * math.exp(-Ts) + u * (1 - math.exp(-Ts))
+    for row in rows:
+        t = row["time"]
+        i = int(math.floor(t / Ts + 1e-9))
+        tau = t - i * Ts
+        check(f"x({t})", row["x"], xs[i] * math.exp(-tau) + us[i] * (1 - math.exp(-tau)), 1e-6)
+        if tau > 1e-9:  # at a sample instant the row holds the value before the event
+            check(f"u({t})", row["u"], us[i], 1e-6)
+    return len(rows)
+
+
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]
