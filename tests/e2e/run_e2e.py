@@ -3,7 +3,7 @@
 
 Each case names its reference: an analytic solution, a published benchmark value, or an
 independent solve (scipy's solve_ivp on a different formulation). Usage:
-    run_e2e.py VMTC CASE      (CASE: rlc, cascade, gear, pendulum, robertson, sampled_pi)
+    run_e2e.py VMTC CASE      (CASE: rlc, cascade, gear, pendulum, robertson, sampled_pi, feed_drive)
 """
 import csv
 import math
@@ -125,7 +125,28 @@ def sampled_pi(vmtc, tmp):
     return len(rows)
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi}
+def feed_drive(vmtc, tmp):
+    # Reference: the VMT paper (section 5.1.2, "fast 100 mm axis move"): with feedforward the
+    # following error of the Y axis stays near 30 micrometres during the acceleration phases. The
+    # model's parameters are published-order estimates (docs/library.md), so the check is a band.
+    path = os.path.join(tmp, "feed.csv")
+    command = [vmtc, "simulate", os.path.join(HERE, "../../examples/FeedDriveAxis/FeedDriveAxis.mo"), "-m", "FeedDriveAxis",
+               "-r", path, "--quiet", "--vars", "time|positionSetpoint|positionActual|followingError|motorForce"]
+    run = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    if run.returncode != 0:
+        sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    names, data = rows[0], [list(map(float, r)) for r in rows[1:]]
+    error = [r[names.index("followingError")] for r in data]
+    peak = max(abs(e) for e in error)
+    if not 15e-6 <= peak <= 45e-6:
+        sys.exit(f"peak following error {peak * 1e6:.1f} um is outside the 15..45 um band around the paper's ~30 um")
+    check("final position", data[-1][names.index("positionActual")], 0.1, 1e-5)
+    return len(data)
+
+
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "feed_drive": feed_drive}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]
