@@ -499,11 +499,31 @@ class Generator {
   int states_ = 0;
 };
 
+// IDACalcIC keeps the states at their start values and computes everything else, so a fixed start
+// value of a variable that is not a state is not enforced: say so instead of ignoring it silently.
+void warnUnenforcedStarts(const structure::StructuralAnalysis& a, DiagnosticSink& sink) {
+  std::set<int> sampled;  // variables of when-equations: their start value is their value before the first event
+  for (const dae::Equation& eq : a.dae.equations) {
+    if (eq.inWhen) sampled.insert(eq.assigned);
+  }
+  for (std::uint32_t v = 0; v < a.dae.variables.size(); ++v) {
+    if (sampled.count(static_cast<int>(v))) continue;
+    const dae::Variable& var = a.dae.variables[v];
+    if (!var.fixed || var.start == dae::kNoNode || !a.aliases.kept(v) || var.discrete) continue;
+    int node = a.reduced.node(v, 0);
+    if (node >= 0 && a.reduced.isState[static_cast<std::size_t>(node)]) continue;
+    sink.warning("G001", var.span, "the fixed start value of '" + var.name + "' is not enforced: it is not a state",
+                 "vmtc does not solve initialization as a separate problem yet; the states keep their start values "
+                 "and everything else follows from them (stateSelect = StateSelect.prefer can make it a state)");
+  }
+}
+
 }  // namespace
 
 std::optional<std::string> generate(const flat::FlatModel& model, const structure::StructuralAnalysis& analysis,
                                     const std::function<std::string(const Span&)>& location, DiagnosticSink& sink) {
   try {
+    warnUnenforcedStarts(analysis, sink);
     return Generator(model, analysis, location).run();
   } catch (const Unsupported& u) {
     sink.error("U002", {}, "not supported by code generation yet: " + u.message,
