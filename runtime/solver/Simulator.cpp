@@ -91,6 +91,7 @@ class SimulationRun {
   IdaSession session_;
   CallbackData data_;
   std::unique_ptr<DifferenceJacobian> jacobian_;
+  SimulationStatistics segments_;  // IDA's counters of the segments before the last restart
   std::vector<double> outputs_;
   long lastOutput_;  // output points are 0 .. lastOutput_
   Clock::time_point lastFlush_ = Clock::now();
@@ -227,6 +228,7 @@ void SimulationRun::handleEvent(double time, SimulationStatistics& statistics) {
   void* ida = session_.ida();
   if (!model_.timeEvent(time, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp), p_.data())) return;
   // The discrete change makes the algebraic unknowns and the derivatives jump: restart IDA there.
+  collect(segments_);
   session_.check(IDAReInit(ida, time, session_.y, session_.yp), "IDAReInit");
   const double reach = std::max(1e-12 * std::max(1.0, std::abs(time)), 1e-6 * options_.interval);
   session_.check(IDACalcIC(ida, IDA_YA_YDP_INIT, time + reach), "IDACalcIC");
@@ -295,11 +297,17 @@ std::string SimulationRun::integrationReport(double time, const std::string& err
 }
 
 void SimulationRun::collect(SimulationStatistics& statistics) const {
+  // IDAReInit (at events) restarts IDA's own counters: add those of the finished segments.
   void* ida = session_.ida();
-  IDAGetNumSteps(ida, &statistics.steps);
-  IDAGetNumJacEvals(ida, &statistics.jacobianEvaluations);
-  IDAGetNumErrTestFails(ida, &statistics.errorTestFailures);
-  IDAGetNumNonlinSolvConvFails(ida, &statistics.nonlinearConvergenceFailures);
+  long steps = 0, jacobians = 0, errorTests = 0, convergence = 0;
+  IDAGetNumSteps(ida, &steps);
+  IDAGetNumJacEvals(ida, &jacobians);
+  IDAGetNumErrTestFails(ida, &errorTests);
+  IDAGetNumNonlinSolvConvFails(ida, &convergence);
+  statistics.steps = segments_.steps + steps;
+  statistics.jacobianEvaluations = segments_.jacobianEvaluations + jacobians;
+  statistics.errorTestFailures = segments_.errorTestFailures + errorTests;
+  statistics.nonlinearConvergenceFailures = segments_.nonlinearConvergenceFailures + convergence;
   statistics.residualEvaluations = data_.residualEvaluations;
 }
 
