@@ -115,7 +115,6 @@ class AliasSets {
     return true;
   }
 
-  bool hasValue(std::uint32_t v) { return value_[find(v).first] != kNoNode; }
   NodeId& valueOfRoot(std::uint32_t root) { return value_[root]; }
   std::vector<std::pair<std::uint32_t, std::uint32_t>>& pendingValues() { return pendingValues_; }
 
@@ -136,10 +135,7 @@ AliasResult eliminateAliases(dae::Dae& dae, DiagnosticSink& sink) {
   AliasResult result;
   result.removedEquation.assign(dae.equations.size(), false);
   result.definedBy.assign(n, -1);
-  for (std::size_t i = 0; i < dae.equations.size(); ++i) {
-    dae.equations[i].sourceIndex = static_cast<int>(i);
-    result.originalResidual.push_back(dae.equations[i].residual);
-  }
+  for (const dae::Equation& eq : dae.equations) result.originalResidual.push_back(eq.residual);
   AliasSets sets(n);
 
   std::vector<bool> differentiated(n, false);

@@ -48,7 +48,6 @@ struct Equation {
   Span span;
   bool inWhen = false;        // from a when-equation: active at events only
   std::string text;           // the source equation as written, for diagnostics
-  int sourceIndex = -1;       // its own index in Dae::equations (stable across passes)
   // When-equations: the variable the equation assigns, and the clock when its condition is
   // sample(start, interval) (kNoNode for other conditions, which code generation rejects).
   int assigned = -1;

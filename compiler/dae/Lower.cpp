@@ -422,23 +422,25 @@ class Lowerer {
       case ast::EquationKind::When: {
         // Every branch determines the same variables (MLS 8.3.5.2): the first gives the structure.
         if (eq.branches.empty()) return;
-        std::size_t first = out.size();
-        equations(eq.branches[0].body, out, true);
         const Expr& condition = *eq.branches[0].condition;
         bool sampled = eq.branches.size() == 1 && condition.kind == ExprKind::Call && condition.path[0].name == "sample" &&
                        condition.children.size() == 2;
-        std::size_t k = first;
         for (const ast::Equation& body : eq.branches[0].body) {
-          if (body.kind != ast::EquationKind::Simple || k >= out.size()) continue;
-          if (body.lhs->kind == ExprKind::Ref) {
-            std::string name = flat::toString(body.lhs->path);
-            if (auto v = dae_.variableIndex.find(name); v != dae_.variableIndex.end()) out[k].assigned = static_cast<int>(v->second);
+          std::size_t first = out.size();
+          equation(body, out, true);
+          // Every row this body equation produced (one per element of an array) shares its clock.
+          int assigned = -1;
+          if (body.kind == ast::EquationKind::Simple && body.lhs->kind == ExprKind::Ref) {
+            auto v = dae_.variableIndex.find(flat::toString(body.lhs->path));
+            if (v != dae_.variableIndex.end()) assigned = static_cast<int>(v->second);
           }
-          if (sampled) {
-            out[k].sampleStart = at(*condition.children[0], {});
-            out[k].sampleInterval = at(*condition.children[1], {});
+          for (std::size_t k = first; k < out.size(); ++k) {
+            if (out.size() - first == 1) out[k].assigned = assigned;
+            if (sampled) {
+              out[k].sampleStart = at(*condition.children[0], {});
+              out[k].sampleInterval = at(*condition.children[1], {});
+            }
           }
-          ++k;
         }
         return;
       }

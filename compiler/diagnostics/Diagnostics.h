@@ -75,7 +75,7 @@ class DiagnosticSink {
   std::size_t errorCount() const { return errorCount_; }
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 
-  // Prints every diagnostic in report order; returns the number printed.
+  // Prints every diagnostic in report order.
   void print(std::ostream& out, const SourceManager& sources) const;
 
  private:

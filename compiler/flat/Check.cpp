@@ -33,7 +33,6 @@ class TypeInference {
  public:
   explicit TypeInference(const FlatModel& model) {
     for (const Variable& v : model.variables) variables_[v.name] = kindOfType(v.typeName);
-    for (const EnumerationType& e : model.enumerations) enumerations_.insert(e.name);
     for (const Function& f : model.functions) {
       if (!f.outputs.empty()) outputs_[f.name] = kindOfType(f.outputs[0].typeName);
     }
@@ -143,7 +142,6 @@ class TypeInference {
   }
 
   std::unordered_map<std::string, Kind> variables_;
-  std::set<std::string> enumerations_;
   std::unordered_map<std::string, Kind> outputs_;
 };
 

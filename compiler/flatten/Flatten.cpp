@@ -708,7 +708,8 @@ class Flattener {
       std::string relative = prefix.empty() ? e.name : prefix + "." + e.name;
       if (e.leaf == LeafKind::None) {
         for (std::size_t k = 0; k < e.children.size(); ++k) {
-          std::string childRelative = relative + e.children[k]->path.substr(e.children[k]->path.rfind(e.name) + e.name.size());
+          // The child's path is the element's path plus its index, e.g. "[2]".
+          std::string childRelative = relative + e.children[k]->path.substr(instance.childPath(e.name).size());
           leavesOf(*e.children[k], childRelative, out);
         }
         continue;

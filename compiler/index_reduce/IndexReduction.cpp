@@ -173,7 +173,7 @@ class Reducer {
         // Alias elimination may have used up its variables: name the equations that did.
         std::vector<std::string> determined;
         std::string lines;
-        dae_.graph.variables(aliases_.originalResidual[static_cast<std::size_t>(first.sourceIndex)], [&](std::uint32_t v, std::uint32_t) {
+        dae_.graph.variables(aliases_.originalResidual[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(e)].source)], [&](std::uint32_t v, std::uint32_t) {
           int by = aliases_.definedBy[v];
           if (by < 0 || aliases_.kept(v)) return;
           determined.push_back(dae_.variables[v].name);

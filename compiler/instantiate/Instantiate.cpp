@@ -121,7 +121,7 @@ const ClassDef* Instantiator::findMemberClass(const ClassDef* cls, const std::st
     if (member->name == name) return member.get();
   }
   for (const auto& ext : cls->extends) {
-    const ClassDef* base = lookupSimpleClass(ext.baseName.parts[0], cls->parent, false, ext.baseName.span);
+    const ClassDef* base = lookupSimpleClass(ext.baseName.parts[0], cls->parent, false);
     for (std::size_t i = 1; base && i < ext.baseName.parts.size(); ++i) base = findMemberClass(base, ext.baseName.parts[i], depth + 1);
     if (base && base != cls) {
       base = resolveShortClass(base);
@@ -133,7 +133,7 @@ const ClassDef* Instantiator::findMemberClass(const ClassDef* cls, const std::st
   return nullptr;
 }
 
-const ClassDef* Instantiator::findImportedClass(const ClassDef* scope, const std::string& name, const Span& at) {
+const ClassDef* Instantiator::findImportedClass(const ClassDef* scope, const std::string& name) {
   for (const auto& import : scope->imports) {
     ast::Name target = import.path;
     switch (import.kind) {
@@ -157,14 +157,12 @@ const ClassDef* Instantiator::findImportedClass(const ClassDef* scope, const std
         break;
     }
     target.global = true;
-    (void)at;
     if (const ClassDef* found = lookupClass(target, nullptr)) return found;
   }
   return nullptr;
 }
 
-const ClassDef* Instantiator::lookupSimpleClass(const std::string& name, const ClassDef* scope, bool skipInherited,
-                                                const Span& at) {
+const ClassDef* Instantiator::lookupSimpleClass(const std::string& name, const ClassDef* scope, bool skipInherited) {
   for (const ClassDef* s = scope; s; s = s->parent) {
     if (skipInherited && s == scope) {
       for (const auto& member : s->classes) {
@@ -173,17 +171,17 @@ const ClassDef* Instantiator::lookupSimpleClass(const std::string& name, const C
     } else if (const ClassDef* found = findMemberClass(s, name)) {
       return found;
     }
-    if (const ClassDef* found = findImportedClass(s, name, at)) return found;
+    if (const ClassDef* found = findImportedClass(s, name)) return found;
     if (s->encapsulated) break;
   }
   if (auto it = builtinByName_.find(name); it != builtinByName_.end()) return it->second;
-  return loader_.findTopLevel(name, at);
+  return loader_.findTopLevel(name);
 }
 
 const ClassDef* Instantiator::lookupClass(const ast::Name& name, const ClassDef* scope) {
   if (name.parts.empty()) return nullptr;
-  const ClassDef* cls = name.global ? lookupSimpleClass(name.parts[0], nullptr, false, name.span)
-                                    : lookupSimpleClass(name.parts[0], scope, false, name.span);
+  const ClassDef* cls = name.global ? lookupSimpleClass(name.parts[0], nullptr, false)
+                                    : lookupSimpleClass(name.parts[0], scope, false);
   for (std::size_t i = 1; cls && i < name.parts.size(); ++i) {
     const ClassDef* content = resolveShortClass(cls);
     cls = content ? findMemberClass(content, name.parts[i]) : nullptr;
@@ -478,7 +476,7 @@ void Instantiator::collect(Instance& instance, const ClassDef* cls, const ModNod
   for (const ast::ExtendsClause& ext : cls->extends) {
     const ClassDef* base = nullptr;
     try {
-      base = lookupSimpleClass(ext.baseName.parts[0], cls, true, ext.baseName.span);
+      base = lookupSimpleClass(ext.baseName.parts[0], cls, true);
       for (std::size_t i = 1; base && i < ext.baseName.parts.size(); ++i) base = findMemberClass(resolveShortClass(base), ext.baseName.parts[i]);
       if (!base) requireClass(ext.baseName, cls->parent);
     } catch (const UserError& e) {
@@ -692,11 +690,11 @@ void Instantiator::ensureInstantiated(Element& element, Instance& owner) {
     --depth_;
     throw UserError{"I001", decl.span, "component '" + decl.name + "' contains itself", "a class cannot contain a component of its own class"};
   }
-  for (auto& child : element.children) instantiateChildren(*child, {}, 0);
+  for (auto& child : element.children) instantiateChildren(*child);
   --depth_;
 }
 
-void Instantiator::instantiateChildren(Instance& instance, const ModNode&, int) {
+void Instantiator::instantiateChildren(Instance& instance) {
   for (auto& element : instance.elements) {
     try {
       ensureInstantiated(*element, instance);
@@ -746,7 +744,7 @@ Instance* Instantiator::instantiateModel(const std::string& name) {
     report(e);
     return nullptr;
   }
-  instantiateChildren(*top_, {}, 0);
+  instantiateChildren(*top_);
   return top_.get();
 }
 
@@ -874,7 +872,7 @@ Resolved Instantiator::resolveInClassScope(const ast::RefPart& first, const Expr
       r.cls = cls;
       return r;
     }
-    if (const ClassDef* cls = findImportedClass(s, first.name, ref.span)) {
+    if (const ClassDef* cls = findImportedClass(s, first.name)) {
       r.kind = Resolved::Kind::Class;
       r.cls = cls;
       return r;
@@ -895,22 +893,29 @@ Resolved Instantiator::resolveInClassScope(const ast::RefPart& first, const Expr
                   suggestion.empty() ? "declare it, or check the spelling" : "did you mean '" + suggestion + "'?"};
 }
 
+// The value of literal `literal` of an enumeration (1-based index and qualified name).
+bool Instantiator::enumerationLiteral(const ClassDef* enumeration, const std::string& literal, Value& value) {
+  for (std::size_t k = 0; k < enumeration->literals.size(); ++k) {
+    if (enumeration->literals[k].name != literal) continue;
+    value = Value();
+    value.kind = Value::Kind::Enumeration;
+    value.integer = static_cast<long long>(k + 1);
+    value.text = classPath(enumeration) + "." + literal;
+    return true;
+  }
+  return false;
+}
+
 void Instantiator::walkRest(Resolved& r, const Expr& ref, std::size_t from, const Env& env, const IteratorScope& iterators) {
   for (std::size_t i = from; i < ref.path.size(); ++i) {
     const ast::RefPart& part = ref.path[i];
     if (r.kind == Resolved::Kind::Class) {
       const ClassDef* content = resolveShortClass(r.cls);
       if (content->form == ast::ClassForm::Enumeration) {
-        for (std::size_t k = 0; k < content->literals.size(); ++k) {
-          if (content->literals[k].name == part.name) {
-            r.kind = Resolved::Kind::Value;
-            r.value.kind = Value::Kind::Enumeration;
-            r.value.integer = static_cast<long long>(k + 1);
-            r.value.text = classPath(content) + "." + part.name;
-            goto next;
-          }
-        }
-        throw UserError{"N001", ref.span, "enumeration '" + classPath(content) + "' has no literal '" + part.name + "'", ""};
+        if (!enumerationLiteral(content, part.name, r.value))
+          throw UserError{"N001", ref.span, "enumeration '" + classPath(content) + "' has no literal '" + part.name + "'", ""};
+        r.kind = Resolved::Kind::Value;
+        continue;
       }
       if (const ClassDef* member = findMemberClass(content, part.name)) {
         r.cls = member;
@@ -1039,7 +1044,6 @@ void Instantiator::walkRest(Resolved& r, const Expr& ref, std::size_t from, cons
     }
     throw UserError{"N001", ref.span, "'" + flat::toString(std::vector<ast::RefPart>(ref.path.begin(), ref.path.begin() + static_cast<long>(i))) +
                     "' has no element '" + part.name + "'", ""};
-  next:;
   }
 }
 

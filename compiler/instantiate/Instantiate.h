@@ -93,21 +93,21 @@ class Instantiator {
   void report(const UserError& error);
 
  private:
-  const ast::ClassDef* lookupSimpleClass(const std::string& name, const ast::ClassDef* scope, bool skipInherited,
-                                         const Span& at);
+  const ast::ClassDef* lookupSimpleClass(const std::string& name, const ast::ClassDef* scope, bool skipInherited);
   const ast::ClassDef* findMemberClass(const ast::ClassDef* cls, const std::string& name, int depth = 0);
-  const ast::ClassDef* findImportedClass(const ast::ClassDef* scope, const std::string& name, const Span& at);
+  const ast::ClassDef* findImportedClass(const ast::ClassDef* scope, const std::string& name);
   bool resolveImportedComponent(const ast::ClassDef* scope, const std::string& name, Resolved& out);
   std::vector<std::string> visibleNames(const Env& env) const;
 
   void validateImports(const ast::ClassDef* cls);
   void collect(Instance& instance, const ast::ClassDef* cls, const ModNode& outer, int depth);
-  void instantiateChildren(Instance& instance, const ModNode& mod, int depth);
+  void instantiateChildren(Instance& instance);
   void checkModificationTargets(const Instance& instance, const ModNode& mod);
   ModNode recordBindingAsFields(const ModNode& mod, const ast::ClassDef* record);
   ModNode splitForIndex(const ModNode& mod, const std::vector<long long>& index, const std::vector<long long>& dims);
   Resolved resolveInClassScope(const ast::RefPart& first, const ast::Expr& ref, const Env& env, const IteratorScope& iterators);
   Value subscriptValue(const Value& base, const std::vector<ast::ExprPtr>& subscripts, const Env& env, const IteratorScope& iterators);
+  bool enumerationLiteral(const ast::ClassDef* enumeration, const std::string& literal, Value& value);
   void walkRest(Resolved& r, const ast::Expr& ref, std::size_t from, const Env& env, const IteratorScope& iterators);
 
   load::Loader& loader_;

@@ -62,7 +62,7 @@ bool Loader::loadFile(const std::string& path) {
     setParents(*cls);
     if (definition->within && !definition->within->parts.empty()) {
       // `within P;` places the class inside package P (loaded from the library path).
-      ast::ClassDef* scope = findTopLevel(definition->within->parts[0], definition->within->span);
+      ast::ClassDef* scope = findTopLevel(definition->within->parts[0]);
       for (std::size_t i = 1; scope && i < definition->within->parts.size(); ++i) {
         ast::ClassDef* next = nullptr;
         for (auto& member : scope->classes) {
@@ -177,7 +177,7 @@ ast::ClassDefPtr Loader::loadFromDirectory(const std::string& directory, const s
   return package;
 }
 
-ast::ClassDef* Loader::findTopLevel(const std::string& name, const Span& /*usedAt*/) {
+ast::ClassDef* Loader::findTopLevel(const std::string& name) {
   if (auto it = topLevel_.find(name); it != topLevel_.end()) return it->second.get();
   if (searched_[name]) return nullptr;
   searched_[name] = true;

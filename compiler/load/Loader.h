@@ -26,7 +26,7 @@ class Loader {
   bool loadFile(const std::string& path);
 
   // The top-level class `name`, loading it from the library path on first use; null if absent.
-  ast::ClassDef* findTopLevel(const std::string& name, const Span& usedAt);
+  ast::ClassDef* findTopLevel(const std::string& name);
 
   // Names of all top-level classes loaded so far (for "did you mean").
   std::vector<std::string> topLevelNames() const;
