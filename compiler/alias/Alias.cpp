@@ -238,6 +238,28 @@ AliasResult eliminateAliases(dae::Dae& dae, DiagnosticSink& sink) {
     if (!result.removedEquation[i]) dae.equations[i].residual = g.substitute(dae.equations[i].residual, replace);
   }
   for (auto& eq : dae.initialEquations) eq.residual = g.substitute(eq.residual, replace);
+  for (auto& assertion : dae.assertions) assertion.condition = g.substitute(assertion.condition, replace);
+  // When-equations: what they assign (or reinit) becomes the representative, v = -rep flips the value.
+  auto retarget = [&](std::pair<std::uint32_t, NodeId>& target) {
+    NodeId value = g.substitute(target.second, replace);
+    std::uint32_t v = target.first;
+    if (result.value[v] == kNoNode && result.representative[v] != v) {
+      target.first = result.representative[v];
+      if (result.negated[v]) value = g.neg(value);
+    }
+    target.second = value;
+  };
+  for (auto& clause : dae.whenClauses) {
+    for (auto& branch : clause.branches) {
+      for (NodeId& c : branch.conditions) c = g.substitute(c, replace);
+      for (auto& assignment : branch.assignments) retarget(assignment);
+      for (auto& reinit : branch.reinits) retarget(reinit);
+    }
+  }
+  for (auto& eq : dae.equations) {
+    if (eq.assigned >= 0 && result.value[static_cast<std::size_t>(eq.assigned)] == kNoNode)
+      eq.assigned = static_cast<int>(result.representative[static_cast<std::size_t>(eq.assigned)]);
+  }
   return result;
 }
 

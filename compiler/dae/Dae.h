@@ -48,11 +48,36 @@ struct Equation {
   Span span;
   bool inWhen = false;        // from a when-equation: active at events only
   std::string text;           // the source equation as written, for diagnostics
-  // When-equations: the variable the equation assigns, and the clock when its condition is
-  // sample(start, interval) (kNoNode for other conditions, which code generation rejects).
+  // When-equations: the variable the equation assigns (-1 unless it is `v = expression` with v
+  // one scalar variable) and the WhenClause it belongs to.
   int assigned = -1;
-  NodeId sampleStart = kNoNode;
-  NodeId sampleInterval = kNoNode;
+  int clause = -1;
+};
+
+// One branch of a when-equation (the `when` part or an `elsewhen`).
+struct WhenBranch {
+  std::vector<NodeId> conditions;  // the condition, or the elements of a vector condition
+  std::vector<std::pair<std::uint32_t, NodeId>> assignments;  // variable = value
+  std::vector<std::pair<std::uint32_t, NodeId>> reinits;      // reinit(state, value)
+  bool terminates = false;                                    // terminate(message)
+  std::string terminateMessage;
+  std::vector<std::string> unsupported;  // body equations not of these forms, as written
+  Span span;
+};
+
+// A when-equation (MLS 8.3.5). The rows its first branch produces are also in `equations`
+// (inWhen, with `clause` pointing here): they give the structure, since every branch determines
+// the same variables. The branches themselves say what happens at an event.
+struct WhenClause {
+  std::vector<WhenBranch> branches;
+};
+
+// assert(condition, message, level) in an equation section, checked after every solver step.
+struct Assertion {
+  NodeId condition = kNoNode;
+  std::string message;  // the message as written (a string literal's text, or the expression)
+  bool warning = false;  // AssertionLevel.warning
+  Span span;
 };
 
 struct Dae {
@@ -62,6 +87,8 @@ struct Dae {
   std::vector<Parameter> parameters;
   std::vector<Equation> equations;
   std::vector<Equation> initialEquations;
+  std::vector<WhenClause> whenClauses;
+  std::vector<Assertion> assertions;
   std::unordered_map<std::string, std::uint32_t> variableIndex;
   std::unordered_map<std::string, std::uint32_t> parameterIndex;
 

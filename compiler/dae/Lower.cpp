@@ -419,34 +419,94 @@ class Lowerer {
         }
         return;
       }
-      case ast::EquationKind::When: {
-        // Every branch determines the same variables (MLS 8.3.5.2): the first gives the structure.
-        if (eq.branches.empty()) return;
-        const Expr& condition = *eq.branches[0].condition;
-        bool sampled = eq.branches.size() == 1 && condition.kind == ExprKind::Call && condition.path[0].name == "sample" &&
-                       condition.children.size() == 2;
-        for (const ast::Equation& body : eq.branches[0].body) {
-          std::size_t first = out.size();
-          equation(body, out, true);
-          // Every row this body equation produced (one per element of an array) shares its clock.
-          int assigned = -1;
-          if (body.kind == ast::EquationKind::Simple && body.lhs->kind == ExprKind::Ref) {
-            auto v = dae_.variableIndex.find(flat::toString(body.lhs->path));
-            if (v != dae_.variableIndex.end()) assigned = static_cast<int>(v->second);
-          }
-          for (std::size_t k = first; k < out.size(); ++k) {
-            if (out.size() - first == 1) out[k].assigned = assigned;
-            if (sampled) {
-              out[k].sampleStart = at(*condition.children[0], {});
-              out[k].sampleInterval = at(*condition.children[1], {});
-            }
-          }
-        }
-        return;
-      }
+      case ast::EquationKind::When: whenEquation(eq, out); return;
       case ast::EquationKind::Call:
+        if (!inWhen) callEquation(eq);
+        return;
       case ast::EquationKind::Connect:
-        return;  // assert, terminate and reinit add no residual
+        return;
+    }
+  }
+
+  // assert(condition, message, level) outside when-equations becomes an Assertion; other calls
+  // used as equations (terminate and reinit belong in when-equations) add nothing.
+  void callEquation(const ast::Equation& eq) {
+    const Expr& call = *eq.call;
+    if (call.path[0].name != "assert") return;
+    if (call.children.empty()) return;
+    Assertion assertion;
+    assertion.condition = at(*call.children[0], {});
+    assertion.span = eq.span;
+    const Expr* message = call.children.size() > 1 ? call.children[1].get() : nullptr;
+    const Expr* level = call.children.size() > 2 ? call.children[2].get() : nullptr;
+    for (const auto& named : call.namedArgs) {
+      if (named.name == "message") message = named.value.get();
+      if (named.name == "level") level = named.value.get();
+    }
+    if (message) assertion.message = message->kind == ExprKind::String ? message->text : flat::toString(*message);
+    if (level) assertion.warning = flat::toString(*level) == "AssertionLevel.warning";
+    dae_.assertions.push_back(std::move(assertion));
+  }
+
+  // Every branch becomes a WhenBranch of a new WhenClause; the rows of the first branch also go to
+  // `out`, one per assigned scalar, since every branch determines the same variables (MLS 8.3.5.2).
+  void whenEquation(const ast::Equation& eq, std::vector<Equation>& out) {
+    if (eq.branches.empty()) return;
+    const int clause = static_cast<int>(dae_.whenClauses.size());
+    dae_.whenClauses.emplace_back();
+    for (std::size_t b = 0; b < eq.branches.size(); ++b) {
+      const auto& source = eq.branches[b];
+      WhenBranch branch;
+      branch.span = source.condition->span;
+      forEachIndex(shapeOf(*source.condition), [&](const std::vector<long long>& index) {
+        branch.conditions.push_back(at(*source.condition, index));
+      });
+      for (const ast::Equation& body : source.body) {
+        std::vector<Equation> rows;
+        equation(body, rows, true);
+        if (body.kind == ast::EquationKind::Call) whenCall(body, branch);
+        else whenAssignment(body, rows, branch);
+        if (b != 0) continue;
+        for (Equation& row : rows) {
+          row.clause = clause;
+          out.push_back(std::move(row));
+        }
+      }
+      dae_.whenClauses[static_cast<std::size_t>(clause)].branches.push_back(std::move(branch));
+    }
+  }
+
+  // `v = expression` (v a scalar or array variable): one assignment per element, which is also
+  // the variable its structural row determines.
+  void whenAssignment(const ast::Equation& body, std::vector<Equation>& rows, WhenBranch& branch) {
+    if (body.kind != ast::EquationKind::Simple || body.lhs->kind != ExprKind::Ref) {
+      branch.unsupported.push_back(flat::toString(body.lhs) + " = " + flat::toString(body.rhs));
+      return;
+    }
+    std::size_t row = 0;
+    forEachIndex(shapeOf(*body.lhs), [&](const std::vector<long long>& index) {
+      const symbolic::Node& target = dae_.graph.node(reference(*body.lhs, index));
+      if (target.op != Op::Variable) throw LowerError{body.lhs->span, "a when-equation assigns '" + flat::toString(*body.lhs) + "', which is not a variable"};
+      branch.assignments.emplace_back(target.index, at(*body.rhs, index));
+      if (row < rows.size()) rows[row].assigned = static_cast<int>(target.index);
+      ++row;
+    });
+  }
+
+  void whenCall(const ast::Equation& body, WhenBranch& branch) {
+    const Expr& call = *body.call;
+    const std::string& name = call.path[0].name;
+    if (name == "reinit" && call.children.size() == 2) {
+      const symbolic::Node& target = dae_.graph.node(at(*call.children[0], {}));
+      if (target.op != Op::Variable || target.order != 0)
+        throw LowerError{call.children[0]->span, "reinit needs a continuous variable as its first argument, not '" + flat::toString(*call.children[0]) + "'"};
+      branch.reinits.emplace_back(target.index, at(*call.children[1], {}));
+    } else if (name == "terminate") {
+      branch.terminates = true;
+      if (!call.children.empty())
+        branch.terminateMessage = call.children[0]->kind == ExprKind::String ? call.children[0]->text : flat::toString(*call.children[0]);
+    } else {
+      branch.unsupported.push_back(flat::toString(call));
     }
   }
 

@@ -133,7 +133,7 @@ void printStatistics(const Model& model, const SimulationResult& result, const s
               s.initializationResidualEvaluations);
   std::printf("  Jacobian evaluations       %ld\n", s.jacobianEvaluations);
   std::printf("  error test failures        %ld\n", s.errorTestFailures);
-  std::printf("  time events                %ld\n", s.events);
+  std::printf("  events                     %ld\n", s.events);
   std::printf("  nonlinear conv. failures   %ld\n", s.nonlinearConvergenceFailures);
   std::printf("  linear solver              %s\n", s.linearSolver.c_str());
   std::printf("  wall time                  %.3g s (initialization %.3g, integration %.3g, output %.3g)\n",
@@ -197,7 +197,9 @@ int runModel(const Model& model, int argc, char** argv) {
       result = simulator.run(*writer, &interruptRequested, [&](double t, long steps) { progress.update(t, steps); });
     }
 
+    for (const std::string& warning : result.warnings) std::fprintf(stderr, "%s: warning: %s\n", program.c_str(), warning.c_str());
     if (result.status != SimulationStatus::Completed) std::fprintf(stderr, "%s: error: %s\n", program.c_str(), result.message.c_str());
+    else if (!result.message.empty()) std::fprintf(stderr, "%s: %s\n", program.c_str(), result.message.c_str());
     if (!quiet) printStatistics(model, result, resultPath);
     return result.status == SimulationStatus::Completed ? 0 : 1;
   } catch (const UsageError& e) {

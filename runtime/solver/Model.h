@@ -31,6 +31,36 @@ struct ParameterInfo {
   const char* unit;
 };
 
+struct EventOutcome {
+  bool changed = false;     // a discrete variable, a held relation or (by reinit) a state changed
+  bool terminate = false;   // terminate() was called
+  const char* message = "";  // terminate()'s message
+  bool converged = true;    // false: the event iteration did not settle within kMaxEventIterations
+};
+constexpr int kMaxEventIterations = 100;
+
+struct AssertionInfo {
+  const char* message;
+  const char* source;  // "file.mo:12"
+  bool warning;        // AssertionLevel.warning: reported, the run goes on
+};
+
+// The relations that generate state events, and their value from the zero-crossing function
+// g = lhs - rhs. Where g is exactly zero at a root, IDA's crossing direction decides: the value is
+// the one the relation takes just after the root.
+enum class Relation { Less, LessEq, Greater, GreaterEq };
+
+inline double relationValue(Relation relation, double g, int direction) {
+  if (g == 0 && direction != 0) g = direction;
+  switch (relation) {
+    case Relation::Less: return g < 0 ? 1.0 : 0.0;
+    case Relation::LessEq: return g <= 0 ? 1.0 : 0.0;
+    case Relation::Greater: return g > 0 ? 1.0 : 0.0;
+    case Relation::GreaterEq: return g >= 0 ? 1.0 : 0.0;
+  }
+  return 0.0;
+}
+
 struct Experiment {
   double startTime = 0;
   double stopTime = 1;
@@ -69,17 +99,46 @@ class Model {
   // Fills out[k] for every output k that is not an alias.
   virtual void outputs(double t, const double* y, const double* yp, const double* p, double* out) const = 0;
 
-  // Time events (when sample(start, interval) ...). A model with discrete variables keeps their
-  // values itself (they change only at events, never inside the solver's iterations).
+  // ---- Events (MLS 8.5, 8.6) ----------------------------------------------------------------
+  // Between events the model holds still, in itself: its discrete variables, the values of the
+  // relations that generate state events, and the values of its when-conditions. Only the three
+  // calls below change them, never the solver's iterations, so the residual stays smooth.
+
   // Sets the discrete variables to their start values; called once before initialization.
   virtual void initializeDiscrete(const double* /*p*/) const {}
-  // The first event time after t (or at t when `inclusive`), +infinity when there is none.
+  // The first time event (a sample() instant) after t, or at t when `inclusive`; +infinity when none.
   virtual double nextTimeEvent(double /*t*/, bool /*inclusive*/, const double* /*p*/) const {
     return std::numeric_limits<double>::infinity();
   }
-  // At an event time: evaluates the when-equations due at t from the values before the event and
-  // updates the discrete variables; returns true when one of them changed.
-  virtual bool timeEvent(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/) const { return false; }
+  // Zero-crossing functions, one per held relation: the relation can change its value only where
+  // its function changes sign (IDARootInit).
+  virtual std::size_t zeroCrossingCount() const { return 0; }
+  virtual void zeroCrossings(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+                             double* /*g*/) const {}
+  // Recomputes the held relations from the zero-crossing functions at (t, y, yp); `crossed` (or
+  // null) gives IDA's root directions for functions that are exactly zero. True when one changed.
+  virtual bool updateRelations(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+                               const int* /*crossed*/) const {
+    return false;
+  }
+  // Handles an event at t: the initial event (`initial`: when-equations with initial() or a
+  // sample() due now fire, the others only take the values of their conditions), a time event, or
+  // the zero crossings in `crossed`. Iterates until relations and discrete variables no longer
+  // change; reinit() writes into y. The solver must restart when the outcome says `changed`.
+  virtual EventOutcome event(double /*t*/, double* /*y*/, const double* /*yp*/, const double* /*p*/,
+                             const int* /*crossed*/, bool /*initial*/) const {
+    return {};
+  }
+  // Ends an event once the solver has consistent values again: conditions with sample() or
+  // initial() go back to false, so that the next sample instant rises again.
+  virtual void finishEvent(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/) const {}
+
+  // ---- Assertions (MLS 8.3.7), checked at every output point and after every solver step -----
+  virtual std::size_t assertionCount() const { return 0; }
+  virtual const AssertionInfo* assertionInfo() const { return nullptr; }
+  // holds[i]: whether the condition of assertion i is true at (t, y, yp).
+  virtual void checkAssertions(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+                               bool* /*holds*/) const {}
 };
 
 }  // namespace vmt::runtime

@@ -34,6 +34,12 @@ std::string format(const char* pattern, double value) {
   return text;
 }
 
+// A violated error-level assert(): ends the run as Failed with its message alone.
+class AssertionFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // What IDA's callbacks see through user_data.
 struct CallbackData {
   const Model* model;
@@ -49,6 +55,12 @@ int residualCallback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) 
   return data->model->residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, N_VGetArrayPointer(r));
 }
 
+int rootCallback(double t, N_Vector y, N_Vector yp, double* g, void* user) {
+  auto* data = static_cast<CallbackData*>(user);
+  data->model->zeroCrossings(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, g);
+  return 0;
+}
+
 int jacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J, void* user,
                      N_Vector scratch1, N_Vector scratch2, N_Vector scratch3) {
   auto* data = static_cast<CallbackData*>(user);
@@ -60,7 +72,10 @@ class SimulationRun {
   SimulationRun(const Model& model, const std::vector<double>& p, const SimulationOptions& options,
                 ResultWriter& writer)
       : model_(model), p_(p), options_(options), writer_(writer), session_(model.size()),
-        outputs_(model.outputCount()) {
+        outputs_(model.outputCount()), roots_(model.zeroCrossingCount()), trends_(roots_.size()),
+        crossingsAt_(roots_.size()), crossingsAhead_(roots_.size()),
+        assertionHolds_(std::make_unique<bool[]>(model.assertionCount() + 1)),
+        assertionWarned_(model.assertionCount(), false) {
     data_.model = &model;
     data_.p = p.data();
     data_.ida = session_.ida();
@@ -69,13 +84,22 @@ class SimulationRun {
   }
 
   void setUp(SimulationStatistics& statistics);
-  void initialize();
+  void initialize(SimulationStatistics& statistics);
   SimulationStatus integrate(double& time, const std::atomic<bool>* stop, const Simulator::StepCallback& onStep,
-                             SimulationStatistics& statistics);
+                             SimulationStatistics& statistics, std::vector<std::string>& warnings);
+  bool terminated() const { return terminated_; }
+  const std::string& terminateMessage() const { return terminateMessage_; }
   std::string initializationReport(const std::string& error) const;
   std::string integrationReport(double time, const std::string& error);
   void collect(SimulationStatistics& statistics) const;
-  void handleEvent(double time, SimulationStatistics& statistics);
+  // Runs the model's event iteration at `time` and restarts IDA when something changed; returns
+  // the outcome (terminate requests pass through).
+  EventOutcome handleEvent(double time, const int* crossed, bool initial, SimulationStatistics& statistics);
+  // At the end of an event: fills trends_ for the zero-crossing functions that are exactly zero
+  // (+1 rising, -1 falling); false when none is.
+  bool exactZeroTrends(double time);
+  // Throws AssertionFailure for a violated error-level assertion; warnings go to `warnings` once each.
+  void checkAssertions(double time, N_Vector y, N_Vector yp, std::vector<std::string>& warnings);
 
  private:
   double outputTime(long k) const {
@@ -93,7 +117,14 @@ class SimulationRun {
   std::unique_ptr<DifferenceJacobian> jacobian_;
   SimulationStatistics segments_;  // IDA's counters of the segments before the last restart
   std::vector<double> outputs_;
+  std::vector<int> roots_;  // IDAGetRootInfo's directions at a state event
+  std::vector<int> trends_;  // directions of the functions that are exactly zero after an event
+  std::vector<double> crossingsAt_, crossingsAhead_;
+  std::unique_ptr<bool[]> assertionHolds_;
+  std::vector<bool> assertionWarned_;
   long lastOutput_;  // output points are 0 .. lastOutput_
+  bool terminated_ = false;  // terminate() ended the run, with this message:
+  std::string terminateMessage_;
   Clock::time_point lastFlush_ = Clock::now();
 };
 
@@ -148,24 +179,42 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
                               std::to_string(jacobian_->colors()) + " colors)";
   }
   session_.check(IDASetJacFn(ida, jacobianCallback), "IDASetJacFn");
+  if (!roots_.empty()) session_.check(IDARootInit(ida, static_cast<int>(roots_.size()), rootCallback), "IDARootInit");
 }
 
 // IDACalcIC takes its Newton step size from tout1 (h = 0.001 (tout1 - t0)), and a first output
 // point far away gives a step that fails on stiff models (Robertson with tout1 = 4e6). So a
 // failure is retried from the start values with tout1 a thousand times closer, three times.
-void SimulationRun::initialize() {
+//
+// The held relations start from the start values and are recomputed from the consistent values
+// until they agree with them (a relation that flips changes the equations IDACalcIC solved).
+void SimulationRun::initialize(SimulationStatistics& statistics) {
   if (model_.size() == 0) return;
   void* ida = session_.ida();
-  double reach = outputTime(1) - options_.startTime;
-  for (int attempt = 0;; ++attempt, reach *= 1e-3) {
-    const int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options_.startTime + reach);
-    if (flag >= 0 || attempt == 3) {
-      session_.check(flag, "IDACalcIC");
-      break;
+  double* y = N_VGetArrayPointer(session_.y);
+  double* yp = N_VGetArrayPointer(session_.yp);
+  model_.updateRelations(options_.startTime, y, yp, p_.data(), nullptr);
+  for (int round = 0;; ++round) {
+    double reach = outputTime(1) - options_.startTime;
+    for (int attempt = 0;; ++attempt, reach *= 1e-3) {
+      const int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options_.startTime + reach);
+      if (flag >= 0 || attempt == 3) {
+        session_.check(flag, "IDACalcIC");
+        break;
+      }
+      session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
     }
+    session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
+    if (!model_.updateRelations(options_.startTime, y, yp, p_.data(), nullptr)) break;
+    if (round == kMaxEventIterations) throw SolverError("the relations of the initial state do not settle");
     session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
   }
-  session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
+  // The initial event: when-equations with initial() or a sample() due at the start time.
+  const EventOutcome outcome = handleEvent(options_.startTime, nullptr, true, statistics);
+  if (outcome.terminate) {
+    terminated_ = true;
+    terminateMessage_ = outcome.message;
+  }
 }
 
 void SimulationRun::emit(double time, N_Vector y, N_Vector yp, SimulationStatistics& statistics) {
@@ -179,24 +228,25 @@ void SimulationRun::emit(double time, N_Vector y, N_Vector yp, SimulationStatist
 }
 
 SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>* stop,
-                                          const Simulator::StepCallback& onStep, SimulationStatistics& statistics) {
+                                          const Simulator::StepCallback& onStep, SimulationStatistics& statistics,
+                                          std::vector<std::string>& warnings) {
   void* ida = session_.ida();
   emit(time, session_.y, session_.yp, statistics);
+  checkAssertions(time, session_.y, session_.yp, warnings);
   if (model_.size() == 0) {
     for (long next = 1; next <= lastOutput_; ++next) {
       time = outputTime(next);
       emit(time, session_.y, session_.yp, statistics);
+      checkAssertions(time, session_.y, session_.yp, warnings);
     }
     return SimulationStatus::Completed;
   }
   long steps = 0;
-  // Time events: integration stops exactly at each one (IDA's stop time), the model updates its
-  // discrete variables, and the solver restarts from consistent values.
-  double event = model_.nextTimeEvent(time, true, p_.data());
-  if (event <= time) {
-    handleEvent(time, statistics);
-    event = model_.nextTimeEvent(time, false, p_.data());
-  }
+  if (terminated_) return SimulationStatus::Completed;
+  // Time events: integration stops exactly at each one (IDA's stop time). State events: IDA's
+  // root finding stops at the zero crossing. Either way the model runs its event iteration and
+  // the solver restarts from consistent values; the point before and after is in the results.
+  double event = model_.nextTimeEvent(time, false, p_.data());
   session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
   for (long next = 1; next <= lastOutput_;) {
     const auto start = Clock::now();
@@ -210,11 +260,23 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
       session_.check(IDAGetDky(ida, outputTime(next), 0, session_.yOut), "IDAGetDky");
       session_.check(IDAGetDky(ida, outputTime(next), 1, session_.ypOut), "IDAGetDky");
       emit(outputTime(next), session_.yOut, session_.ypOut, statistics);
+      checkAssertions(outputTime(next), session_.yOut, session_.ypOut, warnings);
     }
     statistics.outputSeconds += secondsSince(outputStart);
-    if (flag == IDA_TSTOP_RETURN && !atStop && time >= event) {
-      handleEvent(time, statistics);
-      event = model_.nextTimeEvent(time, false, p_.data());
+    checkAssertions(time, session_.y, session_.yp, warnings);
+    const bool timeEvent = flag == IDA_TSTOP_RETURN && !atStop && time >= event;
+    if (timeEvent || flag == IDA_ROOT_RETURN) {
+      if (flag == IDA_ROOT_RETURN) session_.check(IDAGetRootInfo(ida, roots_.data()), "IDAGetRootInfo");
+      const bool lastWritten = next > 1 && outputTime(next - 1) == time;
+      if (!lastWritten) emit(time, session_.y, session_.yp, statistics);
+      const EventOutcome outcome = handleEvent(time, flag == IDA_ROOT_RETURN ? roots_.data() : nullptr, false, statistics);
+      if (outcome.changed) emit(time, session_.y, session_.yp, statistics);
+      if (outcome.terminate) {
+        terminated_ = true;
+        terminateMessage_ = outcome.message;
+        return SimulationStatus::Completed;
+      }
+      if (timeEvent) event = model_.nextTimeEvent(time, false, p_.data());
       session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
     }
     if (onStep) onStep(time, steps);
@@ -223,16 +285,75 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
   return SimulationStatus::Completed;
 }
 
-void SimulationRun::handleEvent(double time, SimulationStatistics& statistics) {
+EventOutcome SimulationRun::handleEvent(double time, const int* crossed, bool initial, SimulationStatistics& statistics) {
   ++statistics.events;
   void* ida = session_.ida();
-  if (!model_.timeEvent(time, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp), p_.data())) return;
-  // The discrete change makes the algebraic unknowns and the derivatives jump: restart IDA there.
-  collect(segments_);
-  session_.check(IDAReInit(ida, time, session_.y, session_.yp), "IDAReInit");
-  const double reach = std::max(1e-12 * std::max(1.0, std::abs(time)), 1e-6 * options_.interval);
-  session_.check(IDACalcIC(ida, IDA_YA_YDP_INIT, time + reach), "IDACalcIC");
-  session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
+  double* y = N_VGetArrayPointer(session_.y);
+  EventOutcome outcome;
+  // The event iteration runs on the values at the event; after a change, IDACalcIC makes the
+  // algebraic unknowns and derivatives consistent, which may flip a relation again: repeat.
+  const int* directions = crossed;
+  for (int round = 0;; ++round) {
+    const EventOutcome step = model_.event(time, y, N_VGetArrayPointer(session_.yp), p_.data(), directions, initial && round == 0);
+    if (!step.converged)
+      throw SolverError("the event iteration at t = " + format("%.10g", time) + " does not settle within " +
+                        std::to_string(kMaxEventIterations) + " iterations");
+    if (step.terminate) {
+      outcome.terminate = true;
+      outcome.message = step.message;
+    }
+    if (!step.changed) {
+      // A relation whose function sits exactly on zero takes the value it has just after the
+      // event, from the trend of the function (a reinit may have reversed it): the next
+      // crossing must find it on the right side.
+      if (exactZeroTrends(time) &&
+          model_.updateRelations(time, y, N_VGetArrayPointer(session_.yp), p_.data(), trends_.data())) {
+        directions = trends_.data();
+        continue;
+      }
+      model_.finishEvent(time, y, N_VGetArrayPointer(session_.yp), p_.data());
+      break;
+    }
+    outcome.changed = true;
+    if (round == kMaxEventIterations)
+      throw SolverError("the event at t = " + format("%.10g", time) + " does not settle with consistent values");
+    collect(segments_);
+    session_.check(IDAReInit(ida, time, session_.y, session_.yp), "IDAReInit");
+    const double reach = std::max(1e-12 * std::max(1.0, std::abs(time)), 1e-6 * options_.interval);
+    session_.check(IDACalcIC(ida, IDA_YA_YDP_INIT, time + reach), "IDACalcIC");
+    session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
+  }
+  return outcome;
+}
+
+bool SimulationRun::exactZeroTrends(double time) {
+  if (roots_.empty()) return false;
+  const double* y = N_VGetArrayPointer(session_.y);
+  const double* yp = N_VGetArrayPointer(session_.yp);
+  model_.zeroCrossings(time, y, yp, p_.data(), crossingsAt_.data());
+  if (std::none_of(crossingsAt_.begin(), crossingsAt_.end(), [](double g) { return g == 0; })) return false;
+  // A first-order step along the derivatives, small against the time scale of the run.
+  const double delta = 1e-8 * std::max(std::abs(time), options_.stopTime - options_.startTime);
+  double* ahead = N_VGetArrayPointer(session_.yOut);
+  for (std::size_t i = 0; i < model_.size(); ++i) ahead[i] = y[i] + delta * yp[i];
+  model_.zeroCrossings(time + delta, ahead, yp, p_.data(), crossingsAhead_.data());
+  for (std::size_t k = 0; k < roots_.size(); ++k)
+    trends_[k] = crossingsAt_[k] != 0 ? 0 : crossingsAhead_[k] > 0 ? 1 : crossingsAhead_[k] < 0 ? -1 : 0;
+  return true;
+}
+
+void SimulationRun::checkAssertions(double time, N_Vector y, N_Vector yp, std::vector<std::string>& warnings) {
+  const std::size_t count = model_.assertionCount();
+  if (count == 0) return;
+  model_.checkAssertions(time, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), p_.data(), assertionHolds_.get());
+  const AssertionInfo* info = model_.assertionInfo();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (assertionHolds_[i]) continue;
+    const std::string text = std::string(info[i].message) + " (assert at " + info[i].source + ")";
+    if (!info[i].warning) throw AssertionFailure("assertion failed at t = " + format("%.10g", time) + ": " + text);
+    if (!assertionWarned_[i]) warnings.push_back("assertion (warning level) violated at t = " + format("%.10g", time) + ": " + text);
+    assertionWarned_[i] = true;
+  }
 }
 
 std::string SimulationRun::initializationReport(const std::string& error) const {
@@ -350,7 +471,7 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
   SimulationRun run(model_, parameters_, options_, writer);
   try {
     run.setUp(statistics);
-    run.initialize();
+    run.initialize(statistics);
   } catch (const SolverError& e) {
     result.status = SimulationStatus::Failed;
     result.message = run.initializationReport(e.what());
@@ -363,9 +484,13 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
   statistics.initializationResidualEvaluations = statistics.residualEvaluations;
 
   try {
-    result.status = run.integrate(result.time, stop, onStep, statistics);
+    result.status = run.integrate(result.time, stop, onStep, statistics, result.warnings);
     if (result.status == SimulationStatus::Interrupted)
       result.message = "interrupted at t = " + format("%.10g", result.time);
+    if (run.terminated()) result.message = "terminate() at t = " + format("%.10g", result.time) + ": " + run.terminateMessage();
+  } catch (const AssertionFailure& e) {
+    result.status = SimulationStatus::Failed;
+    result.message = e.what();
   } catch (const SolverError& e) {
     result.status = SimulationStatus::Failed;
     result.message = run.integrationReport(result.time, e.what());

@@ -57,7 +57,7 @@ struct SimulationStatistics {
   long errorTestFailures = 0;
   long nonlinearConvergenceFailures = 0;
   long outputPoints = 0;
-  long events = 0;                   // time events handled (sample instants)
+  long events = 0;                   // events handled: the initial one, time (sample) and state events
   double initializationSeconds = 0;  // wall time: set-up, sparsity probing, IDACalcIC
   double integrationSeconds = 0;     // wall time in IDASolve
   double outputSeconds = 0;          // wall time: interpolation (IDAGetDky), Model::outputs, writer
@@ -69,7 +69,8 @@ enum class SimulationStatus { Completed, Failed, Interrupted };
 struct SimulationResult {
   SimulationStatus status = SimulationStatus::Completed;
   double time = 0;      // the last time reached
-  std::string message;  // the failure report; empty when completed
+  std::string message;  // the failure report; for a completed run, terminate()'s message or empty
+  std::vector<std::string> warnings;  // warning-level assertions violated (each reported once)
   SimulationStatistics statistics;
 };
 

@@ -3,7 +3,7 @@
 
 Each case names its reference: an analytic solution, a published benchmark value, or an
 independent solve (scipy's solve_ivp on a different formulation). Usage:
-    run_e2e.py VMTC CASE      (CASE: rlc, cascade, gear, pendulum, robertson, sampled_pi, feed_drive)
+    run_e2e.py VMTC CASE      (CASE: one of CASES at the end)
 """
 import csv
 import math
@@ -15,15 +15,20 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def simulate(vmtc, model, result, *options):
+def run_model(vmtc, model, result, *options):
     command = [vmtc, "simulate", os.path.join(HERE, model + ".mo"), "-m", model, "-r", result, "--quiet", *options]
     run = subprocess.run(command, capture_output=True, text=True, timeout=600)
-    if run.returncode != 0:
-        sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
     with open(result) as f:
         rows = list(csv.reader(f))
     names = rows[0]
-    return [dict(zip(names, map(float, r))) for r in rows[1:]]
+    return run, [dict(zip(names, map(float, r))) for r in rows[1:]]
+
+
+def simulate(vmtc, model, result, *options):
+    run, rows = run_model(vmtc, model, result, *options)
+    if run.returncode != 0:
+        sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
+    return rows
 
 
 def check(label, actual, expected, tolerance):
@@ -145,8 +150,83 @@ def feed_drive(vmtc, tmp):
     check("final position", data[-1][names.index("positionActual")], 0.1, 1e-5)
     return len(data)
 
+def bouncing_ball(vmtc, tmp):
+    # Reference: free fall between impacts, h(t) = v_k (t - t_k) - g/2 (t - t_k)^2 after impact k at
+    # t_k with rebound speed v_k = e^k sqrt(2 g h0); t_1 = sqrt(2 h0 / g), t_(k+1) = t_k + 2 v_k / g.
+    g, e, h0 = 9.81, 0.8, 1.0
+    impacts, speeds = [math.sqrt(2 * h0 / g)], [e * math.sqrt(2 * g * h0)]
+    while impacts[-1] < 3:
+        impacts.append(impacts[-1] + 2 * speeds[-1] / g)
+        speeds.append(speeds[-1] * e)
+    rows = simulate(vmtc, "BouncingBall", os.path.join(tmp, "ball.csv"))
+    seen = []
+    for r in rows:
+        t = r["time"]
+        k = sum(1 for ti in impacts if ti < t - 1e-6)  # impacts strictly before t
+        if k == 0:
+            expected = h0 - g / 2 * t ** 2
+        else:
+            tau = t - impacts[k - 1]
+            expected = speeds[k - 1] * tau - g / 2 * tau ** 2
+        check(f"h({t})", r["h"], expected, 1e-6)
+        if r["impacts"] > len(seen):
+            seen.append(t)
+    if len(seen) != sum(1 for ti in impacts if ti <= 3):
+        sys.exit(f"{len(seen)} impacts in the results, the reference has {sum(1 for ti in impacts if ti <= 3)}")
+    for k, (t, ti) in enumerate(zip(seen, impacts)):
+        check(f"impact {k + 1} time", t, ti, 1e-7)
+    return len(rows)
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "feed_drive": feed_drive}
+
+def robertson_roots(vmtc, tmp):
+    # Reference: SUNDIALS examples/ida/serial/idaRoberts_dns.out, its root functions y3 - 0.01 and
+    # y1 - 1e-4 report roots at t = 2.6402e-01 and 2.0788e+07 (5 digits, computed at rtol 1e-4):
+    # compared to 0.2 %, as the robertson case.
+    rows = simulate(vmtc, "RobertsonRoots", os.path.join(tmp, "roots.csv"))
+    final = rows[-1]
+    check("y3 = 0.01 at", final["y3Reached"], 2.6402e-01, 2e-3 * 2.6402e-01)
+    check("y1 = 1e-4 at", final["y1Reached"], 2.0788e+07, 2e-3 * 2.0788e+07)
+    return 2
+
+
+def events(vmtc, tmp):
+    # Reference: the model's semantics by hand (MLS 8.3.5, 8.5): x = min(t, 1) (the if-expression
+    # switches at the state event x = 1); mode 0 before t = 0.5, 1 from the time event relation at
+    # 0.5, 2 from the elsewhen x >= 1 at t = 1; startedAt = 0 from initial(); terminate() at 1.5.
+    path = os.path.join(tmp, "events.csv")
+    run, rows = run_model(vmtc, "Events", path)
+    if run.returncode != 0:
+        sys.exit(f"simulation failed ({run.returncode}):\n{run.stderr}")
+    if "x passed 0.9" not in run.stderr or "terminate() at t = 1.5: the move is over" not in run.stderr:
+        sys.exit(f"missing the assertion warning or the terminate message:\n{run.stderr}")
+    check("last time", rows[-1]["time"], 1.5, 1e-9)
+    for i, r in enumerate(rows):
+        t = r["time"]
+        after = i + 1 < len(rows) and rows[i + 1]["time"] == t  # the row before an event at t
+        check(f"x({t})", r["x"], min(t, 1.0), 1e-8)
+        expected_mode = 0 if t < 0.5 or (t == 0.5 and after) else 1 if t < 1 or (abs(t - 1) < 1e-9 and after) else 2
+        check(f"mode({t})", r["mode"], expected_mode, 0)
+        check(f"startedAt({t})", r["startedAt"], 0, 0)
+        check(f"reachedAt({t})", r["reachedAt"], -1 if expected_mode < 2 else 1.0, 1e-8)
+    return len(rows)
+
+
+def failing_assert(vmtc, tmp):
+    # Reference: x = t; the error-level assertion x < 0.7 fails at the first output point past
+    # 0.7 (t = 0.75 on the 0.05 grid): exit code 1, the message with the time, and every point
+    # up to the failure in the result file.
+    run, rows = run_model(vmtc, "FailingAssert", os.path.join(tmp, "assert.csv"))
+    if run.returncode != 1 or "assertion failed at t = 0.75: x exceeded 0.7" not in run.stderr:
+        sys.exit(f"expected exit code 1 and the assertion message, got {run.returncode}:\n{run.stderr}")
+    check("last time", rows[-1]["time"], 0.75, 1e-12)
+    check("rows", len(rows), 16, 0)
+    for r in rows:
+        check(f"x({r['time']})", r["x"], r["time"], 1e-9)
+    return len(rows)
+
+
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "feed_drive": feed_drive,
+         "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]
