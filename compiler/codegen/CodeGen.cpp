@@ -108,6 +108,7 @@ class Generator {
     for (const auto& block : a_.blt.blocks) {
       int u = block.unknowns[0];
       const dae::Equation& source = d_.equations[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(block.equations[0])].source)];
+      where_ = source.span;
       if (source.inWhen) {
         // A when-equation: its variable is discrete, updated by event().
         if (block.equations.size() != 1 || source.assigned < 0 || r_.node(static_cast<std::uint32_t>(source.assigned), 0) != u)
@@ -329,7 +330,10 @@ class Generator {
       state[i] = 2;
       order.push_back(static_cast<int>(i));
     };
-    for (std::size_t i = 0; i < d_.parameters.size(); ++i) visit(i);
+    for (std::size_t i = 0; i < d_.parameters.size(); ++i) {
+      where_ = d_.parameters[i].span;
+      visit(i);
+    }
     out << "  void parameters(double* p, const bool* overridden) const override {\n";
     if (d_.parameters.empty()) out << "    (void)p;\n    (void)overridden;\n";
     for (int i : order) {
@@ -344,6 +348,7 @@ class Generator {
   // (IDACalcIC keeps states at their start values); other initial equations are not generated yet.
   void initialValues() {
     for (const dae::Equation& eq : d_.initialEquations) {
+      where_ = eq.span;
       const Node& n = d_.graph.node(eq.residual);
       bool done = false;
       if (n.op == Op::Sub) {
@@ -388,6 +393,7 @@ class Generator {
     NodeId value;
     std::string comment;
     NodeId subtracted = dae::kNoNode;  // target = value - subtracted
+    Span span = {};                    // the source equation, for errors
   };
 
   // Emits `target = value;` for each assignment, computing every interior node once as a
@@ -397,6 +403,7 @@ class Generator {
     std::map<NodeId, std::string> token;
     auto tokenOf = [&](NodeId id) { return isLeaf(id) ? leafToken(id) : token.at(id); };
     for (const Assignment& assignment : assignments) {
+      if (assignment.span.valid()) where_ = assignment.span;
       std::set<NodeId> needed;
       std::vector<NodeId> stack{assignment.value};
       if (assignment.subtracted != dae::kNoNode) stack.push_back(assignment.subtracted);
@@ -428,9 +435,9 @@ class Generator {
     std::vector<Assignment> assignments;
     for (std::size_t k = 0; k < locals_.size(); ++k) {
       const auto& node = r_.nodes[static_cast<std::size_t>(locals_[k].node)];
+      const dae::Equation& source = d_.equations[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(locals_[k].equation)].source)];
       assignments.push_back({"w[" + std::to_string(k) + "]", locals_[k].solution,
-                             d_.variableName(node.variable, node.order) + " from " +
-                                 d_.equations[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(locals_[k].equation)].source)].text});
+                             d_.variableName(node.variable, node.order) + " from " + source.text, dae::kNoNode, source.span});
     }
     statements(out, assignments);
     out << "  }\n";
@@ -566,7 +573,7 @@ class Generator {
           conditionIndex.back().back().push_back(conditionValues.size());
           std::set<NodeId> found;
           activeAtStart.push_back(samples(c, found) || calls(c, Builtin::Initial));
-          conditionValues.push_back({"c[" + std::to_string(conditionValues.size()) + "]", c, d_.toString(c)});
+          conditionValues.push_back({"c[" + std::to_string(conditionValues.size()) + "]", c, d_.toString(c), dae::kNoNode, branch.span});
         }
       }
     }
@@ -618,6 +625,7 @@ class Generator {
       const auto& discrete = discretes_[k];
       const auto& clause = d_.whenClauses[static_cast<std::size_t>(discrete.clause)];
       for (std::size_t b = 0; b < clause.branches.size(); ++b) {
+        where_ = clause.branches[b].span;
         NodeId value = assignedValue(clause.branches[b], discrete.variable);
         if (value == dae::kNoNode)
           throw Unsupported{"a when-equation whose branches assign different variables ('" + d_.variables[discrete.variable].name +
@@ -632,6 +640,7 @@ class Generator {
       const auto& clause = d_.whenClauses[w];
       for (std::size_t b = 0; b < clause.branches.size(); ++b) {
         const auto& branch = clause.branches[b];
+        where_ = branch.span;
         if (!branch.unsupported.empty()) throw Unsupported{"the when-equation body " + branch.unsupported[0]};
         if (branch.reinits.empty() && !branch.terminates) continue;
         out << "      if (fired[" << w << "] == " << b << ") {\n";
@@ -690,7 +699,8 @@ class Generator {
       out << "    double* w = work_;\n    locals(t, y, yp, p, w);\n    double value[" << d_.assertions.size() << "];\n";
       std::vector<Assignment> conditions;
       for (std::size_t i = 0; i < d_.assertions.size(); ++i)
-        conditions.push_back({"value[" + std::to_string(i) + "]", d_.assertions[i].condition, d_.toString(d_.assertions[i].condition)});
+        conditions.push_back({"value[" + std::to_string(i) + "]", d_.assertions[i].condition, d_.toString(d_.assertions[i].condition),
+                              dae::kNoNode, d_.assertions[i].span});
       context_ = Context::Live;
       statements(out, conditions);
       context_ = Context::Continuous;
@@ -705,7 +715,8 @@ class Generator {
     std::vector<Assignment> assignments;
     for (std::size_t k = 0; k < order_.size(); ++k) {
       const auto& eq = r_.equations[static_cast<std::size_t>(order_[k])];
-      assignments.push_back({"r[" + std::to_string(k) + "]", eq.residual, d_.equations[static_cast<std::size_t>(eq.source)].text});
+      const dae::Equation& source = d_.equations[static_cast<std::size_t>(eq.source)];
+      assignments.push_back({"r[" + std::to_string(k) + "]", eq.residual, source.text, dae::kNoNode, source.span});
     }
     statements(out, assignments);
     out << "    return 0;\n  }\n";
@@ -724,6 +735,13 @@ class Generator {
     out << "  }\n";
   }
 
+
+ public:
+  // The source of what is being generated, for the location of an Unsupported error.
+  const Span& where() const { return where_; }
+
+ private:
+  mutable Span where_ = {};
   const flat::FlatModel& model_;
   const structure::StructuralAnalysis& a_;
   const dae::Dae& d_;
@@ -781,11 +799,12 @@ void warnUnenforcedStarts(const structure::StructuralAnalysis& a, DiagnosticSink
 
 std::optional<std::string> generate(const flat::FlatModel& model, const structure::StructuralAnalysis& analysis,
                                     const std::function<std::string(const Span&)>& location, DiagnosticSink& sink) {
+  warnUnenforcedStarts(analysis, sink);
+  Generator generator(model, analysis, location);
   try {
-    warnUnenforcedStarts(analysis, sink);
-    return Generator(model, analysis, location).run();
+    return generator.run();
   } catch (const Unsupported& u) {
-    sink.error("U002", {}, "not supported by code generation yet: " + u.message,
+    sink.error("U002", generator.where(), "not supported by code generation yet: " + u.message,
                "the model flattens and passes structural analysis (vmtc check); simulation of this feature comes later");
     return std::nullopt;
   }

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <unordered_map>
 #include <optional>
 
@@ -473,6 +474,23 @@ class Lowerer {
         }
       }
       dae_.whenClauses[static_cast<std::size_t>(clause)].branches.push_back(std::move(branch));
+    }
+    // MLS 8.3.5.2: every branch assigns the same variables.
+    const auto& branches = dae_.whenClauses[static_cast<std::size_t>(clause)].branches;
+    auto targets = [](const WhenBranch& branch) {
+      std::set<std::uint32_t> assigned;
+      for (const auto& assignment : branch.assignments) assigned.insert(assignment.first);
+      return assigned;
+    };
+    const std::set<std::uint32_t> first = targets(branches[0]);
+    for (std::size_t b = 1; b < branches.size(); ++b) {
+      const std::set<std::uint32_t> other = targets(branches[b]);
+      std::vector<std::uint32_t> differ;
+      std::set_symmetric_difference(first.begin(), first.end(), other.begin(), other.end(), std::back_inserter(differ));
+      if (!differ.empty())
+        throw LowerError{eq.branches[b].condition->span, "this elsewhen-branch and the when-branch at line " +
+                         std::to_string(eq.branches[0].condition->span.begin.line) + " assign different variables ('" +
+                         dae_.variables[differ[0]].name + "' is assigned in only one of them); MLS 8.3.5.2 requires the same set"};
     }
   }
 
