@@ -25,6 +25,7 @@ add_library(vmtfrontend STATIC
   match/Matching.cpp
   index_reduce/IndexReduction.cpp
   blt/Blt.cpp
+  initialization/Initialization.cpp
   structure/StructuralAnalysis.cpp
   codegen/CodeGen.cpp
   ${BISON_ModelicaParser_OUTPUTS}

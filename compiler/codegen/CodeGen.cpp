@@ -68,6 +68,7 @@ class Generator {
     for (int i = 0; i < slots_; ++i) out << "    id[" << i << "] = " << (i < states_ ? "1.0" : "0.0") << ";\n";
     out << "  }\n";
     startValues(out);
+    initialConditions(out);
     events(out);
     assertions(out);
     residual(out);
@@ -269,6 +270,11 @@ class Generator {
         out << "    {" << quoted(assertion.message) << ", " << quoted(location_(assertion.span)) << ", " << (assertion.warning ? "true" : "false") << "},\n";
       out << "};\n\n";
     }
+    if (!a_.initialization.startValuesOnly) {
+      out << "const char* const kInitialConditionSources[] = {\n";
+      for (const auto& c : a_.initialization.conditions) out << "    " << quoted(location_(c.span) + " (" + c.text + ")") << ",\n";
+      out << "};\n\n";
+    }
     out << "const char* const kEquationSources[] = {\n";
     for (int e : order_) {
       const auto& eq = r_.equations[static_cast<std::size_t>(e)];
@@ -344,28 +350,33 @@ class Generator {
     out << "  }\n";
   }
 
-  // Initial equations of the form state = expression of parameters give that state's start value
-  // (IDACalcIC keeps states at their start values); other initial equations are not generated yet.
+  // Conditions that fix a state to an expression of parameters give its start value (the first
+  // guess of the initialization system, or the value itself when that is all there is).
   void initialValues() {
-    for (const dae::Equation& eq : d_.initialEquations) {
-      where_ = eq.span;
-      const Node& n = d_.graph.node(eq.residual);
-      bool done = false;
-      if (n.op == Op::Sub) {
-        for (int side = 0; side < 2 && !done; ++side) {
-          const Node& v = d_.graph.node(n.args[static_cast<std::size_t>(side)]);
-          NodeId value = n.args[static_cast<std::size_t>(1 - side)];
-          bool constant = true;
-          d_.graph.variables(value, [&](std::uint32_t, std::uint32_t) { constant = false; });
-          if (v.op != Op::Variable || v.order != 0 || !constant || d_.graph.node(value).op == Op::Time) continue;
-          int u = r_.node(v.index, 0);
-          if (u < 0 || !r_.isState[static_cast<std::size_t>(u)]) continue;
-          initialValue_[u] = value;
-          done = true;
-        }
-      }
-      if (!done) throw Unsupported{"the initial equation " + eq.text + " (only state = parameter expression)"};
+    const auto& init = a_.initialization;
+    for (const auto& c : init.conditions) {
+      if (c.state >= 0) initialValue_.emplace(c.state, c.value);
     }
+    if (!init.startValuesOnly && init.conditions.size() != static_cast<std::size_t>(states_))
+      throw Unsupported{"internal: " + std::to_string(init.conditions.size()) + " initial conditions for " + std::to_string(states_) + " states"};
+  }
+
+  void initialConditions(std::ostream& out) const {
+    const auto& init = a_.initialization;
+    const std::size_t count = init.startValuesOnly ? 0 : init.conditions.size();
+    out << "  std::size_t initialConditionCount() const override { return " << count << "; }\n"
+        << "  const char* initialConditionSource(std::size_t i) const override { return "
+        << (count ? "kInitialConditionSources[i]" : "(void)i, \"\"") << "; }\n"
+        << "  void initialConditions(double t, const double* y, const double* yp, const double* p, double* r) const override {\n"
+        << "    (void)t; (void)y; (void)yp; (void)p; (void)r;\n";
+    if (count) {
+      out << "    double* w = work_;\n    locals(t, y, yp, p, w);\n";
+      std::vector<Assignment> rows;
+      for (std::size_t i = 0; i < count; ++i)
+        rows.push_back({"r[" + std::to_string(i) + "]", init.conditions[i].residual, init.conditions[i].text, dae::kNoNode, init.conditions[i].span});
+      statements(out, rows);
+    }
+    out << "  }\n";
   }
 
   void startValues(std::ostream& out) const {
@@ -776,30 +787,10 @@ class Generator {
   int states_ = 0;
 };
 
-// IDACalcIC keeps the states at their start values and computes everything else, so a fixed start
-// value of a variable that is not a state is not enforced: say so instead of ignoring it silently.
-void warnUnenforcedStarts(const structure::StructuralAnalysis& a, DiagnosticSink& sink) {
-  std::set<int> sampled;  // variables of when-equations: their start value is their value before the first event
-  for (const dae::Equation& eq : a.dae.equations) {
-    if (eq.inWhen) sampled.insert(eq.assigned);
-  }
-  for (std::uint32_t v = 0; v < a.dae.variables.size(); ++v) {
-    if (sampled.count(static_cast<int>(v))) continue;
-    const dae::Variable& var = a.dae.variables[v];
-    if (!var.fixed || var.start == dae::kNoNode || !a.aliases.kept(v) || var.discrete) continue;
-    int node = a.reduced.node(v, 0);
-    if (node >= 0 && a.reduced.isState[static_cast<std::size_t>(node)]) continue;
-    sink.warning("G001", var.span, "the fixed start value of '" + var.name + "' is not enforced: it is not a state",
-                 "vmtc does not solve initialization as a separate problem yet; the states keep their start values "
-                 "and everything else follows from them (stateSelect = StateSelect.prefer can make it a state)");
-  }
-}
-
 }  // namespace
 
 std::optional<std::string> generate(const flat::FlatModel& model, const structure::StructuralAnalysis& analysis,
                                     const std::function<std::string(const Span&)>& location, DiagnosticSink& sink) {
-  warnUnenforcedStarts(analysis, sink);
   Generator generator(model, analysis, location);
   try {
     return generator.run();

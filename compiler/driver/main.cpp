@@ -108,7 +108,7 @@ int runDump(const Options& options, const std::string& what) {
     vmt::flat::printModel(std::cout, *model);
     return report(sink, sources, 0);
   }
-  auto analysis = vmt::structure::analyze(*model, sink, what == "cpp" ? "blt" : what);
+  auto analysis = vmt::structure::analyze(*model, sink, what == "cpp" ? "init" : what);
   if (!analysis) return report(sink, sources, 1);
   if (what == "cpp") {
     auto source = vmt::codegen::generate(*model, *analysis, spanLocation(sources), sink);
@@ -255,7 +255,7 @@ int main(int argc, char** argv) {
   addModelOptions(check);
   check->add_flag("--timings", options.timings, "print the time of each structural analysis pass");
   app.add_option("--dump", dump, "print an intermediate form: flat, dae, alias, match, index, blt, cpp")
-      ->check(CLI::IsMember({"flat", "dae", "alias", "match", "index", "blt", "cpp"}));
+      ->check(CLI::IsMember({"flat", "dae", "alias", "match", "index", "blt", "init", "cpp"}));
   app.add_option("files", options.files, "Modelica source files (with --dump)");
   app.add_option("-m,--model", options.model, "the model (with --dump)");
   app.add_option("-L,--library-path", options.libraryDirectories, "library directory (with --dump)");

@@ -13,7 +13,7 @@ namespace vmt::structure {
 namespace {
 
 const std::vector<std::string>& passOrder() {
-  static const std::vector<std::string> order = {"dae", "alias", "index", "blt"};
+  static const std::vector<std::string> order = {"dae", "alias", "index", "blt", "init"};
   return order;
 }
 
@@ -58,6 +58,11 @@ std::optional<StructuralAnalysis> analyze(const flat::FlatModel& model, Diagnost
     return std::nullopt;
   if (last == 2) return analysis;
   if (!timed("blt", [&] { return blt::sortBlocks(analysis.dae, analysis.reduced, analysis.blt, sink); })) return std::nullopt;
+  if (last == 3) return analysis;
+  if (!timed("initialization", [&] {
+        return initialization::analyzeInitialization(analysis.dae, analysis.aliases, analysis.reduced, analysis.initialization, sink);
+      }))
+    return std::nullopt;
   return analysis;
 }
 
@@ -84,6 +89,10 @@ void printSummary(std::ostream& out, const StructuralAnalysis& a) {
       << "  blocks:           " << a.blt.blocks.size() << " (" << a.blt.explicitCount << " explicit assignments)\n"
       << "  implicit system:  " << a.blt.implicitSize << " equations, " << a.blt.algebraicLoops << " algebraic loops (largest "
       << a.blt.largestLoop << ")\n";
+  const auto& init = a.initialization;
+  out << "  initialization:   " << init.conditions.size() << " conditions (" << init.conditions.size() - static_cast<std::size_t>(init.defaultedStates)
+      << " given, " << init.defaultedStates << " states at their start values), "
+      << (init.startValuesOnly ? "start values of the states" : "solved as a system") << '\n';
 }
 
 void printTimings(std::ostream& out, const StructuralAnalysis& a) {
@@ -140,6 +149,16 @@ void dump(std::ostream& out, const StructuralAnalysis& a, const std::string& pas
     }
     out << "matching of " << d.name << ":\n";
     for (const auto& [e, u] : unknownOf) out << "  " << equationLabel(a, e) << " -> " << nodeName(a, u) << '\n';
+    return;
+  }
+  if (pass == "init") {
+    const auto& init = a.initialization;
+    out << "initialization of " << d.name << ": " << init.conditions.size() << " conditions, "
+        << (init.startValuesOnly ? "start values of the states" : "solved as a system with the equations") << '\n';
+    for (const auto& c : init.conditions) {
+      static const char* const kinds[] = {"initial equation", "fixed start", "state start"};
+      out << "  " << kinds[static_cast<int>(c.kind)] << ": 0 = " << d.toString(c.residual) << "  // line " << c.span.begin.line << '\n';
+    }
     return;
   }
   if (pass == "blt") {

@@ -10,6 +10,7 @@ find_package(CLI11 REQUIRED)
 add_library(vmtrt STATIC
   IdaSession.cpp
   DifferenceJacobian.cpp
+  InitialSystem.cpp
   Simulator.cpp
   OutputSelection.cpp
   MatWriter.cpp
@@ -21,7 +22,7 @@ add_library(vmtrt STATIC
 target_include_directories(vmtrt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # SUNDIALS stays out of the public headers, so every dependency is private.
 target_link_libraries(vmtrt PRIVATE
-  SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsolklu SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
+  SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolklu SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
   SUNDIALS::sunmatrixsparse CLI11::CLI11)
 
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../bench/runtime ${CMAKE_BINARY_DIR}/bench/runtime)

@@ -93,6 +93,15 @@ class Model {
   // Source location of residual row i ("file.mo:12"), for solver failure reports.
   virtual const char* equationSource(std::size_t i) const = 0;
 
+  // Initialization (MLS 8.6). 0: every initial condition fixes a state to its start value, which
+  // the solver's consistent initialization keeps. Otherwise one condition per state, and the
+  // runtime solves residual() and initialConditions() together for y and the states' y'.
+  virtual std::size_t initialConditionCount() const { return 0; }
+  virtual void initialConditions(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+                                 double* /*r*/) const {}
+  // Source of initial condition i ("file.mo:12 (initial equation)"), for failure reports.
+  virtual const char* initialConditionSource(std::size_t /*i*/) const { return ""; }
+
   // Results: every model variable by its flat name.
   virtual std::size_t outputCount() const = 0;
   virtual const OutputInfo* outputInfo() const = 0;

@@ -3,6 +3,7 @@
 
 #include "solver/IdaSession.h"
 #include "solver/DifferenceJacobian.h"
+#include "solver/InitialSystem.h"
 
 #include <ida/ida.h>
 #include <ida/ida_ls.h>
@@ -84,7 +85,8 @@ class SimulationRun {
   }
 
   void setUp(SimulationStatistics& statistics);
-  void initialize(SimulationStatistics& statistics);
+  void initialize(SimulationStatistics& statistics, std::vector<std::string>& warnings);
+  void calculateConsistentValues();
   SimulationStatus integrate(double& time, const std::atomic<bool>* stop, const Simulator::StepCallback& onStep,
                              SimulationStatistics& statistics, std::vector<std::string>& warnings);
   bool terminated() const { return terminated_; }
@@ -185,26 +187,47 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
 // IDACalcIC takes its Newton step size from tout1 (h = 0.001 (tout1 - t0)), and a first output
 // point far away gives a step that fails on stiff models (Robertson with tout1 = 4e6). So a
 // failure is retried from the start values with tout1 a thousand times closer, three times.
-//
-// The held relations start from the start values and are recomputed from the consistent values
-// until they agree with them (a relation that flips changes the equations IDACalcIC solved).
-void SimulationRun::initialize(SimulationStatistics& statistics) {
+void SimulationRun::calculateConsistentValues() {
+  void* ida = session_.ida();
+  double reach = outputTime(1) - options_.startTime;
+  for (int attempt = 0;; ++attempt, reach *= 1e-3) {
+    const int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options_.startTime + reach);
+    if (flag >= 0 || attempt == 3) {
+      session_.check(flag, "IDACalcIC");
+      break;
+    }
+    session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
+  }
+  session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
+}
+
+// Consistent values from the initialization system (InitialSystem) or IDACalcIC. The held
+// relations start from the start values and are recomputed from the consistent values until they
+// agree with them (a relation that flips changes the equations that were solved).
+void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std::string>& warnings) {
   if (model_.size() == 0) return;
   void* ida = session_.ida();
   double* y = N_VGetArrayPointer(session_.y);
   double* yp = N_VGetArrayPointer(session_.yp);
   model_.updateRelations(options_.startTime, y, yp, p_.data(), nullptr);
   for (int round = 0;; ++round) {
-    double reach = outputTime(1) - options_.startTime;
-    for (int attempt = 0;; ++attempt, reach *= 1e-3) {
-      const int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options_.startTime + reach);
-      if (flag >= 0 || attempt == 3) {
-        session_.check(flag, "IDACalcIC");
-        break;
-      }
-      session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
+    std::string failure;
+    if (model_.initialConditionCount() > 0) {
+      InitialSystem system(model_, p_.data(), options_.startTime, session_.context());
+      failure = system.solve(y, yp, &data_.residualEvaluations);
+      if (failure.empty()) session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
+      else model_.startValues(p_.data(), y, yp);
     }
-    session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
+    if (model_.initialConditionCount() == 0 || !failure.empty()) {
+      // IDACalcIC: the states keep their values, the rest follows (the fallback when the
+      // initialization system fails, which leaves its conditions unmet: say so).
+      if (!failure.empty()) {
+        session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
+        warnings.push_back("the initialization system was not solved, so its initial conditions do not hold; the run starts "
+                           "from the start values of the states instead (IDACalcIC): " + failure);
+      }
+      calculateConsistentValues();
+    }
     if (!model_.updateRelations(options_.startTime, y, yp, p_.data(), nullptr)) break;
     if (round == kMaxEventIterations) throw SolverError("the relations of the initial state do not settle");
     session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
@@ -471,7 +494,7 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
   SimulationRun run(model_, parameters_, options_, writer);
   try {
     run.setUp(statistics);
-    run.initialize(statistics);
+    run.initialize(statistics, result.warnings);
   } catch (const SolverError& e) {
     result.status = SimulationStatus::Failed;
     result.message = run.initializationReport(e.what());

@@ -24,5 +24,6 @@ end AlgebraicLoop;
 //   dummy derivatives: 0: none
 //   blocks:           2 (1 explicit assignments)
 //   implicit system:  2 equations, 1 algebraic loops (largest 2)
+//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult

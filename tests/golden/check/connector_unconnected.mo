@@ -47,5 +47,6 @@ end Unconnected;
 //   dummy derivatives: 0: none
 //   blocks:           2 (2 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult

@@ -37,5 +37,6 @@ end ForIfInitial;
 //   dummy derivatives: 0: none
 //   blocks:           6 (6 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   4 conditions (4 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult

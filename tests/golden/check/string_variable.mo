@@ -19,5 +19,6 @@ end S;
 //   dummy derivatives: 0: none
 //   blocks:           1 (1 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult

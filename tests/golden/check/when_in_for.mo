@@ -26,5 +26,6 @@ end WhenFor;
 //   dummy derivatives: 0: none
 //   blocks:           4 (4 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   1 conditions (1 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult

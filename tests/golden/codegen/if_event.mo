@@ -59,6 +59,11 @@ end IfEvent;
 //     y[0] = 0.0;  // x
 //     for (std::size_t i = 0; i < 1; ++i) yp[i] = 0.0;
 //   }
+//   std::size_t initialConditionCount() const override { return 0; }
+//   const char* initialConditionSource(std::size_t i) const override { return (void)i, ""; }
+//   void initialConditions(double t, const double* y, const double* yp, const double* p, double* r) const override {
+//     (void)t; (void)y; (void)yp; (void)p; (void)r;
+//   }
 //   void initializeDiscrete(const double* p) const override {
 //     (void)p;
 //     for (double& z : z_) z = 0.0;

@@ -39,5 +39,10 @@ end BallScrewDrive;
 //   dummy derivatives: 4: der(motor.rotor.phi), der(screwInertia.phi), der(table.s), der(ballScrew.screw.flangeT.s)
 //   blocks:           21 (20 explicit assignments)
 //   implicit system:  8 equations, 1 algebraic loops (largest 8)
+//   initialization:   7 conditions (7 given, 0 states at their start values), solved as a system
+// ../../library/VMT/Mechanics/Translational/PartialCompliantWithRelativeStates.mo:5:18: warning[S030]: the initial condition ballScrew.axialCompliance.v_rel = 0.0 (fixed start value) over-determines the initialization: the equations already determine what it involves; it is left out, and its consistency is not checked
+//  5 |   Units.Velocity v_rel(start = 0, stateSelect = stateSelect) "relative speed, der(s_rel)";
+//    |                  ^~~~~
+// help: remove it; the model's equations fix these variables at the start
 // exit: 0
 // endResult

@@ -18,5 +18,6 @@
 //   dummy derivatives: 0: none
 //   blocks:           8 (8 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   1 conditions (1 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult

@@ -21,6 +21,7 @@
 //   dummy derivatives: 2: der(carriage.s), der(table.s)
 //   blocks:           44 (44 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   5 conditions (5 given, 0 states at their start values), solved as a system
 // ../../library/VMT/Mechanics/Translational/PartialRigid.mo:4:18: warning[S020]: 'carriage.s' has stateSelect = StateSelect.prefer but was not chosen as a state
 //  4 |   Units.Position s "absolute position of the component";
 //    |                  ^

@@ -17,5 +17,6 @@
 //   dummy derivatives: 1: der(motor.rotor.phi)
 //   blocks:           20 (20 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   5 conditions (5 given, 0 states at their start values), solved as a system
 // exit: 0
 // endResult

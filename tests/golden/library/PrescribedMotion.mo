@@ -30,5 +30,6 @@ end PrescribedMotion;
 //   dummy derivatives: 9: der(mass.s), der(mass.v), der(setpoint.sHalf), der(setpoint.tau), der(setpoint.tau3), der(der(mass.s)), der(der(setpoint.sHalf)), der(der(setpoint.tau)), der(der(setpoint.tau3))
 //   blocks:           24 (24 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult

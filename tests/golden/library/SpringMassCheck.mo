@@ -15,5 +15,6 @@
 //   dummy derivatives: 1: der(body.s)
 //   blocks:           8 (8 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   2 conditions (2 given, 0 states at their start values), solved as a system
 // exit: 0
 // endResult

@@ -23,5 +23,6 @@ end PrescribedMass;
 //   dummy derivatives: 3: der(s), der(v), der(der(s))
 //   blocks:           6 (6 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult

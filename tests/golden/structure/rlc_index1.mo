@@ -26,5 +26,6 @@ end RLCSeries;
 //   dummy derivatives: 0: none
 //   blocks:           4 (4 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   2 conditions (2 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult
