@@ -275,6 +275,11 @@ class Generator {
       for (const auto& c : a_.initialization.conditions) out << "    " << quoted(location_(c.span) + " (" + c.text + ")") << ",\n";
       out << "};\n\n";
     }
+    if (!a_.initialization.leftOut.empty()) {
+      out << "const char* const kRedundantStartSources[] = {\n";
+      for (const auto& c : a_.initialization.leftOut) out << "    " << quoted(location_(c.span) + " (" + c.text + ")") << ",\n";
+      out << "};\n\n";
+    }
     out << "const char* const kEquationSources[] = {\n";
     for (int e : order_) {
       const auto& eq = r_.equations[static_cast<std::size_t>(e)];
@@ -375,6 +380,23 @@ class Generator {
       for (std::size_t i = 0; i < count; ++i)
         rows.push_back({"r[" + std::to_string(i) + "]", init.conditions[i].residual, init.conditions[i].text, dae::kNoNode, init.conditions[i].span});
       statements(out, rows);
+    }
+    out << "  }\n";
+    // The fixed start values left out as redundant: their variable and their start value.
+    out << "  std::size_t redundantStartCount() const override { return " << init.leftOut.size() << "; }\n"
+        << "  const char* redundantStartSource(std::size_t i) const override { return "
+        << (init.leftOut.empty() ? "(void)i, \"\"" : "kRedundantStartSources[i]") << "; }\n"
+        << "  void redundantStarts(double t, const double* y, const double* yp, const double* p, double* actual, double* expected) const override {\n"
+        << "    (void)t; (void)y; (void)yp; (void)p; (void)actual; (void)expected;\n";
+    if (!init.leftOut.empty()) {
+      out << "    double* w = work_;\n    locals(t, y, yp, p, w);\n";
+      std::vector<Assignment> values;
+      for (std::size_t i = 0; i < init.leftOut.size(); ++i) {
+        const auto& c = init.leftOut[i];
+        values.push_back({"actual[" + std::to_string(i) + "]", c.variable, c.text, dae::kNoNode, c.span});
+        values.push_back({"expected[" + std::to_string(i) + "]", c.start, "its fixed start value", dae::kNoNode, c.span});
+      }
+      statements(out, values);
     }
     out << "  }\n";
   }

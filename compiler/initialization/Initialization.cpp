@@ -51,6 +51,8 @@ class Analysis {
       if (u < 0 || known_.count(u)) continue;  // discrete: its start is its value before the first event
       add(InitialCondition::Kind::FixedStart, d_.graph.sub(d_.graph.variable(v), var.start), var.span,
           var.name + " = " + d_.toString(var.start) + " (fixed start value)");
+      result_.conditions.back().variable = d_.graph.variable(v);
+      result_.conditions.back().start = var.start;
     }
   }
 
@@ -106,17 +108,28 @@ class Analysis {
     matching.unknownOfEquation.assign(static_cast<std::size_t>(graph.equationCount()), match::kUnmatched);
     matching.equationOfUnknown.assign(static_cast<std::size_t>(graph.unknownCount), match::kUnmatched);
     match::SearchMarks marks;
-    for (int e : systemEquations) match::augment(graph, matching, e, {}, marks);
+    // As in the simulation, the equations first determine everything but the states; the
+    // conditions' augmenting paths may then move them onto states.
+    std::vector<char> nonStates(r_.nodes.size());
+    for (std::size_t u = 0; u < r_.nodes.size(); ++u) nonStates[u] = !r_.isState[u];
+    for (int e : systemEquations) match::augment(graph, matching, e, nonStates, marks);
     std::vector<char> redundant(rows_.size(), 0);
     for (std::size_t c = 0; c < rows_.size(); ++c) {
       if (match::augment(graph, matching, firstCondition + static_cast<int>(c), {}, marks)) continue;
-      overdetermined(c);
+      std::vector<int> involved;
+      for (int e : marks.visitedEquations) {
+        if (e >= firstCondition) involved.push_back(e - firstCondition);
+      }
+      overdetermined(c, involved);
       redundant[c] = 1;
     }
     // Redundant fixed start values (warned about) leave the system.
     std::size_t kept = 0;
     for (std::size_t c = 0; c < rows_.size(); ++c) {
-      if (redundant[c]) continue;
+      if (redundant[c]) {
+        result_.leftOut.push_back(std::move(result_.conditions[c]));
+        continue;
+      }
       if (kept != c) result_.conditions[kept] = std::move(result_.conditions[c]);
       ++kept;
     }
@@ -146,15 +159,15 @@ class Analysis {
     }
   }
 
-  void overdetermined(std::size_t c) {
+  // `involved`: the other initial conditions the failed augmenting search reached, i.e. those
+  // that together with the equations already determine the variables of condition c.
+  void overdetermined(std::size_t c, const std::vector<int>& involved) {
     const InitialCondition& condition = result_.conditions[c];
     std::string others;
-    for (std::size_t k = 0; k < rows_.size(); ++k) {
-      if (k == c) continue;
-      std::vector<int> shared;
-      std::set_intersection(rows_[k].begin(), rows_[k].end(), rows_[c].begin(), rows_[c].end(), std::back_inserter(shared));
-      if (shared.empty()) continue;
-      others += (others.empty() ? "" : ", ") + result_.conditions[k].text + " at " + location(result_.conditions[k].span);
+    for (int k : involved) {
+      if (k == static_cast<int>(c)) continue;
+      const InitialCondition& other = result_.conditions[static_cast<std::size_t>(k)];
+      others += (others.empty() ? "" : ", ") + other.text + " at " + location(other.span);
     }
     const std::string message = "the initial condition " + condition.text + " over-determines the initialization: the equations" +
                                 (others.empty() ? "" : " and the other initial conditions") + " already determine what it involves";
@@ -164,7 +177,7 @@ class Analysis {
     // a drive train) and usually consistent: it is left out with a warning. An initial equation
     // the user wrote is an error.
     if (condition.kind == InitialCondition::Kind::FixedStart)
-      sink_.warning("S030", condition.span, message + "; it is left out, and its consistency is not checked", help);
+      sink_.warning("S030", condition.span, message + "; it is left out, and checked when the simulation starts", help);
     else
       sink_.error("S030", condition.span, message, help);
   }

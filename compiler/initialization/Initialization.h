@@ -5,8 +5,9 @@
 // keep their start values) plus the initial conditions: the initial equations and an equation
 // v = start for every continuous variable with fixed = true. The pass, in steps:
 //   1. Collects the initial conditions, each with its source line.
-//   2. Matches the reduced equations to the unknowns, then each initial condition in source order
-//      by an augmenting path (Duff's MC21 step, which never unmatches what is matched).
+//   2. Matches the reduced equations to the unknowns other than the states (as the simulation
+//      does), then each initial condition in source order by an augmenting path over all
+//      unknowns (Duff's MC21 step, which never unmatches what is matched).
 //   3. An initial condition left unmatched over-determines the problem: error S030 naming it and
 //      the other initial conditions on the same variables (a warning for a fixed start value,
 //      which is then left out).
@@ -37,10 +38,16 @@ struct InitialCondition {
   // (of IndexReduction) and the value; else -1.
   int state = -1;
   dae::NodeId value = dae::kNoNode;
+  // Fixed start values: the variable (its node in the expression graph) and its start value.
+  dae::NodeId variable = dae::kNoNode;
+  dae::NodeId start = dae::kNoNode;
 };
 
 struct Initialization {
   std::vector<InitialCondition> conditions;
+  // Fixed start values the other conditions already imply (S030 warning): left out of the
+  // system, and checked against the solution at run time.
+  std::vector<InitialCondition> leftOut;
   bool startValuesOnly = true;  // every condition is state = expression of parameters
   int defaultedStates = 0;      // states initialized from start values that are not fixed
 };

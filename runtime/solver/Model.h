@@ -101,6 +101,13 @@ class Model {
                                  double* /*r*/) const {}
   // Source of initial condition i ("file.mo:12 (initial equation)"), for failure reports.
   virtual const char* initialConditionSource(std::size_t /*i*/) const { return ""; }
+  // Fixed start values that the other initial conditions already imply, left out of the system:
+  // after initialization the runtime checks that each variable (`actual`) has its start value
+  // (`expected`).
+  virtual std::size_t redundantStartCount() const { return 0; }
+  virtual const char* redundantStartSource(std::size_t /*i*/) const { return ""; }
+  virtual void redundantStarts(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+                               double* /*actual*/, double* /*expected*/) const {}
 
   // Results: every model variable by its flat name.
   virtual std::size_t outputCount() const = 0;

@@ -100,6 +100,7 @@ class SimulationRun {
   // At the end of an event: fills trends_ for the zero-crossing functions that are exactly zero
   // (+1 rising, -1 falling); false when none is.
   bool exactZeroTrends(double time);
+  void checkRedundantStarts();
   // Throws AssertionFailure for a violated error-level assertion; warnings go to `warnings` once each.
   void checkAssertions(double time, N_Vector y, N_Vector yp, std::vector<std::string>& warnings);
 
@@ -232,6 +233,7 @@ void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std
     if (round == kMaxEventIterations) throw SolverError("the relations of the initial state do not settle");
     session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
   }
+  checkRedundantStarts();
   // The initial event: when-equations with initial() or a sample() due at the start time.
   const EventOutcome outcome = handleEvent(options_.startTime, nullptr, true, statistics);
   if (outcome.terminate) {
@@ -347,6 +349,23 @@ EventOutcome SimulationRun::handleEvent(double time, const int* crossed, bool in
     session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
   }
   return outcome;
+}
+
+// A redundant fixed start value must hold at the consistent initial values, to the solver's
+// tolerance: otherwise the initial conditions contradict each other.
+void SimulationRun::checkRedundantStarts() {
+  const std::size_t count = model_.redundantStartCount();
+  if (count == 0) return;
+  std::vector<double> actual(count), expected(count);
+  model_.redundantStarts(options_.startTime, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp), p_.data(),
+                         actual.data(), expected.data());
+  for (std::size_t i = 0; i < count; ++i) {
+    const double tolerance = 10 * options_.relativeTolerance * (1 + std::fabs(expected[i]));
+    if (std::fabs(actual[i] - expected[i]) <= tolerance) continue;
+    throw SolverError("the initial conditions contradict each other: " + std::string(model_.redundantStartSource(i)) +
+                      " is left out as implied by the others, which give " + format("%.10g", actual[i]) + " instead of " +
+                      format("%.10g", expected[i]) + "; remove fixed = true from it or change its start value");
+  }
 }
 
 bool SimulationRun::exactZeroTrends(double time) {

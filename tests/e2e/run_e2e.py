@@ -225,8 +225,43 @@ def failing_assert(vmtc, tmp):
     return len(rows)
 
 
+def initial_steady_state(vmtc, tmp):
+    # Reference: statics and the damped oscillator (any dynamics textbook).
+    #  - hanging mass in equilibrium: s = -m g / k, v = 0 for all t;
+    #  - lag in steady state: y = u for all t;
+    #  - second oscillator from s3(0) = force(0)/k, v3(0) = 0: with w0 = sqrt(k/m), zeta = d/(2 sqrt(k m)),
+    #    wd = w0 sqrt(1 - zeta^2): s3 = s30 e^(-zeta w0 t) (cos wd t + zeta w0 / wd sin wd t).
+    m, k, d, g, u = 2.0, 1000.0, 10.0, 9.81, 3.0
+    w0, zeta = math.sqrt(k / m), d / (2 * math.sqrt(k * m))
+    wd, s30 = w0 * math.sqrt(1 - zeta ** 2), 50.0 / k
+    rows = simulate(vmtc, "InitialSteadyState", os.path.join(tmp, "steady.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"s({t})", r["s"], -m * g / k, 1e-9)
+        check(f"v({t})", r["v"], 0.0, 1e-9)
+        check(f"y({t})", r["y"], u, 1e-9)
+        s3 = s30 * math.exp(-zeta * w0 * t) * (math.cos(wd * t) + zeta * w0 / wd * math.sin(wd * t))
+        # IDA's global error at rtol = atol = 1e-8 over 5 periods: a few times atol.
+        check(f"s3({t})", r["s3"], s3, 1e-5 * s30)
+    check("force(0)", rows[0]["force"], 50.0, 1e-9)
+    return len(rows)
+
+
+def contradictory_starts(vmtc, tmp):
+    # Reference: y = 2 x with x(0) = 1 gives y(0) = 2, not the fixed start 3: the run must stop at
+    # initialization with exit code 1 and name y's declaration (line 5).
+    run, rows = run_model(vmtc, "ContradictoryStarts", os.path.join(tmp, "contradictory.csv"))
+    expected = "ContradictoryStarts.mo:5 (y = 3.0 (fixed start value)) is left out as implied by the others, which give 2 instead of 3"
+    if run.returncode != 1 or expected not in run.stderr:
+        sys.exit(f"expected exit code 1 and '{expected}', got {run.returncode}:\n{run.stderr}")
+    if rows:
+        sys.exit(f"{len(rows)} result rows for a run that failed at initialization")
+    return 1
+
+
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "feed_drive": feed_drive,
-         "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert}
+         "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
+         "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]

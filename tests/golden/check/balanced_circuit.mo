@@ -72,6 +72,6 @@ end RC;
 //   dummy derivatives: 0: none
 //   blocks:           10 (10 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
-//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
+//   initialization:   1 conditions (0 given, 1 states at their start values), start values of the states
 // exit: 0
 // endResult

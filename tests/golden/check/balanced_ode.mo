@@ -26,6 +26,6 @@ end BalancedOde;
 //   dummy derivatives: 0: none
 //   blocks:           3 (3 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
-//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
+//   initialization:   2 conditions (0 given, 2 states at their start values), start values of the states
 // exit: 0
 // endResult

@@ -24,6 +24,6 @@ end DV;
 //   dummy derivatives: 0: none
 //   blocks:           5 (5 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
-//   initialization:   3 conditions (0 given, 3 states at their start values), start values of the states
+//   initialization:   4 conditions (0 given, 4 states at their start values), start values of the states
 // exit: 0
 // endResult

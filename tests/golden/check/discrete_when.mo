@@ -28,6 +28,6 @@ end DiscreteWhen;
 //   dummy derivatives: 0: none
 //   blocks:           4 (4 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
-//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
+//   initialization:   1 conditions (0 given, 1 states at their start values), start values of the states
 // exit: 0
 // endResult

@@ -48,6 +48,6 @@ end TwoCaps;
 //   dummy derivatives: 2: der(c1.v), der(c2.v)
 //   blocks:           4 (3 explicit assignments)
 //   implicit system:  4 equations, 1 algebraic loops (largest 4)
-//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
+//   initialization:   1 conditions (0 given, 1 states at their start values), start values of the states
 // exit: 0
 // endResult

@@ -36,6 +36,6 @@ end Pendulum;
 //   dummy derivatives: 4: der(x), der(vx), der(der(x)), der(der(y))
 //   blocks:           5 (3 explicit assignments)
 //   implicit system:  6 equations, 1 algebraic loops (largest 5)
-//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
+//   initialization:   2 conditions (0 given, 2 states at their start values), start values of the states
 // exit: 0
 // endResult

@@ -19,7 +19,7 @@ end Never;
 //   dummy derivatives: 0: none
 //   blocks:           1 (1 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
-//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
+//   initialization:   1 conditions (0 given, 1 states at their start values), start values of the states
 // check/state_select_never.mo:5:8: warning[S020]: 'x' has stateSelect = StateSelect.never but must be a state
 //  5 |   Real x(start = 1, stateSelect = StateSelect.never);
 //    |        ^

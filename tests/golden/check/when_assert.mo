@@ -47,6 +47,6 @@ end CK;
 //   dummy derivatives: 0: none
 //   blocks:           8 (8 explicit assignments)
 //   implicit system:  0 equations, 0 algebraic loops (largest 0)
-//   initialization:   2 conditions (2 given, 0 states at their start values), start values of the states
+//   initialization:   5 conditions (2 given, 3 states at their start values), start values of the states
 // exit: 0
 // endResult

@@ -77,6 +77,11 @@ end BouncingBall;
 //   void initialConditions(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     (void)t; (void)y; (void)yp; (void)p; (void)r;
 //   }
+//   std::size_t redundantStartCount() const override { return 0; }
+//   const char* redundantStartSource(std::size_t i) const override { return (void)i, ""; }
+//   void redundantStarts(double t, const double* y, const double* yp, const double* p, double* actual, double* expected) const override {
+//     (void)t; (void)y; (void)yp; (void)p; (void)actual; (void)expected;
+//   }
 //   void initializeDiscrete(const double* p) const override {
 //     (void)p;
 //     d_[0] = 0.0;  // impacts

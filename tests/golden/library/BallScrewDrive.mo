@@ -40,9 +40,9 @@ end BallScrewDrive;
 //   blocks:           21 (20 explicit assignments)
 //   implicit system:  8 equations, 1 algebraic loops (largest 8)
 //   initialization:   7 conditions (7 given, 0 states at their start values), solved as a system
-// ../../library/VMT/Mechanics/Translational/PartialCompliantWithRelativeStates.mo:5:18: warning[S030]: the initial condition ballScrew.axialCompliance.v_rel = 0.0 (fixed start value) over-determines the initialization: the equations already determine what it involves; it is left out, and its consistency is not checked
+// ../../library/VMT/Mechanics/Translational/PartialCompliantWithRelativeStates.mo:5:18: warning[S030]: the initial condition ballScrew.axialCompliance.v_rel = 0.0 (fixed start value) over-determines the initialization: the equations and the other initial conditions already determine what it involves; it is left out, and checked when the simulation starts
 //  5 |   Units.Velocity v_rel(start = 0, stateSelect = stateSelect) "relative speed, der(s_rel)";
 //    |                  ^~~~~
-// help: remove it; the model's equations fix these variables at the start
+// help: remove it or one of: ballScrew.axialCompliance.s_rel = 0.0 (fixed start value) at line 4, ballScrew.shaftTorsion.phi_rel = 0.0 (fixed start value) at line 4, ballScrew.shaftTorsion.w_rel = 0.0 (fixed start value) at line 5
 // exit: 0
 // endResult

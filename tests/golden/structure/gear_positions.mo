@@ -27,6 +27,6 @@ end RigidGear;
 //   dummy derivatives: 4: der(phi1), der(w1), der(der(phi1)), der(der(phi2))
 //   blocks:           5 (4 explicit assignments)
 //   implicit system:  5 equations, 1 algebraic loops (largest 5)
-//   initialization:   1 conditions (0 given, 1 states at their start values), start values of the states
+//   initialization:   2 conditions (0 given, 2 states at their start values), start values of the states
 // exit: 0
 // endResult

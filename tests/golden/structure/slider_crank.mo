@@ -30,6 +30,6 @@ end SliderCrank;
 //   dummy derivatives: 6: der(xs), der(vs), der(beta), der(der(phi)), der(der(beta)), der(der(xs))
 //   blocks:           7 (5 explicit assignments)
 //   implicit system:  8 equations, 1 algebraic loops (largest 7)
-//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
+//   initialization:   2 conditions (0 given, 2 states at their start values), start values of the states
 // exit: 0
 // endResult
