@@ -3,7 +3,7 @@
 
 Each case names its reference: an analytic solution, a published benchmark value, or an
 independent solve (scipy's solve_ivp on a different formulation). Usage:
-    run_e2e.py VMTC CASE      (CASE: rlc, cascade, gear, pendulum, robertson, sampled_pi, feed_drive)
+    run_e2e.py VMTC CASE      (CASE: rlc, cascade, gear, pendulum, robertson, sampled_pi, fast_axis_move)
 """
 import csv
 import math
@@ -125,12 +125,12 @@ def sampled_pi(vmtc, tmp):
     return len(rows)
 
 
-def feed_drive(vmtc, tmp):
+def fast_axis_move(vmtc, tmp):
     # Reference: the VMT paper (section 5.1.2, "fast 100 mm axis move"): with feedforward the
     # following error of the Y axis stays near 30 micrometres during the acceleration phases. The
     # model's parameters are published-order estimates (docs/library.md), so the check is a band.
     path = os.path.join(tmp, "feed.csv")
-    command = [vmtc, "simulate", os.path.join(HERE, "../../examples/FeedDriveAxis/FeedDriveAxis.mo"), "-m", "FeedDriveAxis",
+    command = [vmtc, "simulate", os.path.join(HERE, "../../examples/FastAxisMove/FastAxisMove.mo"), "-m", "FastAxisMove",
                "-r", path, "--quiet", "--vars", "time|positionSetpoint|positionActual|followingError|motorForce"]
     run = subprocess.run(command, capture_output=True, text=True, timeout=600)
     if run.returncode != 0:
@@ -146,7 +146,7 @@ def feed_drive(vmtc, tmp):
     return len(data)
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "feed_drive": feed_drive}
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]

@@ -1,7 +1,8 @@
-// One linear-motor feed axis of a high-speed machining centre, written with the VMT library.
-// Flattened and checked by scripts/run-example:
-//   build/bin/vmtc check examples/FeedDriveAxis/FeedDriveAxis.mo -m FeedDriveAxis
-model FeedDriveAxis "Linear-motor feed axis: S-curve setpoint, cascade CNC controller, two motors, two-mass slide, linear scale"
+// The flagship example: the quickest 100 mm move of the Y axis of a box-in-box machine driven by two
+// linear motors (VMT paper, validation test 5.1.2, figures 9 and 10), written with the VMT library.
+// Checked, simulated and plotted by scripts/run-example:
+//   build/bin/vmtc simulate examples/FastAxisMove/FastAxisMove.mo -m FastAxisMove
+model FastAxisMove "Fast 100 mm axis move: S-curve setpoint, cascade CNC controller with feedforward, two linear motors, compliant two-mass slide, linear scale"
   import VMT.Units;
   import Translational = VMT.Mechanics.Translational;
 
@@ -57,6 +58,10 @@ model FeedDriveAxis "Linear-motor feed axis: S-curve setpoint, cascade CNC contr
   output Units.Position positionSetpoint "position setpoint of the interpolator";
   output Units.Position positionActual "position measured by the linear scale";
   output Units.Length followingError "following error, setpoint minus measured position";
+  output Units.Velocity velocitySetpoint "velocity setpoint of the interpolator";
+  output Units.Velocity velocityActual "velocity of the table at the measured point (along the scale)";
+  output Units.Force motorForce1 "force of the first linear motor on the carriage";
+  output Units.Force motorForce2 "force of the second linear motor on the carriage";
   output Units.Force motorForce "total force of the two motors on the carriage";
 equation
   connect(setpoint.s, controller.s_set);
@@ -81,7 +86,11 @@ equation
   positionSetpoint = setpoint.s;
   positionActual = scale.s;
   followingError = controller.e;
+  velocitySetpoint = setpoint.v;
+  velocityActual = table.v;
+  motorForce1 = motor1.F;
+  motorForce2 = motor2.F;
   motorForce = motor1.F + motor2.F;
   annotation(experiment(StartTime = 0, StopTime = 0.4, Interval = 1e-4),
-    Documentation(info = "<html><p>See docs/library.md, section FeedDriveAxis, for the parameters and their sources.</p></html>"));
-end FeedDriveAxis;
+    Documentation(info = "<html><p>See docs/library.md, section FastAxisMove, for the parameters and their sources.</p></html>"));
+end FastAxisMove;
