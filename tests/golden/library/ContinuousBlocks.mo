@@ -44,6 +44,7 @@ end ContinuousBlocks;
 //   parameter Real pt2.f0(final quantity = "Frequency", final unit = "Hz", min = 0) = 10 "natural frequency";
 //   parameter Real pt2.D(final quantity = "DampingRatio", final unit = "1", min = 0) = 0.7 "damping ratio";
 //   parameter Real pt2.y_start = 0 "output at the start of the simulation";
+//   parameter Real pt2.yd_start = 0 "derivative of the output at the start of the simulation";
 //   final parameter Real pt2.w0(final quantity = "AngularFrequency", final unit = "rad/s") = 2 * 3.141592653589793 * pt2.f0 "natural angular frequency";
 //   Real pt2.yd "derivative of the output";
 //   Real notch.y "output signal";
@@ -82,7 +83,7 @@ end ContinuousBlocks;
 // initial equation
 //   pt1.y = pt1.y_start;
 //   pt2.y = pt2.y_start;
-//   pt2.yd = 0;
+//   pt2.yd = pt2.yd_start;
 //   notch.x1 = 0;
 //   notch.x2 = 0;
 //   integrator.y = integrator.y_start;

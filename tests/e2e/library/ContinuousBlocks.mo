@@ -1,0 +1,37 @@
+model ContinuousBlocks "Step responses of VMT.Control.PT1, PT2 and Integrator; a ramp through Limiter"
+  parameter Real h = 2 "height of the step (applied at t = 0)";
+  parameter Real k1 = 1.5 "gain of the PT1";
+  parameter Real T1 = 0.2 "time constant of the PT1 [s]";
+  parameter Real k2 = 0.8 "gain of the PT2";
+  parameter Real f0 = 2 "natural frequency of the PT2 [Hz]";
+  parameter Real D = 0.3 "damping ratio of the PT2";
+  parameter Real ki = 3 "gain of the integrator [1/s]";
+  parameter Real yi0 = -1 "start value of the integrator";
+  parameter Real rate = 4 "slope of the ramp fed to the limiter [1/s]";
+  parameter Real uMax = 1.5 "upper limit";
+  parameter Real uMin = -0.5 "lower limit";
+  VMT.Control.Step step(height = h, startTime = 0);
+  VMT.Control.PT1 pt1(k = k1, T = T1);
+  VMT.Control.PT2 pt2(k = k2, f0 = f0, D = D);
+  VMT.Control.Integrator integrator(k = ki, y_start = yi0);
+  VMT.Control.Constant slope(k = rate);
+  VMT.Control.Integrator ramp(k = 1, y_start = -1) "ramp -1 + rate*t";
+  VMT.Control.Limiter limiter(uMax = uMax, uMin = uMin);
+  output Real y1 "PT1 output";
+  output Real y2 "PT2 output";
+  output Real yi "integrator output";
+  output Real u_lim "limiter input";
+  output Real y_lim "limiter output";
+equation
+  connect(step.y, pt1.u);
+  connect(step.y, pt2.u);
+  connect(step.y, integrator.u);
+  connect(slope.y, ramp.u);
+  connect(ramp.y, limiter.u);
+  y1 = pt1.y;
+  y2 = pt2.y;
+  yi = integrator.y;
+  u_lim = ramp.y;
+  y_lim = limiter.y;
+  annotation(experiment(StartTime = 0, StopTime = 1.5, Interval = 1e-3, Tolerance = 1e-9));
+end ContinuousBlocks;

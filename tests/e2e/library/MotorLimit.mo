@@ -1,0 +1,37 @@
+model MotorLimit "VMT.Drives.LinearMotor with a ramp command through its force limit, pushing a free mass"
+  import Translational = VMT.Mechanics.Translational;
+  parameter Real kF = 120 "force constant [N/A]";
+  parameter Real F_max = 3000 "peak force [N]";
+  parameter Real rate = 2e4 "slope of the force command [N/s]";
+  parameter Real m = 50 "moved mass [kg]";
+  VMT.Control.Constant slope(k = rate);
+  VMT.Control.Integrator command(y_start = -5000) "force command -5000 + rate*t [N]";
+  VMT.Drives.LinearMotor motor(kF = kF, F_max = F_max);
+  VMT.Drives.LinearMotor currentMotor(kF = kF, F_max = F_max, currentCommand = true) "same motor, commanded in ampere";
+  VMT.Control.Gain toCurrent(k = 1/80) "current command = force command / 80 N/A";
+  Translational.Fixed bed;
+  Translational.Mass slide(m = m);
+  Translational.Mass slide2(m = m);
+  output Real F_cmd "force command";
+  output Real F "force of the motor";
+  output Real i "current of the motor";
+  output Real a "acceleration of the slide";
+  output Real F2 "force of the current-commanded motor";
+  output Real a2 "acceleration of its slide";
+equation
+  connect(slope.y, command.u);
+  connect(command.y, motor.u);
+  connect(command.y, toCurrent.u);
+  connect(toCurrent.y, currentMotor.u);
+  connect(motor.secondary, bed.flange);
+  connect(currentMotor.secondary, bed.flange);
+  connect(motor.primary, slide.flange_a);
+  connect(currentMotor.primary, slide2.flange_a);
+  F_cmd = command.y;
+  F = motor.F;
+  i = motor.i;
+  a = slide.a;
+  F2 = currentMotor.F;
+  a2 = slide2.a;
+  annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-3, Tolerance = 1e-9));
+end MotorLimit;

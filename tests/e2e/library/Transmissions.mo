@@ -1,0 +1,78 @@
+model Transmissions "Ideal gear, rack and pinion and ball screw of VMT, each driven by a constant torque from rest"
+  import Translational = VMT.Mechanics.Translational;
+  import Rotational = VMT.Mechanics.Rotational;
+  parameter Real T_gear = 2 "torque on the gear input [N.m]";
+  parameter Real J1 = 0.01 "input inertia [kg.m2]";
+  parameter Real J2 = 0.5 "output inertia [kg.m2]";
+  parameter Real ratio = 4 "gear ratio, input speed over output speed";
+  parameter Real b = 0.3 "viscous load on the output [N.m.s/rad]";
+  parameter Real T_pinion = 1 "torque on the pinion [N.m]";
+  parameter Real J_pinion = 2e-3 "pinion inertia [kg.m2]";
+  parameter Real r = 0.04 "pitch radius [m]";
+  parameter Real m_rack = 20 "mass driven by the rack [kg]";
+  parameter Real T_screw = 5 "torque on the ball screw [N.m]";
+  parameter Real J_screw = 1e-3 "inertia of screw and motor [kg.m2]";
+  parameter Real lead = 0.02 "lead of the ball screw [m]";
+  parameter Real c_torsion = 1e4 "torsional stiffness of the screw [N.m/rad]";
+  parameter Real c_axial = 2e8 "axial stiffness of screw and nut [N/m]";
+  parameter Real d_torsion = 3 "torsional damping of the screw [N.m.s/rad]";
+  parameter Real d_axial = 2e4 "axial damping of screw and nut [N.s/m]: the slowest mode decays at 112 1/s";
+  // gear: torque -> input inertia -> IdealGear -> output inertia with viscous load
+  VMT.Control.Constant gearTorque(k = T_gear);
+  Rotational.Torque gearDrive;
+  Rotational.Inertia gearIn(J = J1);
+  Rotational.IdealGear gear(ratio = ratio);
+  Rotational.Inertia gearOut(J = J2);
+  Rotational.Damper load(d = b);
+  Rotational.Fixed gearFrame;
+  // rack and pinion: torque -> pinion inertia -> RackPinion -> mass
+  VMT.Control.Constant pinionTorque(k = T_pinion);
+  Rotational.Torque pinionDrive;
+  Rotational.Inertia pinion(J = J_pinion);
+  VMT.Drives.RackPinion rackPinion(r = r);
+  Translational.Mass rack(m = m_rack);
+  // ball screw with a blocked nut: torque -> screw inertia -> BallScrew -> fixed nut
+  VMT.Control.Constant screwTorque(k = T_screw);
+  Rotational.Torque screwDrive;
+  Rotational.Inertia screw(J = J_screw);
+  VMT.Drives.BallScrew ballScrew(lead = lead, c_torsion = c_torsion, d_torsion = d_torsion, c_axial = c_axial, d_axial = d_axial);
+  Translational.Fixed nutStop;
+  output Real phi1 "angle of the gear input";
+  output Real phi2 "angle of the gear output";
+  output Real w1 "speed of the gear input";
+  output Real w2 "speed of the gear output";
+  output Real tau_a "cut torque at the gear input flange";
+  output Real tau_b "cut torque at the gear output flange";
+  output Real phi_pinion "angle of the pinion";
+  output Real s_rack "position of the rack";
+  output Real f_rack "cut force of the rack on the pinion side";
+  output Real phi_screw "angle of the screw shaft";
+  output Real f_nut "cut force at the nut";
+equation
+  connect(gearTorque.y, gearDrive.tau);
+  connect(gearDrive.flange, gearIn.flange_a);
+  connect(gearIn.flange_b, gear.flange_a);
+  connect(gear.flange_b, gearOut.flange_a);
+  connect(gearOut.flange_b, load.flange_a);
+  connect(load.flange_b, gearFrame.flange);
+  connect(pinionTorque.y, pinionDrive.tau);
+  connect(pinionDrive.flange, pinion.flange_a);
+  connect(pinion.flange_b, rackPinion.flangeR);
+  connect(rackPinion.flangeT, rack.flange_a);
+  connect(screwTorque.y, screwDrive.tau);
+  connect(screwDrive.flange, screw.flange_a);
+  connect(screw.flange_b, ballScrew.flangeR);
+  connect(ballScrew.flangeT, nutStop.flange);
+  phi1 = gearIn.phi;
+  phi2 = gearOut.phi;
+  w1 = gearIn.w;
+  w2 = gearOut.w;
+  tau_a = gear.flange_a.tau;
+  tau_b = gear.flange_b.tau;
+  phi_pinion = pinion.phi;
+  s_rack = rack.s;
+  f_rack = rackPinion.flangeT.f;
+  phi_screw = screw.phi;
+  f_nut = ballScrew.flangeT.f;
+  annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-3, Tolerance = 1e-8)); // at 1e-9 IDACalcIC fails (see run_library.py)
+end Transmissions;
