@@ -4,7 +4,7 @@ compared with references computed here, independently of the simulation (closed 
 recursions, each naming its source). Usage:
     run_library.py VMTC CASE [-p name=value ...]
 CASE: oscillators, transmissions, continuous_blocks, discrete_pi, scurve, motor_limit, cascade,
-fast_axis_move.
+fast_axis_move, spring_mass_example, gear_train_example, pi_speed_loop_example.
 Extra -p options go to `vmtc simulate` and change the simulated model but not the reference: a
 wrong parameter must make the case fail (e.g. `run_library.py vmtc oscillators -p m=2.02`).
 
@@ -81,6 +81,14 @@ def oscillators(vmtc, tmp):
         v2 = -x0 * w / math.sqrt(1 - zeta ** 2) * math.exp(-zeta * w * s) * math.sin(wd * s)
         check(f"f2({s})", r["f2"], c * x2 + d * v2, 1e-5 * c * x0)
         check(f"phi({s})", r["phi"], phi0 * math.cos(wt * s), 1e-5 * phi0)
+        # Ideal sensors and linear scales exert no force (the oscillators above would change) and
+        # read x1 = x0 cos(w t), x1' = -x0 w sin(w t), x1'' = -x0 w^2 cos(w t); scale1 reads
+        # x1 - 0 + offset (offset 0.25 m), scale12 reads x1 - x2.
+        check(f"s1({s})", r["s1"], x0 * math.cos(w * s), 1e-5 * x0)
+        check(f"v1({s})", r["v1"], -x0 * w * math.sin(w * s), 1e-5 * x0 * w)
+        check(f"a1({s})", r["a1"], -x0 * w ** 2 * math.cos(w * s), 1e-5 * x0 * w ** 2)
+        check(f"r1({s})", r["r1"], x0 * math.cos(w * s) + 0.25, 1e-5 * x0)
+        check(f"r12({s})", r["r12"], x0 * math.cos(w * s) - x2, 2e-5 * x0)
     # Periods from the zero crossings: linear interpolation over a 1e-4 s output step errs by far
     # less than 1e-6 of a period; checked to 1e-5 relative.
     check("undamped period", 2 * mean_half_period(t, [r["x1"] for r in rows]), 2 * math.pi * math.sqrt(m / c), 1e-5 * 2 * math.pi / w)
@@ -392,9 +400,65 @@ def fast_axis_move(vmtc, tmp):
     return len(runs["feedforward"]) + len(runs["none"])
 
 
+def run_model(vmtc, tmp, model, options, files=()):
+    result = os.path.join(tmp, model.replace(".", "_") + ".csv")
+    command = [vmtc, "simulate", *files, "-m", model, "-r", result, "--quiet", *options, *EXTRA]
+    run = subprocess.run(command, capture_output=True, text=True, timeout=900)
+    if run.returncode != 0:
+        sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
+    with open(result) as f:
+        rows = list(csv.reader(f))
+    return [dict(zip(rows[0], map(float, r))) for r in rows[1:]]
+
+
+def spring_mass_example(vmtc, tmp):
+    # VMT.Examples.SpringMass (m = 1 kg, c = 1e4 N/m, d = 20 N.s/m, released at 10 mm) against the
+    # numbers its documentation states: x = x0 exp(-zeta w t)(cos wd t + zeta/sqrt(1 - zeta^2) sin wd t),
+    # w = 100 rad/s (15.9 Hz), zeta = 0.1 (Rao, sect. 2.6); period 2 pi/wd from the zero crossings.
+    # Run at rtol 1e-9 (the example does not set a tolerance), so 1e-5 as in `oscillators`.
+    rows = run_model(vmtc, tmp, "VMT.Examples.SpringMass", ["--tolerance", "1e-9"])
+    m, c, d, x0 = 1.0, 1e4, 20.0, 0.01
+    w = math.sqrt(c / m)
+    zeta = d / (2 * math.sqrt(c * m))
+    wd = w * math.sqrt(1 - zeta ** 2)
+    for r in rows:
+        t = r["time"]
+        check(f"SpringMass x({t})", r["positionSensor.s"], x0 * math.exp(-zeta * w * t) * (math.cos(wd * t) + zeta / math.sqrt(1 - zeta ** 2) * math.sin(wd * t)), 1e-5 * x0)
+    times = [r["time"] for r in rows]
+    check("SpringMass period", 2 * mean_half_period(times, [r["positionSensor.s"] for r in rows]), 2 * math.pi / wd, 1e-5 * 2 * math.pi / wd)
+    return len(rows)
+
+
+def gear_train_example(vmtc, tmp):
+    # VMT.Examples.GearTrain: rigid-body reduction to the load shaft,
+    # (J_load + ratio^2 (J_rotor + J_reflected)) w' = ratio kT i - d w, so w = 30 (1 - exp(-t/0.34 s)) rad/s
+    # as its documentation states. The torsional mode of the output shaft (sqrt(c/J_red) = 397 rad/s,
+    # damping ratio d/(2 sqrt(c J_red)) = 0.2 with J_red = 0.5*0.17/0.67 kg.m2) has decayed by e^-15
+    # after 0.2 s, so from then on the load speed matches to 0.01 rad/s (0.03 % of 30 rad/s).
+    rows = run_model(vmtc, tmp, "VMT.Examples.GearTrain", [])
+    ratio, kT, i, J_load, J_rotor, J_reflected, d_bearing = 10.0, 1.2, 5.0, 0.5, 1.5e-3, 2e-4, 2.0
+    tau = (J_load + ratio ** 2 * (J_rotor + J_reflected)) / d_bearing
+    for r in rows:
+        if r["time"] >= 0.2:
+            check(f"GearTrain w({r['time']})", r["load.w"], ratio * kT * i / d_bearing * (1 - math.exp(-r["time"] / tau)), 0.01)
+    return len(rows)
+
+
+def pi_speed_loop_example(vmtc, tmp):
+    # VMT.Examples.PISpeedLoop: in the 20 N.m torque limit the total inertia 0.01 kg.m2 accelerates at
+    # 2000 rad/s2 (Newton; slope between 0.02 s and 0.05 s, to 0.1 %), and the integral action brings
+    # the speed to the 100 rad/s setpoint (0.5 rad/s allowed for what is left of the transient at 0.3 s).
+    rows = run_model(vmtc, tmp, "VMT.Examples.PISpeedLoop", [])
+    at = lambda t: min(rows, key=lambda r: abs(r["time"] - t))
+    slope = (at(0.05)["motor.w"] - at(0.02)["motor.w"]) / (at(0.05)["time"] - at(0.02)["time"])
+    check("PISpeedLoop acceleration in the torque limit", slope, 20 / (2e-3 + 8e-3), 2.0)
+    check("PISpeedLoop final speed", rows[-1]["motor.w"], 100.0, 0.5)
+    return len(rows)
+
 CASES = {"oscillators": oscillators, "transmissions": transmissions, "continuous_blocks": continuous_blocks,
          "discrete_pi": discrete_pi, "scurve": scurve, "motor_limit": motor_limit, "cascade": cascade,
-         "fast_axis_move": fast_axis_move}
+         "fast_axis_move": fast_axis_move, "spring_mass_example": spring_mass_example,
+         "gear_train_example": gear_train_example, "pi_speed_loop_example": pi_speed_loop_example}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]

@@ -1,8 +1,9 @@
 within VMT.Examples;
 model SpringMass "Damped free oscillation of a mass on a spring, released from a displaced position"
   Mechanics.Translational.Fixed ground "inertial frame";
-  Mechanics.Translational.SpringDamper suspension(c = 1e4, d = 20) "spring and damper between ground and mass";
-  Mechanics.Translational.Mass body(m = 1, s(start = 0.01, fixed = true), v(start = 0, fixed = true)) "mass, released 10 mm from equilibrium";
+  Mechanics.Translational.SpringDamper suspension(c = 1e4, d = 20, s_rel(start = 0.01, fixed = true), v_rel(start = 0, fixed = true))
+    "spring and damper between ground and mass, stretched by 10 mm at the start (the relative states carry the initial conditions)";
+  Mechanics.Translational.Mass body(m = 1) "mass, released 10 mm from equilibrium (ground at 0: body.s = suspension.s_rel)";
   Mechanics.Translational.PositionSensor positionSensor "position of the mass";
 equation
   connect(ground.flange, suspension.flange_a);

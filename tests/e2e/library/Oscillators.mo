@@ -20,7 +20,18 @@ model Oscillators "Free vibration of three one-degree-of-freedom oscillators bui
   Rotational.Fixed frame;
   Rotational.Spring shaft(c = k_t);
   Rotational.Inertia disc(J = J, phi(start = phi0, fixed = true), w(start = 0, fixed = true));
+  // sensors on the undamped mass; linear scales between the frame and a mass and between the masses
+  Translational.PositionSensor positionSensor;
+  Translational.SpeedSensor speedSensor;
+  Translational.AccelerationSensor accelerationSensor;
+  VMT.CNC.LinearScale scale1(offset = 0.25) "head on the undamped mass, scale body on the frame";
+  VMT.CNC.LinearScale scale12 "head on the undamped mass, scale body on the damped mass";
   output Real x1 "displacement of the undamped mass";
+  output Real s1 "position sensor";
+  output Real v1 "speed sensor";
+  output Real a1 "acceleration sensor";
+  output Real r1 "reading of scale1";
+  output Real r12 "reading of scale12";
   output Real x2 "displacement of the damped mass";
   output Real f2 "force of the spring-damper";
   output Real phi "angle of the disc";
@@ -31,6 +42,18 @@ equation
   connect(springDamper.flange_b, body2.flange_a);
   connect(frame.flange, shaft.flange_a);
   connect(shaft.flange_b, disc.flange_a);
+  connect(body1.flange_b, positionSensor.flange);
+  connect(body1.flange_b, speedSensor.flange);
+  connect(body1.flange_b, accelerationSensor.flange);
+  connect(ground1.flange, scale1.scale);
+  connect(body1.flange_b, scale1.head);
+  connect(body2.flange_b, scale12.scale);
+  connect(body1.flange_b, scale12.head);
+  s1 = positionSensor.s;
+  v1 = speedSensor.v;
+  a1 = accelerationSensor.a;
+  r1 = scale1.s;
+  r12 = scale12.s;
   x1 = body1.s;
   x2 = body2.s;
   f2 = springDamper.f;

@@ -11,10 +11,10 @@
 //   Real suspension.flange_a.f(final quantity = "Force", final unit = "N") "cut force, positive into the component";
 //   Real suspension.flange_b.s(final quantity = "Length", final unit = "m") "absolute position of the flange";
 //   Real suspension.flange_b.f(final quantity = "Force", final unit = "N") "cut force, positive into the component";
-//   Real suspension.s_rel(final quantity = "Length", final unit = "m", start = 0, stateSelect = suspension.stateSelect) "relative position, flange_b.s - flange_a.s";
+//   Real suspension.s_rel(final quantity = "Length", final unit = "m", start = 0.01, fixed = true, stateSelect = suspension.stateSelect) "relative position, flange_b.s - flange_a.s";
 //   Real suspension.f(final quantity = "Force", final unit = "N") "force of the component on flange_b (and -f on flange_a); positive in tension";
 //   parameter StateSelect suspension.stateSelect = StateSelect.prefer "priority of s_rel and v_rel as states";
-//   Real suspension.v_rel(final quantity = "Velocity", final unit = "m/s", start = 0, stateSelect = suspension.stateSelect) "relative speed, der(s_rel)";
+//   Real suspension.v_rel(final quantity = "Velocity", final unit = "m/s", start = 0, fixed = true, stateSelect = suspension.stateSelect) "relative speed, der(s_rel)";
 //   parameter Real suspension.c(final quantity = "TranslationalSpringConstant", final unit = "N/m", min = 0) = 10000.0 "stiffness";
 //   parameter Real suspension.d(final quantity = "TranslationalDampingConstant", final unit = "N.s/m", min = 0) = 20 "damping coefficient";
 //   parameter Real suspension.s_rel0(final quantity = "Length", final unit = "m") = 0 "unstretched length";
@@ -22,10 +22,10 @@
 //   Real body.flange_a.f(final quantity = "Force", final unit = "N") "cut force, positive into the component";
 //   Real body.flange_b.s(final quantity = "Length", final unit = "m") "absolute position of the flange";
 //   Real body.flange_b.f(final quantity = "Force", final unit = "N") "cut force, positive into the component";
-//   Real body.s(final quantity = "Length", final unit = "m", start = 0.01, fixed = true, stateSelect = body.stateSelect) "absolute position of the component";
+//   Real body.s(final quantity = "Length", final unit = "m", start = 0, stateSelect = body.stateSelect) "absolute position of the component";
 //   parameter Real body.m(final quantity = "Mass", final unit = "kg", min = 0) = 1 "mass";
 //   parameter StateSelect body.stateSelect = StateSelect.default "priority of s and v as states";
-//   Real body.v(final quantity = "Velocity", final unit = "m/s", start = 0, fixed = true, stateSelect = body.stateSelect) "absolute velocity";
+//   Real body.v(final quantity = "Velocity", final unit = "m/s", start = 0, stateSelect = body.stateSelect) "absolute velocity";
 //   Real body.a(final quantity = "Acceleration", final unit = "m/s2", start = 0) "absolute acceleration";
 //   Real positionSensor.flange.s(final quantity = "Length", final unit = "m") "absolute position of the flange";
 //   Real positionSensor.flange.f(final quantity = "Force", final unit = "N") "cut force, positive into the component";
