@@ -157,6 +157,25 @@ def transmissions(vmtc, tmp):
         dth = (ct * (phi - th) + dt * w - ca / i ** 2 * th) / (dt + da / i ** 2)
         check(f"phi_screw({row['time']})", row["phi_screw"], phi, 1e-5 * phi_static)
         check(f"f_nut({row['time']})", row["f_nut"], -(ca * th + da * dth) / i, 1e-5 * i * Ts)
+    # Ball screw moving the table mass mt (same massless-node formulation; the axial force on the
+    # table is F = ca (th/i - s) + da (th'/i - v) and the node balance tq = F/i gives th'). Its
+    # kinematics: the nut travels lead/(2 pi) per radian, s = phi/i up to the elastic deflections,
+    # which the dynamic reference contains. Compared to 1e-5 of the travel at the end.
+    mt = 50.0
+    def moving(t, y):
+        phi, w, th, s, v = y
+        dth = (ct * (phi - th) + dt * w - ca * (th / i - s) / i + da * v / i) / (dt + da / i ** 2)
+        tq = ct * (phi - th) + dt * (w - dth)
+        return [w, (Ts - tq) / J_screw, dth, v, i * tq / mt]
+    ref2 = solve_ivp(moving, (0, times[-1]), [0, 0, 0, 0, 0], t_eval=times, method="Radau", rtol=1e-11, atol=1e-14)
+    travel = ref2.y[3][-1]
+    for row, phi, s in zip(rows, ref2.y[0], ref2.y[3]):
+        check(f"phi_screw2({row['time']})", row["phi_screw2"], phi, 1e-5 * travel * i)
+        check(f"s_table({row['time']})", row["s_table"], s, 1e-5 * travel)
+    # rigid limit as a plausibility bound: J_eff = J + mt/i^2, s = Ts/(i J_eff) t^2/2, within 1 %
+    t_end = times[-1]
+    check("ball screw travel vs rigid kinematics", rows[-1]["s_table"], Ts / (i * (J_screw + mt / i ** 2)) * t_end ** 2 / 2, 0.01 * travel)
+    check("nut travel per screw angle", rows[-1]["s_table"] / rows[-1]["phi_screw2"], lead / (2 * math.pi), 1e-3 * lead / (2 * math.pi))
     last = rows[-1]
     check("ball screw static angle", last["phi_screw"], phi_static, 1e-6 * phi_static)
     check("ball screw nut force", last["f_nut"], -i * Ts, 1e-6 * i * Ts)

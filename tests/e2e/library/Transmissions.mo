@@ -37,6 +37,13 @@ model Transmissions "Ideal gear, rack and pinion and ball screw of VMT, each dri
   Rotational.Inertia screw(J = J_screw);
   VMT.Drives.BallScrew ballScrew(lead = lead, c_torsion = c_torsion, d_torsion = d_torsion, c_axial = c_axial, d_axial = d_axial);
   Translational.Fixed nutStop;
+  // ball screw moving a table: torque -> screw inertia -> BallScrew -> mass
+  parameter Real m_table = 50 "mass moved by the nut [kg]";
+  VMT.Control.Constant screwTorque2(k = T_screw);
+  Rotational.Torque screwDrive2;
+  Rotational.Inertia screw2(J = J_screw);
+  VMT.Drives.BallScrew ballScrew2(lead = lead, c_torsion = c_torsion, d_torsion = d_torsion, c_axial = c_axial, d_axial = d_axial);
+  Translational.Mass table(m = m_table);
   output Real phi1 "angle of the gear input";
   output Real phi2 "angle of the gear output";
   output Real w1 "speed of the gear input";
@@ -48,6 +55,8 @@ model Transmissions "Ideal gear, rack and pinion and ball screw of VMT, each dri
   output Real f_rack "cut force of the rack on the pinion side";
   output Real phi_screw "angle of the screw shaft";
   output Real f_nut "cut force at the nut";
+  output Real phi_screw2 "angle of the moving ball screw";
+  output Real s_table "position of the table on the moving nut";
 equation
   connect(gearTorque.y, gearDrive.tau);
   connect(gearDrive.flange, gearIn.flange_a);
@@ -63,6 +72,12 @@ equation
   connect(screwDrive.flange, screw.flange_a);
   connect(screw.flange_b, ballScrew.flangeR);
   connect(ballScrew.flangeT, nutStop.flange);
+  connect(screwTorque2.y, screwDrive2.tau);
+  connect(screwDrive2.flange, screw2.flange_a);
+  connect(screw2.flange_b, ballScrew2.flangeR);
+  connect(ballScrew2.flangeT, table.flange_a);
+  phi_screw2 = screw2.phi;
+  s_table = table.s;
   phi1 = gearIn.phi;
   phi2 = gearOut.phi;
   w1 = gearIn.w;
