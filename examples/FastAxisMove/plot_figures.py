@@ -65,38 +65,37 @@ def main():
         return
     t = ff["time"]
 
-    fig, left = plt.subplots(figsize=(8, 4.5))
-    left.plot(t, [x * 1e3 for x in ff["positionSetpoint"]], color="darkred", linestyle=":", label="position setpoint")
-    left.plot(t, [x * 1e3 for x in ff["positionActual"]], color="red", label="position (scale)")
-    left.set_xlabel("time [s]")
-    left.set_ylabel("axis position [mm]", color="red")
-    right = left.twinx()
-    right.plot(t, [x * 1e6 for x in ff["followingError"]], color="blue", label="following error")
-    right.set_ylabel("following error [um]", color="blue")
-    lines = left.get_lines() + right.get_lines()
-    left.legend(lines, [l.get_label() for l in lines], loc="lower right")
-    left.set_title("FastAxisMove, cf. VMT paper Fig. 9: axis position and positioning error")
-    fig.tight_layout()
-    fig9 = os.path.join(outdir, "FastAxisMove-fig9.png")
-    fig.savefig(fig9, dpi=100)
-    plt.close(fig)
+    def figure(path, title, left_label, left_curves, right_label, right_curves, legend):
+        """One figure in the paper's layout: two quantities over time on a left and a right axis.
+        Curves are (values, colour, line style, label)."""
+        fig, left = plt.subplots(figsize=(8, 4.5))
+        right = left.twinx()
+        for axis, curves in ((left, left_curves), (right, right_curves)):
+            for values, colour, style, label in curves:
+                axis.plot(t, values, color=colour, linestyle=style, label=label)
+        left.set_xlabel("time [s]")
+        left.set_ylabel(left_label, color=left_curves[0][1])
+        right.set_ylabel(right_label, color=right_curves[0][1])
+        lines = left.get_lines() + right.get_lines()
+        left.legend(lines, [l.get_label() for l in lines], loc=legend)
+        left.set_title(title)
+        fig.tight_layout()
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
 
-    fig, left = plt.subplots(figsize=(8, 4.5))
-    left.plot(t, [x * 60 for x in ff["velocityActual"]], color="blue", label="velocity (table)")
-    left.plot(t, [x * 60 for x in ff["velocitySetpoint"]], color="navy", linestyle=":", label="velocity setpoint")
-    left.set_xlabel("time [s]")
-    left.set_ylabel("axis velocity [m/min]", color="blue")
-    right = left.twinx()
-    right.plot(t, ff["motorForce1"], color="red", label="force of motor 1")
-    right.plot(t, ff["motorForce2"], color="orange", linestyle="--", label="force of motor 2")
-    right.set_ylabel("motor force [N]", color="red")
-    lines = left.get_lines() + right.get_lines()
-    left.legend(lines, [l.get_label() for l in lines], loc="upper right")
-    left.set_title("FastAxisMove, cf. VMT paper Fig. 10: axis velocity and motor force")
-    fig.tight_layout()
+    fig9 = os.path.join(outdir, "FastAxisMove-fig9.png")
+    figure(fig9, "FastAxisMove, cf. VMT paper Fig. 9: axis position and positioning error",
+           "axis position [mm]", [([x * 1e3 for x in ff["positionActual"]], "red", "-", "position (scale)"),
+                                  ([x * 1e3 for x in ff["positionSetpoint"]], "darkred", ":", "position setpoint")],
+           "following error [um]", [([x * 1e6 for x in ff["followingError"]], "blue", "-", "following error")],
+           "lower right")
     fig10 = os.path.join(outdir, "FastAxisMove-fig10.png")
-    fig.savefig(fig10, dpi=100)
-    plt.close(fig)
+    figure(fig10, "FastAxisMove, cf. VMT paper Fig. 10: axis velocity and motor force",
+           "axis velocity [m/min]", [([x * 60 for x in ff["velocityActual"]], "blue", "-", "velocity (table)"),
+                                     ([x * 60 for x in ff["velocitySetpoint"]], "navy", ":", "velocity setpoint")],
+           "motor force [N]", [(ff["motorForce1"], "red", "-", "force of motor 1"),
+                               (ff["motorForce2"], "orange", "--", "force of motor 2")],
+           "upper right")
     print(f"wrote {fig9} and {fig10}")
 
 

@@ -20,25 +20,26 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from run_e2e import check  # noqa: E402  (the comparison of the e2e tests)
+
 EXTRA = []  # -p options from the command line
 
 
 def simulate(vmtc, tmp, model, *options):
-    result = os.path.join(tmp, model + ".csv")
-    command = [vmtc, "simulate", os.path.join(HERE, "library", model + ".mo"), "-m", model, "-r", result, "--quiet",
-               *options, *EXTRA]
+    """Simulates tests/e2e/library/MODEL.mo; rows as dictionaries name -> value."""
+    return run_model(vmtc, tmp, model, list(options), [os.path.join(HERE, "library", model + ".mo")])
+
+
+def run_model(vmtc, tmp, model, options, files=()):
+    result = os.path.join(tmp, model.replace(".", "_") + ".csv")
+    command = [vmtc, "simulate", *files, "-m", model, "-r", result, "--quiet", *options, *EXTRA]
     run = subprocess.run(command, capture_output=True, text=True, timeout=900)
     if run.returncode != 0:
         sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
     with open(result) as f:
         rows = list(csv.reader(f))
-    names = rows[0]
-    return [dict(zip(names, map(float, r))) for r in rows[1:]]
-
-
-def check(label, actual, expected, tolerance):
-    if not abs(actual - expected) <= tolerance:
-        sys.exit(f"{label}: {actual!r} differs from the reference {expected!r} by more than {tolerance}")
+    return [dict(zip(rows[0], map(float, r))) for r in rows[1:]]
 
 
 def crossings(times, values):
@@ -396,14 +397,8 @@ def fast_axis_move(vmtc, tmp):
     model = os.path.join(HERE, "..", "..", "examples", "FastAxisMove", "FastAxisMove.mo")
     runs = {}
     for label, options in (("feedforward", []), ("none", ["-p", "controller.velocityFeedforward=0", "-p", "controller.accelerationFeedforward=0"])):
-        result = os.path.join(tmp, f"fast-{label}.csv")
-        command = [vmtc, "simulate", model, "-m", "FastAxisMove", "-r", result, "--quiet", *options, *EXTRA]
-        run = subprocess.run(command, capture_output=True, text=True, timeout=900)
-        if run.returncode != 0:
-            sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
-        with open(result) as f:
-            rows = list(csv.reader(f))
-        runs[label] = [dict(zip(rows[0], map(float, r))) for r in rows[1:]]
+        os.makedirs(os.path.join(tmp, label))
+        runs[label] = run_model(vmtc, os.path.join(tmp, label), "FastAxisMove", options, [model])
     peak_none = max(abs(r["followingError"]) for r in runs["none"])
     if not 0.8 * vlim / Kv_SI <= peak_none <= 1.05 * vlim / Kv_SI:
         sys.exit(f"peak following error without feedforward {peak_none * 1e3:.3f} mm is outside 0.8..1.05 of Vr/Kv = {vlim / Kv_SI * 1e3:.3f} mm")
@@ -417,17 +412,6 @@ def fast_axis_move(vmtc, tmp):
     if not m * alim <= peak_force <= 1.15 * m * alim:
         sys.exit(f"peak motor force {peak_force:.0f} N is outside 1..1.15 of m Ar = {m * alim:.0f} N")
     return len(runs["feedforward"]) + len(runs["none"])
-
-
-def run_model(vmtc, tmp, model, options, files=()):
-    result = os.path.join(tmp, model.replace(".", "_") + ".csv")
-    command = [vmtc, "simulate", *files, "-m", model, "-r", result, "--quiet", *options, *EXTRA]
-    run = subprocess.run(command, capture_output=True, text=True, timeout=900)
-    if run.returncode != 0:
-        sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
-    with open(result) as f:
-        rows = list(csv.reader(f))
-    return [dict(zip(rows[0], map(float, r))) for r in rows[1:]]
 
 
 def spring_mass_example(vmtc, tmp):
