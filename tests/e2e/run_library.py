@@ -185,6 +185,7 @@ def transmissions(vmtc, tmp):
 
 def continuous_blocks(vmtc, tmp):
     h, k1, T1, k2, f0, D, ki, yi0, rate, uMax, uMin = 2.0, 1.5, 0.2, 0.8, 2.0, 0.3, 3.0, -1.0, 4.0, 1.5, -0.5
+    kc, Ti, u_ff, yMax = 2.0, 0.5, 0.3, 1.0
     w0 = 2 * math.pi * f0
     wd = w0 * math.sqrt(1 - D ** 2)
     rows = simulate(vmtc, tmp, "ContinuousBlocks")
@@ -202,6 +203,17 @@ def continuous_blocks(vmtc, tmp):
         u = -1 + rate * t
         check(f"ramp({t})", row["u_lim"], u, 1e-6 * rate)
         check(f"Limiter({t})", row["y_lim"], min(max(u, uMin), uMax), 1e-6 * rate)
+        # PI, LimitedPI within its limits: y = k h (1 + t/Ti) (+ u_ff). LimitedPI in its limit
+        # (k h > yMax from t = 0): y = yMax, and the back-calculation (Astrom and Hagglund, Advanced
+        # PID Control, 2006, sect. 3.5) x' = h/Ti + (yMax - k (h + x))/(k Tt), Tt = 0.9 Ti, gives
+        # x = x_inf (1 - exp(-t/Tt)), x_inf = yMax/k - h + Tt h/Ti (with k (h + x_inf) > yMax: it stays
+        # in the limit).
+        check(f"PI({t})", row["y_pi"], kc * h * (1 + t / Ti), 1e-6 * kc * h)
+        check(f"LimitedPI linear({t})", row["y_lin"], kc * h * (1 + t / Ti) + u_ff, 1e-6 * kc * h)
+        Tt = 0.9 * Ti
+        x_inf = yMax / kc - h + Tt * h / Ti
+        check(f"LimitedPI saturated y({t})", row["y_sat"], yMax, 1e-9)
+        check(f"LimitedPI saturated x({t})", row["x_sat"], x_inf * (1 - math.exp(-t / Tt)), 1e-6 * abs(x_inf))
     if max(r["y2"] for r in rows) <= k2 * h:
         sys.exit("PT2 with D < 1 must overshoot")
     return len(rows)
@@ -236,6 +248,11 @@ def discrete_pi(vmtc, tmp):
         # 0 (y_start) before the first sample. No output time falls on a sample instant.
         z = 0.0 if t < hold_start else hold_start + math.floor((t - hold_start) / Ts) * Ts
         check(f"z({t})", row["z"], z, 1e-6)
+        # Discrete.P (k = 2.5, period 0.045 s from 0.016 s, y_start = -1): k times the last sampled
+        # time. No sample falls on an output time 0.0125 i: that needs 1.28 + 3.6 j to be a whole
+        # number, i.e. 15 j = 18 (mod 25), which has no solution; the nearest are 1 ms apart.
+        zp = -1.0 if t < 0.016 else 2.5 * (0.016 + math.floor((t - 0.016) / 0.045) * 0.045)
+        check(f"zp({t})", row["zp"], zp, 1e-6)
     return len(rows)
 
 

@@ -1,4 +1,4 @@
-model ContinuousBlocks "Step responses of VMT.Control.PT1, PT2 and Integrator; a ramp through Limiter"
+model ContinuousBlocks "Step responses of VMT.Control.PT1, PT2, Integrator, PI and LimitedPI (linear and saturated); a ramp through Limiter"
   parameter Real h = 2 "height of the step (applied at t = 0)";
   parameter Real k1 = 1.5 "gain of the PT1";
   parameter Real T1 = 0.2 "time constant of the PT1 [s]";
@@ -17,17 +17,39 @@ model ContinuousBlocks "Step responses of VMT.Control.PT1, PT2 and Integrator; a
   VMT.Control.Constant slope(k = rate);
   VMT.Control.Integrator ramp(k = 1, y_start = -1) "ramp -1 + rate*t";
   VMT.Control.Limiter limiter(uMax = uMax, uMin = uMin);
+  parameter Real kc = 2 "gain of the PI controllers";
+  parameter Real Ti = 0.5 "integral time of the PI controllers [s]";
+  parameter Real u_ff = 0.3 "feedforward of the linear LimitedPI";
+  parameter Real yMax = 1 "limit of the saturated LimitedPI";
+  VMT.Control.PI pi(k = kc, Ti = Ti);
+  VMT.Control.Constant feedforward(k = u_ff);
+  VMT.Control.Constant noFeedforward(k = 0);
+  VMT.Control.LimitedPI linearPI(k = kc, Ti = Ti, yMax = 100) "never reaches its limit";
+  VMT.Control.LimitedPI saturatedPI(k = kc, Ti = Ti, yMax = yMax) "in its limit from the start";
   output Real y1 "PT1 output";
   output Real y2 "PT2 output";
   output Real yi "integrator output";
   output Real u_lim "limiter input";
   output Real y_lim "limiter output";
+  output Real y_pi "PI output";
+  output Real y_lin "output of the linear LimitedPI";
+  output Real y_sat "output of the saturated LimitedPI";
+  output Real x_sat "integral state of the saturated LimitedPI";
 equation
   connect(step.y, pt1.u);
   connect(step.y, pt2.u);
   connect(step.y, integrator.u);
   connect(slope.y, ramp.u);
   connect(ramp.y, limiter.u);
+  connect(step.y, pi.u);
+  connect(step.y, linearPI.u);
+  connect(feedforward.y, linearPI.u_ff);
+  connect(step.y, saturatedPI.u);
+  connect(noFeedforward.y, saturatedPI.u_ff);
+  y_pi = pi.y;
+  y_lin = linearPI.y;
+  y_sat = saturatedPI.y;
+  x_sat = saturatedPI.x;
   y1 = pt1.y;
   y2 = pt2.y;
   yi = integrator.y;

@@ -1,4 +1,4 @@
-model DiscretePI "VMT.Control.Discrete.PI closing a loop around a PT1 plant, and a ZeroOrderHold of a ramp"
+model DiscretePI "VMT.Control.Discrete.PI closing a loop around a PT1 plant; ZeroOrderHold and Discrete.P of a ramp"
   parameter Real r = 1 "reference (constant)";
   parameter Real Ts = 0.05 "sample period [s]";
   parameter Real kp = 1.2 "proportional gain of the PI";
@@ -12,9 +12,11 @@ model DiscretePI "VMT.Control.Discrete.PI closing a loop around a PT1 plant, and
   VMT.Control.Constant slope(k = 1);
   VMT.Control.Integrator ramp "ramp t";
   VMT.Control.Discrete.ZeroOrderHold hold(Ts = Ts, startTime = 0.01);
+  VMT.Control.Discrete.P gain(k = 2.5, Ts = 0.045, startTime = 0.016, y_start = -1) "sampled gain on the ramp, other period";
   output Real x "plant output";
   output Real u "controller output (held)";
   output Real z "held ramp";
+  output Real zp "sampled gain of the ramp";
 equation
   connect(reference.y, error.u1);
   connect(plant.y, error.u2);
@@ -24,6 +26,8 @@ equation
   connect(ramp.y, hold.u);
   x = plant.y;
   u = controller.y;
+  connect(ramp.y, gain.u);
   z = hold.y;
+  zp = gain.y;
   annotation(experiment(StartTime = 0, StopTime = 1, Interval = 0.0125, Tolerance = 1e-9));
 end DiscretePI;
