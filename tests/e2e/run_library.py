@@ -3,7 +3,7 @@
 compared with references computed here, independently of the simulation (closed forms or exact
 recursions, each naming its source). Usage:
     run_library.py VMTC CASE [-p name=value ...]
-CASE: oscillators, transmissions, continuous_blocks, discrete_pi, scurve, motor_limit, cascade,
+CASE: oscillators, transmissions, continuous_blocks, discrete_pi, scurve, prescribed_motion, motor_limit, cascade,
 fast_axis_move, spring_mass_example, gear_train_example, pi_speed_loop_example.
 Extra -p options go to `vmtc simulate` and change the simulated model but not the reference: a
 wrong parameter must make the case fail (e.g. `run_library.py vmtc oscillators -p m=2.02`).
@@ -360,6 +360,24 @@ def scurve(vmtc, tmp):
     return len(rows)
 
 
+def prescribed_motion(vmtc, tmp):
+    # Translational.Position driven by the S-curve moves a free mass: index reduction differentiates
+    # the setpoint (if-expressions) twice. Reference: the double-S profile of Biagiotti and
+    # Melchiorri (double_s_eval above) for s, v, a, and Newton's law for the source's cut force
+    # (the mass needs m a, the source's flange takes -m a). The derivatives are symbolic, so 1e-9 as
+    # the S-curve, 1e-6 of m A for the force.
+    m, L, V, A, J, t0 = 3.0, 0.1, 1, 10, 200, 0.01
+    Tj, Ta, Tv, vlim, alim = double_s(L, V, A, J)
+    rows = simulate(vmtc, tmp, "PrescribedMotion")
+    for row in rows:
+        s, v, a = double_s_eval(row["time"] - t0, L, Tj, Ta, Tv, vlim, alim, J)
+        check(f"s({row['time']})", row["s"], s, 1e-9)
+        check(f"v({row['time']})", row["v"], v, 1e-9)
+        check(f"a({row['time']})", row["a"], a, 1e-9)
+        check(f"f({row['time']})", row["f"], -m * a, 1e-6 * m * A)
+    return len(rows)
+
+
 def motor_limit(vmtc, tmp):
     # Reference: the ideal current loop and force limit of VMT.Drives.LinearMotor as specified in
     # docs/library.md (F = min(max(command, -F_max), F_max), i = F/kF; with currentCommand the force
@@ -476,7 +494,7 @@ def pi_speed_loop_example(vmtc, tmp):
     return len(rows)
 
 CASES = {"oscillators": oscillators, "transmissions": transmissions, "continuous_blocks": continuous_blocks,
-         "discrete_pi": discrete_pi, "scurve": scurve, "motor_limit": motor_limit, "cascade": cascade,
+         "discrete_pi": discrete_pi, "scurve": scurve, "prescribed_motion": prescribed_motion, "motor_limit": motor_limit, "cascade": cascade,
          "fast_axis_move": fast_axis_move, "spring_mass_example": spring_mass_example,
          "gear_train_example": gear_train_example, "pi_speed_loop_example": pi_speed_loop_example}
 
