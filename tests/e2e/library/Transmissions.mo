@@ -89,5 +89,5 @@ equation
   f_rack = rackPinion.flangeT.f;
   phi_screw = screw.phi;
   f_nut = ballScrew.flangeT.f;
-  annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-3, Tolerance = 1e-8)); // at 1e-9 IDACalcIC fails (see run_library.py)
+  annotation(experiment(StartTime = 0, StopTime = 0.5, Interval = 1e-3, Tolerance = 1e-8)); // at 1e-9 IDACalcIC fails (docs/library.md, limits)
 end Transmissions;
