@@ -84,12 +84,15 @@ def oscillators(vmtc, tmp):
         check(f"phi({s})", r["phi"], phi0 * math.cos(wt * s), 1e-5 * phi0)
         # Ideal sensors and linear scales exert no force (the oscillators above would change) and
         # read x1 = x0 cos(w t), x1' = -x0 w sin(w t), x1'' = -x0 w^2 cos(w t); scale1 reads
-        # x1 - 0 + offset (offset 0.25 m), scale12 reads x1 - x2.
+        # x1 - 0 + offset (offset 0.25 m), scale12 reads x1 - x2; the disc's angle and speed sensors
+        # read phi0 cos(wt t) and -phi0 wt sin(wt t).
         check(f"s1({s})", r["s1"], x0 * math.cos(w * s), 1e-5 * x0)
         check(f"v1({s})", r["v1"], -x0 * w * math.sin(w * s), 1e-5 * x0 * w)
         check(f"a1({s})", r["a1"], -x0 * w ** 2 * math.cos(w * s), 1e-5 * x0 * w ** 2)
         check(f"r1({s})", r["r1"], x0 * math.cos(w * s) + 0.25, 1e-5 * x0)
         check(f"r12({s})", r["r12"], x0 * math.cos(w * s) - x2, 2e-5 * x0)
+        check(f"phi_s({s})", r["phi_s"], phi0 * math.cos(wt * s), 1e-5 * phi0)
+        check(f"w_s({s})", r["w_s"], -phi0 * wt * math.sin(wt * s), 1e-5 * phi0 * wt)
     # Periods from the zero crossings: linear interpolation over a 1e-4 s output step errs by far
     # less than 1e-6 of a period; checked to 1e-5 relative.
     check("undamped period", 2 * mean_half_period(t, [r["x1"] for r in rows]), 2 * math.pi * math.sqrt(m / c), 1e-5 * 2 * math.pi / w)

@@ -26,6 +26,10 @@ model Oscillators "Free vibration of three one-degree-of-freedom oscillators bui
   Translational.AccelerationSensor accelerationSensor;
   VMT.CNC.LinearScale scale1(offset = 0.25) "head on the undamped mass, scale body on the frame";
   VMT.CNC.LinearScale scale12 "head on the undamped mass, scale body on the damped mass";
+  Rotational.AngleSensor angleSensor;
+  Rotational.SpeedSensor discSpeed;
+  output Real phi_s "angle sensor on the disc";
+  output Real w_s "speed sensor on the disc";
   output Real x1 "displacement of the undamped mass";
   output Real s1 "position sensor";
   output Real v1 "speed sensor";
@@ -49,6 +53,10 @@ equation
   connect(body1.flange_b, scale1.head);
   connect(body2.flange_b, scale12.scale);
   connect(body1.flange_b, scale12.head);
+  connect(disc.flange_b, angleSensor.flange);
+  connect(disc.flange_b, discSpeed.flange);
+  phi_s = angleSensor.phi;
+  w_s = discSpeed.w;
   s1 = positionSensor.s;
   v1 = speedSensor.v;
   a1 = accelerationSensor.a;
