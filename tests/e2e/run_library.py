@@ -4,7 +4,8 @@ compared with references computed here, independently of the simulation (closed 
 recursions, each naming its source). Usage:
     run_library.py VMTC CASE [-p name=value ...]
 CASE: oscillators, transmissions, continuous_blocks, discrete_pi, scurve, prescribed_motion, motor_limit, cascade,
-fast_axis_move, spring_mass_example, gear_train_example, pi_speed_loop_example.
+fast_axis_move, spring_mass_example, gear_train_example, pi_speed_loop_example; notch (not in
+ctest until vmtc accepts the initial equation x = 0).
 Extra -p options go to `vmtc simulate` and change the simulated model but not the reference: a
 wrong parameter must make the case fail (e.g. `run_library.py vmtc oscillators -p m=2.02`).
 
@@ -381,6 +382,37 @@ def prescribed_motion(vmtc, tmp):
     return len(rows)
 
 
+def notch(vmtc, tmp):
+    # Not registered in ctest yet: vmtc rejects Notch's initial equations x1 = 0, x2 = 0 (U002, the
+    # literal-zero case of "state = parameter expression"; docs/library.md, limits). Reference: the
+    # transfer function (s^2 + 2 Dz w0 s + w0^2)/(s^2 + 2 Dp w0 s + w0^2) from rest in scipy's own
+    # state-space realization (signal.tf2ss, solved by solve_ivp at rtol 1e-11; 1e-5 of the input
+    # amplitude), and its steady-state gain Dz/Dp at w0
+    # (|H(j w0)| = (2 Dz w0^2)/(2 Dp w0^2)); after 0.3 s (the transient decays with Dp w0 >= 157 1/s)
+    # the amplitude of the output at f0 is Dz/Dp, and at half the notch frequency |H| of the formula.
+    from scipy import signal
+    from scipy.integrate import solve_ivp
+    import numpy
+    f0, Dz, Dp = 50.0, 0.02, 0.5
+    rows = simulate(vmtc, tmp, "NotchFilter")
+    t = numpy.array([r["time"] for r in rows])
+    u = numpy.sin(2 * math.pi * f0 * t)
+    for name, f in (("y0", f0), ("y1", 2 * f0)):
+        w0 = 2 * math.pi * f
+        A, B, C, D = signal.tf2ss([1, 2 * Dz * w0, w0 ** 2], [1, 2 * Dp * w0, w0 ** 2])
+        sol = solve_ivp(lambda tt, x: A @ x + B[:, 0] * math.sin(2 * math.pi * f0 * tt), (0, t[-1]), [0.0, 0.0],
+                        t_eval=t, rtol=1e-11, atol=1e-13)
+        y = C[0] @ sol.y + D[0, 0] * u
+        for r, ref in zip(rows, y):
+            check(f"{name}({r['time']})", r[name], ref, 1e-5)
+        w = 2 * math.pi * f0
+        gain = abs(complex(w0 ** 2 - w ** 2, 2 * Dz * w0 * w) / complex(w0 ** 2 - w ** 2, 2 * Dp * w0 * w))
+        amplitude = max(abs(r[name]) for r in rows if r["time"] >= 0.3)
+        check(f"{name}: steady amplitude", amplitude, gain, 1e-3)
+    check("gain at f0 = Dz/Dp", abs(complex(0, 2 * Dz) / complex(0, 2 * Dp)), Dz / Dp, 1e-12)
+    return len(rows)
+
+
 def motor_limit(vmtc, tmp):
     # Reference: the ideal current loop and force limit of VMT.Drives.LinearMotor as specified in
     # docs/library.md (F = min(max(command, -F_max), F_max), i = F/kF; with currentCommand the force
@@ -497,7 +529,7 @@ def pi_speed_loop_example(vmtc, tmp):
     return len(rows)
 
 CASES = {"oscillators": oscillators, "transmissions": transmissions, "continuous_blocks": continuous_blocks,
-         "discrete_pi": discrete_pi, "scurve": scurve, "prescribed_motion": prescribed_motion, "motor_limit": motor_limit, "cascade": cascade,
+         "discrete_pi": discrete_pi, "scurve": scurve, "prescribed_motion": prescribed_motion, "notch": notch, "motor_limit": motor_limit, "cascade": cascade,
          "fast_axis_move": fast_axis_move, "spring_mass_example": spring_mass_example,
          "gear_train_example": gear_train_example, "pi_speed_loop_example": pi_speed_loop_example}
 
