@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -86,6 +87,9 @@ class SimulationRun {
 
   void setUp(SimulationStatistics& statistics);
   void initialize(SimulationStatistics& statistics, std::vector<std::string>& warnings);
+  void initialEvent(SimulationStatistics& statistics);
+  SimulationStatus tabulate(double& time, const std::atomic<bool>* stop, SimulationStatistics& statistics,
+                            std::vector<std::string>& warnings);
   void calculateConsistentValues();
   SimulationStatus integrate(double& time, const std::atomic<bool>* stop, const Simulator::StepCallback& onStep,
                              SimulationStatistics& statistics, std::vector<std::string>& warnings);
@@ -206,7 +210,11 @@ void SimulationRun::calculateConsistentValues() {
 // relations start from the start values and are recomputed from the consistent values until they
 // agree with them (a relation that flips changes the equations that were solved).
 void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std::string>& warnings) {
-  if (model_.size() == 0) return;
+  if (model_.size() == 0) {
+    model_.updateRelations(options_.startTime, nullptr, nullptr, p_.data(), nullptr);
+    initialEvent(statistics);
+    return;
+  }
   void* ida = session_.ida();
   double* y = N_VGetArrayPointer(session_.y);
   double* yp = N_VGetArrayPointer(session_.yp);
@@ -234,12 +242,71 @@ void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std
     session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
   }
   checkRedundantStarts();
-  // The initial event: when-equations with initial() or a sample() due at the start time.
+  initialEvent(statistics);
+}
+
+// The initial event: when-equations with initial() or a sample() due at the start time.
+void SimulationRun::initialEvent(SimulationStatistics& statistics) {
   const EventOutcome outcome = handleEvent(options_.startTime, nullptr, true, statistics);
   if (outcome.terminate) {
     terminated_ = true;
     terminateMessage_ = outcome.message;
   }
+}
+
+// A model without unknowns is a function of time and its discrete variables: time advances from
+// output point to time event, and a zero crossing (of a function of time alone) is located by
+// bisection to the resolution of double precision.
+SimulationStatus SimulationRun::tabulate(double& time, const std::atomic<bool>* stop, SimulationStatistics& statistics,
+                                         std::vector<std::string>& warnings) {
+  const double* p = p_.data();
+  double event = model_.nextTimeEvent(time, false, p);
+  std::vector<double>& before = crossingsAt_;
+  std::vector<double>& after = crossingsAhead_;
+  auto crosses = [&](double a, double b) {
+    model_.zeroCrossings(a, nullptr, nullptr, p, before.data());
+    model_.zeroCrossings(b, nullptr, nullptr, p, after.data());
+    bool any = false;
+    for (std::size_t k = 0; k < roots_.size(); ++k) {
+      const bool changed = (before[k] < 0 && after[k] >= 0) || (before[k] > 0 && after[k] <= 0);
+      roots_[k] = changed ? (after[k] > before[k] ? 1 : -1) : 0;
+      any = any || changed;
+    }
+    return any;
+  };
+  for (long next = 1; next <= lastOutput_ && !terminated_;) {
+    double target = std::min(outputTime(next), event);
+    bool stateEvent = false;
+    if (!roots_.empty() && crosses(time, target)) {
+      double low = time;
+      while (target - low > 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(target))) {
+        const double middle = 0.5 * (low + target);
+        if (crosses(low, middle)) target = middle;
+        else low = middle;
+      }
+      crosses(low, target);
+      stateEvent = true;
+    }
+    time = target;
+    const bool output = time == outputTime(next);
+    if (output) {
+      emit(time, session_.y, session_.yp, statistics);
+      checkAssertions(time, session_.y, session_.yp, warnings);
+      ++next;
+    }
+    if (stateEvent || time == event) {
+      if (!output) emit(time, session_.y, session_.yp, statistics);
+      const EventOutcome outcome = handleEvent(time, stateEvent ? roots_.data() : nullptr, false, statistics);
+      if (outcome.changed) emit(time, session_.y, session_.yp, statistics);
+      if (outcome.terminate) {
+        terminated_ = true;
+        terminateMessage_ = outcome.message;
+      }
+      if (time == event) event = model_.nextTimeEvent(time, false, p);
+    }
+    if (stop != nullptr && stop->load() && next <= lastOutput_) return SimulationStatus::Interrupted;
+  }
+  return SimulationStatus::Completed;
 }
 
 void SimulationRun::emit(double time, N_Vector y, N_Vector yp, SimulationStatistics& statistics) {
@@ -258,14 +325,7 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
   void* ida = session_.ida();
   emit(time, session_.y, session_.yp, statistics);
   checkAssertions(time, session_.y, session_.yp, warnings);
-  if (model_.size() == 0) {
-    for (long next = 1; next <= lastOutput_; ++next) {
-      time = outputTime(next);
-      emit(time, session_.y, session_.yp, statistics);
-      checkAssertions(time, session_.y, session_.yp, warnings);
-    }
-    return SimulationStatus::Completed;
-  }
+  if (model_.size() == 0) return tabulate(time, stop, statistics, warnings);
   long steps = 0;
   if (terminated_) return SimulationStatus::Completed;
   // Time events: integration stops exactly at each one (IDA's stop time). State events: IDA's
@@ -342,6 +402,7 @@ EventOutcome SimulationRun::handleEvent(double time, const int* crossed, bool in
     outcome.changed = true;
     if (round == kMaxEventIterations)
       throw SolverError("the event at t = " + format("%.10g", time) + " does not settle with consistent values");
+    if (model_.size() == 0) continue;  // nothing to make consistent
     collect(segments_);
     session_.check(IDAReInit(ida, time, session_.y, session_.yp), "IDAReInit");
     const double reach = std::max(1e-12 * std::max(1.0, std::abs(time)), 1e-6 * options_.interval);

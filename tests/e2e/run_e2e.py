@@ -130,12 +130,12 @@ def sampled_pi(vmtc, tmp):
     return len(rows)
 
 
-def feed_drive(vmtc, tmp):
+def fast_axis_move(vmtc, tmp):
     # Reference: the VMT paper (section 5.1.2, "fast 100 mm axis move"): with feedforward the
     # following error of the Y axis stays near 30 micrometres during the acceleration phases. The
     # model's parameters are published-order estimates (docs/library.md), so the check is a band.
     path = os.path.join(tmp, "feed.csv")
-    command = [vmtc, "simulate", os.path.join(HERE, "../../examples/FeedDriveAxis/FeedDriveAxis.mo"), "-m", "FeedDriveAxis",
+    command = [vmtc, "simulate", os.path.join(HERE, "../../examples/FastAxisMove/FastAxisMove.mo"), "-m", "FastAxisMove",
                "-r", path, "--quiet", "--vars", "time|positionSetpoint|positionActual|followingError|motorForce"]
     run = subprocess.run(command, capture_output=True, text=True, timeout=600)
     if run.returncode != 0:
@@ -149,6 +149,7 @@ def feed_drive(vmtc, tmp):
         sys.exit(f"peak following error {peak * 1e6:.1f} um is outside the 15..45 um band around the paper's ~30 um")
     check("final position", data[-1][names.index("positionActual")], 0.1, 1e-5)
     return len(data)
+
 
 def bouncing_ball(vmtc, tmp):
     # Reference: free fall between impacts, h(t) = v_k (t - t_k) - g/2 (t - t_k)^2 after impact k at
@@ -259,7 +260,7 @@ def contradictory_starts(vmtc, tmp):
     return 1
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "feed_drive": feed_drive,
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts}
 
