@@ -45,8 +45,8 @@ std::string quoted(const std::string& s) {
 
 class Generator {
  public:
-  Generator(const flat::FlatModel& model, const structure::StructuralAnalysis& a, const std::function<std::string(const Span&)>& location)
-      : model_(model), a_(a), d_(a.dae), r_(a.reduced), location_(location) {}
+  Generator(const flat::FlatModel& model, structure::StructuralAnalysis& a, const std::function<std::string(const Span&)>& location)
+      : model_(model), a_(a), d_(a.dae), g_(a.dae.graph), r_(a.reduced), location_(location) {}
 
   std::string run() {
     layout();
@@ -72,6 +72,7 @@ class Generator {
     events(out);
     assertions(out);
     residual(out);
+    jacobian(out);
     out << "  const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }\n";
     out << "  std::size_t outputCount() const override { return " << d_.variables.size() << "; }\n"
         << "  const OutputInfo* outputInfo() const override { return " << (d_.variables.empty() ? "nullptr" : "kOutputs") << "; }\n";
@@ -221,6 +222,7 @@ class Generator {
   }
 
   std::string leafToken(NodeId id) const {
+    if (auto local = expandedLocal_.find(id); local != expandedLocal_.end()) return "w[" + std::to_string(local->second) + "]";
     if (int k = preOfDiscrete(id); k >= 0) return "d_[" + std::to_string(k) + "]";
     if (int k = heldRelation(id); k >= 0) return "z_[" + std::to_string(k) + "]";
     const Node& n = d_.graph.node(id);
@@ -236,7 +238,7 @@ class Generator {
   bool isLeaf(NodeId id) const {
     Op op = d_.graph.node(id).op;
     return op == Op::Constant || op == Op::Variable || op == Op::Parameter || op == Op::Time || preOfDiscrete(id) >= 0 ||
-           heldRelation(id) >= 0;
+           heldRelation(id) >= 0 || expandedLocal_.count(id);
   }
 
   // Small expressions (parameters, start values, outputs): written inline.
@@ -427,6 +429,7 @@ class Generator {
     std::string comment;
     NodeId subtracted = dae::kNoNode;  // target = value - subtracted
     Span span = {};                    // the source equation, for errors
+    NodeId timesCj = dae::kNoNode;     // target = value + cj * timesCj
   };
 
   // Emits `target = value;` for each assignment, computing every interior node once as a
@@ -440,6 +443,7 @@ class Generator {
       std::set<NodeId> needed;
       std::vector<NodeId> stack{assignment.value};
       if (assignment.subtracted != dae::kNoNode) stack.push_back(assignment.subtracted);
+      if (assignment.timesCj != dae::kNoNode) stack.push_back(assignment.timesCj);
       while (!stack.empty()) {
         NodeId id = stack.back();
         stack.pop_back();
@@ -457,6 +461,7 @@ class Generator {
       }
       out << indent << assignment.target << " = " << tokenOf(assignment.value);
       if (assignment.subtracted != dae::kNoNode) out << " - " << tokenOf(assignment.subtracted);
+      if (assignment.timesCj != dae::kNoNode) out << " + cj * " << tokenOf(assignment.timesCj);
       out << ";  // " << assignment.comment << '\n';
     }
   }
@@ -755,6 +760,77 @@ class Generator {
     out << "    return 0;\n  }\n";
   }
 
+  // The iteration matrix dF/dy + cj dF/dy' from the symbolic core, sparse (CSC). The explicit
+  // unknowns are functions of the solver's unknowns: each is expanded in BLT order (its solution
+  // with the earlier ones substituted), the residual rows likewise, and the partial derivatives
+  // of the expanded rows are taken with respect to the solver's y and y'. Inside the generated
+  // function the expanded value of an explicit unknown is read from w, as computed by locals().
+  void jacobian(std::ostream& out) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> ySlotOf, ypSlotOf;  // (variable, order) -> slot
+    for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
+      const auto& node = r_.nodes[u];
+      if (ySlot_[u] >= 0) ySlotOf[{node.variable, node.order}] = ySlot_[u];
+      if (ypSlot_[u] >= 0) ypSlotOf[{node.variable, node.order}] = ypSlot_[u];
+    }
+    std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> expanded;
+    auto replace = [&](std::uint32_t v, std::uint32_t order) {
+      auto it = expanded.find({v, order});
+      return it != expanded.end() ? it->second : g_.variable(v, order);
+    };
+    for (std::size_t k = 0; k < locals_.size(); ++k) {
+      const auto& node = r_.nodes[static_cast<std::size_t>(locals_[k].node)];
+      const NodeId value = g_.substitute(locals_[k].solution, replace);
+      expanded[{node.variable, node.order}] = value;
+      if (!isLeaf(value)) expandedLocal_.emplace(value, static_cast<int>(k));
+    }
+    // Held relations keep their index when their operands are expanded.
+    for (std::size_t k = 0; k < crossings_.size(); ++k) crossingOf_.emplace(g_.substitute(crossings_[k], replace), static_cast<int>(k));
+    struct Entry {
+      int row;
+      NodeId dy, dyp;
+    };
+    std::vector<std::vector<Entry>> columns(static_cast<std::size_t>(slots_));
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+      const NodeId row = g_.substitute(r_.equations[static_cast<std::size_t>(order_[i])].residual, replace);
+      std::map<int, std::pair<NodeId, NodeId>> entries;  // slot -> (d/dy, d/dy'), kNoNode when absent
+      auto entry = [&](int slot) -> std::pair<NodeId, NodeId>& {
+        return entries.try_emplace(slot, dae::kNoNode, dae::kNoNode).first->second;
+      };
+      g_.variables(row, [&](std::uint32_t v, std::uint32_t order) {
+        if (auto it = ySlotOf.find({v, order}); it != ySlotOf.end()) entry(it->second).first = g_.partial(row, v, order);
+        if (auto it = ypSlotOf.find({v, order}); it != ypSlotOf.end()) entry(it->second).second = g_.partial(row, v, order);
+      });
+      auto absent = [&](NodeId d) { return d == dae::kNoNode || g_.isConstant(d, 0); };
+      for (const auto& [slot, derivatives] : entries) {
+        if (absent(derivatives.first) && absent(derivatives.second)) continue;
+        columns[static_cast<std::size_t>(slot)].push_back({static_cast<int>(i), absent(derivatives.first) ? g_.constant(0) : derivatives.first,
+                                                          absent(derivatives.second) ? dae::kNoNode : derivatives.second});
+      }
+    }
+    std::vector<Assignment> values;
+    std::string starts = "0", rows;
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+      for (const Entry& e : columns[j]) {
+        values.push_back({"values[" + std::to_string(values.size()) + "]", e.dy, "d r" + std::to_string(e.row) + " / d y" + std::to_string(j),
+                          dae::kNoNode, {}, e.dyp});
+        rows += std::to_string(e.row) + ", ";
+      }
+      starts += ", " + std::to_string(values.size());
+    }
+    out << "  bool hasJacobian() const override { return true; }\n"
+        << "  std::size_t jacobianNonZeros() const override { return " << values.size() << "; }\n"
+        << "  const int* jacobianColumnStarts() const override {\n    static constexpr int kStarts[] = {" << starts << "};\n    return kStarts;\n  }\n"
+        << "  const int* jacobianRows() const override {\n    static constexpr int kRows[] = {" << (rows.empty() ? "0" : rows) << "};\n    return kRows;\n  }\n"
+        << "  int jacobian(double t, const double* y, const double* yp, const double* p, double cj, double* values) const override {\n"
+        << "    (void)t; (void)y; (void)yp; (void)p; (void)cj; (void)values;\n";
+    if (!values.empty()) {
+      out << "    double* w = work_;\n    locals(t, y, yp, p, w);\n";
+      statements(out, values);
+    }
+    out << "    return 0;\n  }\n";
+    expandedLocal_.clear();
+  }
+
   void outputs(std::ostream& out) const {
     out << "  void outputs(double t, const double* y, const double* yp, const double* p, double* out) const override {\n"
         << "    double* w = work_;\n    locals(t, y, yp, p, w);\n";
@@ -778,6 +854,7 @@ class Generator {
   const flat::FlatModel& model_;
   const structure::StructuralAnalysis& a_;
   const dae::Dae& d_;
+  symbolic::ExpressionGraph& g_;  // the same graph as d_.graph, for the Jacobian's new nodes
   const index_reduce::IndexReduction& r_;
   const std::function<std::string(const Span&)>& location_;
   std::vector<int> ySlot_, ypSlot_;
@@ -801,6 +878,9 @@ class Generator {
   std::map<NodeId, int> crossingOf_;    // relation node -> index into crossings_ (the z_ array)
   std::vector<NodeId> crossings_;       // the relations that generate state events
   std::size_t conditionCount_ = 0;      // when-condition entries (the c_ array)
+  // In the Jacobian: an explicit unknown's value written in terms of the solver's unknowns -> its
+  // index in w (the derivatives reuse the computed value instead of expanding it again).
+  std::map<NodeId, int> expandedLocal_;
   mutable Context context_ = Context::Continuous;
   std::vector<int> localSlot_;  // per node: index into locals_, or -1
   std::vector<Local> locals_;   // explicitly solved algebraic unknowns, in BLT order
@@ -811,7 +891,7 @@ class Generator {
 
 }  // namespace
 
-std::optional<std::string> generate(const flat::FlatModel& model, const structure::StructuralAnalysis& analysis,
+std::optional<std::string> generate(const flat::FlatModel& model, structure::StructuralAnalysis& analysis,
                                     const std::function<std::string(const Span&)>& location, DiagnosticSink& sink) {
   Generator generator(model, analysis, location);
   try {

@@ -23,7 +23,8 @@ namespace vmt::codegen {
 
 // Returns the C++ source, or nullopt with errors in `sink`. `location` renders a span as
 // "file.mo:line" for the equation-source table.
-std::optional<std::string> generate(const flat::FlatModel& model, const structure::StructuralAnalysis& analysis,
+// The analysis is not const: the Jacobian's derivatives are added to its expression graph.
+std::optional<std::string> generate(const flat::FlatModel& model, structure::StructuralAnalysis& analysis,
                                     const std::function<std::string(const Span&)>& location, DiagnosticSink& sink);
 
 }  // namespace vmt::codegen

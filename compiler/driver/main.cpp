@@ -249,12 +249,14 @@ int main(int argc, char** argv) {
   forward("-p,--parameter", "-p", "name=value: change a parameter without recompiling (repeatable)");
   forward("-r,--result", "-r", "result file: out.mat (MAT v4) or out.csv");
   forward("--vars", "--vars", "regular expression selecting the variables written");
-  bool quiet = false;
+  bool quiet = false, differenceJacobian = false, checkJacobian = false;
   simulate->add_flag("--quiet", quiet, "no progress bar and statistics");
+  simulate->add_flag("--difference-jacobian", differenceJacobian, "difference the residual instead of the analytic Jacobian");
+  simulate->add_flag("--check-jacobian", checkJacobian, "compare the analytic Jacobian with central differences, do not simulate");
   CLI::App* check = app.add_subcommand("check", "report counts, balance, index, states and system sizes");
   addModelOptions(check);
   check->add_flag("--timings", options.timings, "print the time of each structural analysis pass");
-  app.add_option("--dump", dump, "print an intermediate form: flat, dae, alias, match, index, blt, cpp")
+  app.add_option("--dump", dump, "print an intermediate form: flat, dae, alias, match, index, blt, init, cpp")
       ->check(CLI::IsMember({"flat", "dae", "alias", "match", "index", "blt", "init", "cpp"}));
   app.add_option("files", options.files, "Modelica source files (with --dump)");
   app.add_option("-m,--model", options.model, "the model (with --dump)");
@@ -275,6 +277,8 @@ int main(int argc, char** argv) {
         options.runArguments.push_back(value);
       }
       if (quiet) options.runArguments.push_back("--quiet");
+      if (differenceJacobian) options.runArguments.push_back("--difference-jacobian");
+      if (checkJacobian) options.runArguments.push_back("--check-jacobian");
       return runSimulate(options);
     }
     if (*check) return runCheck(options);

@@ -11,6 +11,7 @@ add_library(vmtrt STATIC
   IdaSession.cpp
   DifferenceJacobian.cpp
   InitialSystem.cpp
+  JacobianCheck.cpp
   Simulator.cpp
   OutputSelection.cpp
   MatWriter.cpp

@@ -3,6 +3,8 @@
 // names and the writer, run the Simulator with SIGINT turned into a stop request, report.
 #include "solver/CommandLine.h"
 
+#include "solver/JacobianCheck.h"
+
 #include "solver/CsvWriter.h"
 #include "solver/MatWriter.h"
 #include "solver/OutputSelection.h"
@@ -167,6 +169,11 @@ int runModel(const Model& model, int argc, char** argv) {
   app.add_option("-r", resultPath, "Result file, .mat (MAT v4) or .csv")->capture_default_str();
   app.add_option("--vars", pattern, "Regular expression (std::regex, whole name) selecting the names stored");
   app.add_flag("--quiet", quiet, "No progress bar and no statistics");
+  app.add_flag("--difference-jacobian", options.differenceJacobian,
+               "Difference the residual instead of using the model's analytic Jacobian");
+  bool checkOnly = false;
+  app.add_flag("--check-jacobian", checkOnly,
+               "Compare the analytic Jacobian with central differences at the start values instead of simulating");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -180,6 +187,11 @@ int runModel(const Model& model, int argc, char** argv) {
     std::string invalid;
     if (!options.IsValid(&invalid)) throw UsageError{invalid};
     std::vector<double> p = parameterValues(model, assignments);
+    if (checkOnly) {
+      const JacobianCheckResult check = checkJacobian(model, p.data(), options.startTime);
+      std::printf("%s: Jacobian check %s: %s\n", program.c_str(), check.passed ? "passed" : "FAILED", check.report.c_str());
+      return check.passed ? 0 : 1;
+    }
     std::unique_ptr<OutputSelection> selection;
     try {
       selection = std::make_unique<OutputSelection>(model, pattern);

@@ -90,6 +90,17 @@ class Model {
   // r = F(t, y, y', p); returns 0, > 0 for a recoverable failure (IDA retries with a smaller
   // step), < 0 for a fatal one.
   virtual int residual(double t, const double* y, const double* yp, const double* p, double* r) const = 0;
+  // The iteration matrix J = dF/dy + cj dF/dy' in compressed sparse columns: the rows of column j
+  // are jacobianRows()[jacobianColumnStarts()[j] .. jacobianColumnStarts()[j + 1]), and jacobian()
+  // fills `values` in that order. Without it (hasJacobian() false) the runtime differences F.
+  virtual bool hasJacobian() const { return false; }
+  virtual std::size_t jacobianNonZeros() const { return 0; }
+  virtual const int* jacobianColumnStarts() const { return nullptr; }
+  virtual const int* jacobianRows() const { return nullptr; }
+  virtual int jacobian(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/, double /*cj*/,
+                       double* /*values*/) const {
+    return -1;
+  }
   // Source location of residual row i ("file.mo:12"), for solver failure reports.
   virtual const char* equationSource(std::size_t i) const = 0;
 

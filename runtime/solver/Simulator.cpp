@@ -48,6 +48,7 @@ struct CallbackData {
   const double* p;
   long residualEvaluations = 0;
   DifferenceJacobian* jacobian = nullptr;
+  std::vector<double> jacobianValues;  // the analytic Jacobian's values, in the model's CSC order
   void* ida = nullptr;
 };
 
@@ -67,6 +68,36 @@ int jacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector r, S
                      N_Vector scratch1, N_Vector scratch2, N_Vector scratch3) {
   auto* data = static_cast<CallbackData*>(user);
   return data->jacobian->evaluate(t, cj, y, yp, r, J, data->ida, scratch1, scratch2, scratch3);
+}
+
+// The model's own Jacobian (generated from the symbolic core), copied into IDA's dense or CSC
+// matrix.
+int analyticJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J, void* user, N_Vector,
+                             N_Vector, N_Vector) {
+  auto* data = static_cast<CallbackData*>(user);
+  const Model& model = *data->model;
+  const int flag = model.jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, cj, data->jacobianValues.data());
+  if (flag != 0) return flag;
+  const int* starts = model.jacobianColumnStarts();
+  const int* rows = model.jacobianRows();
+  const auto columns = static_cast<sunindextype>(model.size());
+  if (SUNMatGetID(J) == SUNMATRIX_DENSE) {
+    SUNMatZero(J);
+    for (sunindextype j = 0; j < columns; ++j) {
+      double* column = SUNDenseMatrix_Column(J, j);
+      for (int k = starts[j]; k < starts[j + 1]; ++k) column[rows[k]] = data->jacobianValues[static_cast<std::size_t>(k)];
+    }
+    return 0;
+  }
+  sunindextype* pointers = SUNSparseMatrix_IndexPointers(J);
+  sunindextype* indices = SUNSparseMatrix_IndexValues(J);
+  double* values = SUNSparseMatrix_Data(J);
+  for (sunindextype j = 0; j <= columns; ++j) pointers[j] = starts[j];
+  for (std::size_t k = 0; k < data->jacobianValues.size(); ++k) {
+    indices[k] = rows[k];
+    values[k] = data->jacobianValues[k];
+  }
+  return 0;
 }
 
 class SimulationRun {
@@ -170,22 +201,31 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
 
   const auto size = static_cast<sunindextype>(n);
   const bool dense = n <= options_.denseLimit;
-  jacobian_ = std::make_unique<DifferenceJacobian>(
-      dense ? DifferenceJacobian::Storage::Dense : DifferenceJacobian::Storage::Sparse, model_, p_.data(),
-      options_.startTime, y, yp, &data_.residualEvaluations);
-  data_.jacobian = jacobian_.get();
+  const bool analytic = model_.hasJacobian() && !options_.differenceJacobian;
+  std::size_t nonZeros = model_.jacobianNonZeros();
+  std::string jacobianKind = "analytic Jacobian";
+  if (analytic) {
+    data_.jacobianValues.assign(nonZeros, 0.0);
+  } else {
+    jacobian_ = std::make_unique<DifferenceJacobian>(
+        dense ? DifferenceJacobian::Storage::Dense : DifferenceJacobian::Storage::Sparse, model_, p_.data(),
+        options_.startTime, y, yp, &data_.residualEvaluations);
+    data_.jacobian = jacobian_.get();
+    nonZeros = jacobian_->nonZeros();
+    jacobianKind = "difference Jacobian, " + std::to_string(jacobian_->colors()) + " colors";
+  }
   if (dense) {
     SUNMatrix matrix = SUNDenseMatrix(size, size, session_.context());
     session_.attachLinearSolver(matrix, SUNLinSol_Dense(session_.y, matrix, session_.context()));
-    statistics.linearSolver = "dense";
+    statistics.linearSolver = "dense (" + jacobianKind + ")";
   } else {
-    SUNMatrix matrix = SUNSparseMatrix(size, size, static_cast<sunindextype>(jacobian_->nonZeros()), CSC_MAT,
+    // KLU needs at least one entry per column to factor: a Jacobian without entries is singular anyway.
+    SUNMatrix matrix = SUNSparseMatrix(size, size, static_cast<sunindextype>(std::max<std::size_t>(1, nonZeros)), CSC_MAT,
                                        session_.context());
     session_.attachLinearSolver(matrix, SUNLinSol_KLU(session_.y, matrix, session_.context()));
-    statistics.linearSolver = "KLU (" + std::to_string(jacobian_->nonZeros()) + " nonzeros, " +
-                              std::to_string(jacobian_->colors()) + " colors)";
+    statistics.linearSolver = "KLU (" + std::to_string(nonZeros) + " nonzeros, " + jacobianKind + ")";
   }
-  session_.check(IDASetJacFn(ida, jacobianCallback), "IDASetJacFn");
+  session_.check(IDASetJacFn(ida, analytic ? analyticJacobianCallback : jacobianCallback), "IDASetJacFn");
   if (!roots_.empty()) session_.check(IDARootInit(ida, static_cast<int>(roots_.size()), rootCallback), "IDARootInit");
 }
 

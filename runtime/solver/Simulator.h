@@ -7,9 +7,11 @@
 //   1. IDA set-up: IDAInit, tolerances, IDASetId from Model::differentialIds, IDASetSuppressAlg
 //      (algebraic unknowns out of the error test, as idaSlCrank_dns does for index-2 mechanics;
 //      an option, on by default), max step, IDASetStopTime(stop) so the model is never evaluated
-//      beyond the stop time, and a linear solver: dense LU up to `denseLimit` unknowns, KLU with
-//      a probed sparsity pattern above, the Jacobian by DifferenceJacobian for both (colored for
-//      KLU). A model without unknowns skips IDA and only tabulates its outputs.
+//      beyond the stop time, and a linear solver: dense LU up to `denseLimit` unknowns, KLU
+//      above. The Jacobian is the model's own (generated from the symbolic core); for models
+//      without one, or with SimulationOptions::differenceJacobian, DifferenceJacobian's (a probed
+//      sparsity pattern, colored for KLU). A model without unknowns skips IDA and advances from
+//      event to event.
 //   2. Consistent initialization: IDACalcIC(IDA_YA_YDP_INIT) computes the algebraic unknowns and
 //      the derivatives of the states from the start values, retried with a closer tout1 if it
 //      fails. A final failure names the residual rows that stay largest, by equationSource.
@@ -45,6 +47,8 @@ struct SimulationOptions {
   // index reduction, but it is what makes the index-reduced pendulum work (Simulator.cpp).
   bool suppressAlgebraic = true;
   std::size_t denseLimit = 50;      // dense LU up to this many unknowns, KLU above
+  // Difference the residual even when the model has its own Jacobian (Model::hasJacobian).
+  bool differenceJacobian = false;
 
   bool IsValid(std::string* error) const;
 };

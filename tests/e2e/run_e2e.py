@@ -260,9 +260,28 @@ def contradictory_starts(vmtc, tmp):
     return 1
 
 
+def jacobians(vmtc, tmp):
+    # Reference: central differences of each model's own residual (runtime/solver/JacobianCheck.h),
+    # an independent computation of the analytic Jacobian that vmtc generates from the symbolic
+    # core; every model of tests/e2e and tests/e2e/library, at perturbed start values.
+    count = 0
+    for directory in (HERE, os.path.join(HERE, "library")):
+        for name in sorted(os.listdir(directory)):
+            if not name.endswith(".mo"):
+                continue
+            model = name[:-3]
+            command = [vmtc, "simulate", os.path.join(directory, name), "-m", model, "--check-jacobian"]
+            run = subprocess.run(command, capture_output=True, text=True, timeout=600)
+            if run.returncode != 0 or "Jacobian check passed" not in run.stdout:
+                sys.exit(f"{model}: {run.stdout}{run.stderr}")
+            count += 1
+    return count
+
+
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
-         "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts}
+         "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
+         "jacobians": jacobians}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]

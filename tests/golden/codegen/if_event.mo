@@ -144,6 +144,23 @@ end IfEvent;
 //     r[0] = t6;  // der(x) = if x < 1 then 1 else 0
 //     return 0;
 //   }
+//   bool hasJacobian() const override { return true; }
+//   std::size_t jacobianNonZeros() const override { return 1; }
+//   const int* jacobianColumnStarts() const override {
+//     static constexpr int kStarts[] = {0, 1};
+//     return kStarts;
+//   }
+//   const int* jacobianRows() const override {
+//     static constexpr int kRows[] = {0, };
+//     return kRows;
+//   }
+//   int jacobian(double t, const double* y, const double* yp, const double* p, double cj, double* values) const override {
+//     (void)t; (void)y; (void)yp; (void)p; (void)cj; (void)values;
+//     double* w = work_;
+//     locals(t, y, yp, p, w);
+//     values[0] = 0.0 + cj * 1.0;  // d r0 / d y0
+//     return 0;
+//   }
 //   const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }
 //   std::size_t outputCount() const override { return 2; }
 //   const OutputInfo* outputInfo() const override { return kOutputs; }
