@@ -28,6 +28,7 @@ add_library(vmtfrontend STATIC
   initialization/Initialization.cpp
   structure/StructuralAnalysis.cpp
   codegen/CodeGen.cpp
+  codegen/LoopRolling.cpp
   ${BISON_ModelicaParser_OUTPUTS}
   ${FLEX_ModelicaLexer_OUTPUTS}
 )

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "codegen/LoopRolling.h"
 #include "flat/Printer.h"
 
 namespace vmt::codegen {
@@ -65,7 +66,9 @@ class Generator {
     parameters(out);
     out << "  std::size_t size() const override { return " << slots_ << "; }\n";
     out << "  void differentialIds(double* id) const override {\n";
-    for (int i = 0; i < slots_; ++i) out << "    id[" << i << "] = " << (i < states_ ? "1.0" : "0.0") << ";\n";
+    RowWriter ids;
+    for (int i = 0; i < slots_; ++i) ids.add({{"id[" + std::to_string(i) + "] = " + (i < states_ ? "1.0;" : "0.0;")}, ""});
+    ids.write(out, "    ");
     out << "  }\n";
     startValues(out);
     initialConditions(out);
@@ -349,11 +352,13 @@ class Generator {
     }
     out << "  void parameters(double* p, const bool* overridden) const override {\n";
     if (d_.parameters.empty()) out << "    (void)p;\n    (void)overridden;\n";
+    RowWriter rows;
     for (int i : order) {
       const auto& parameter = d_.parameters[static_cast<std::size_t>(i)];
       std::string value = parameter.binding == dae::kNoNode ? "0.0" : inlineExpression(parameter.binding);
-      out << "    if (!overridden[" << i << "]) p[" << i << "] = " << value << ";  // " << parameter.name << '\n';
+      rows.add({{"if (!overridden[" + std::to_string(i) + "]) p[" + std::to_string(i) + "] = " + value + ";"}, parameter.name});
     }
+    rows.write(out, "    ");
     out << "  }\n";
   }
 
@@ -405,6 +410,7 @@ class Generator {
 
   void startValues(std::ostream& out) const {
     out << "  void startValues(const double* p, double* y, double* yp) const override {\n    (void)p;\n";
+    RowWriter rows;
     for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
       int slot = ySlot_[u];
       if (slot < 0) continue;
@@ -418,8 +424,9 @@ class Generator {
         d_.graph.variables(var.start, [&](std::uint32_t, std::uint32_t) { constant = false; });
         if (constant) value = inlineExpression(var.start);
       }
-      out << "    y[" << slot << "] = " << value << ";  // " << d_.variableName(node.variable, node.order) << '\n';
+      rows.add({{"y[" + std::to_string(slot) + "] = " + value + ";"}, d_.variableName(node.variable, node.order)});
     }
+    rows.write(out, "    ");
     out << "    for (std::size_t i = 0; i < " << slots_ << "; ++i) yp[i] = 0.0;\n  }\n";
   }
 
@@ -435,11 +442,18 @@ class Generator {
   // Emits `target = value;` for each assignment, computing every interior node once as a
   // numbered temporary, in node order (children first) and only before its first use.
   void statements(std::ostream& out, const std::vector<Assignment>& assignments, const std::string& indent = "    ") const {
-    std::set<NodeId> emitted;
     std::map<NodeId, std::string> token;
-    auto tokenOf = [&](NodeId id) { return isLeaf(id) ? leafToken(id) : token.at(id); };
+    std::map<NodeId, std::size_t> definedIn;  // temporary -> the row that computes it
+    std::vector<Row> rows;
     for (const Assignment& assignment : assignments) {
       if (assignment.span.valid()) where_ = assignment.span;
+      Row row;
+      row.comment = assignment.comment;
+      auto tokenOf = [&](NodeId id) {
+        if (isLeaf(id)) return leafToken(id);
+        if (std::size_t owner = definedIn.at(id); owner != rows.size()) rows[owner].rollable = row.rollable = false;
+        return token.at(id);
+      };
       std::set<NodeId> needed;
       std::vector<NodeId> stack{assignment.value};
       if (assignment.subtracted != dae::kNoNode) stack.push_back(assignment.subtracted);
@@ -447,7 +461,7 @@ class Generator {
       while (!stack.empty()) {
         NodeId id = stack.back();
         stack.pop_back();
-        if (isLeaf(id) || emitted.count(id) || !needed.insert(id).second) continue;
+        if (isLeaf(id) || token.count(id) || !needed.insert(id).second) continue;
         for (NodeId c : d_.graph.node(id).args) stack.push_back(c);
       }
       for (NodeId id : needed) {
@@ -455,15 +469,19 @@ class Generator {
         std::vector<std::string> children;
         for (NodeId c : n.args) children.push_back(tokenOf(c));
         std::string name = "t" + std::to_string(id);
-        out << indent << "const double " << name << " = " << operation(n, children) << ";\n";
+        row.lines.push_back("const double " + name + " = " + operation(n, children) + ";");
         token[id] = name;
-        emitted.insert(id);
+        definedIn[id] = rows.size();
       }
-      out << indent << assignment.target << " = " << tokenOf(assignment.value);
-      if (assignment.subtracted != dae::kNoNode) out << " - " << tokenOf(assignment.subtracted);
-      if (assignment.timesCj != dae::kNoNode) out << " + cj * " << tokenOf(assignment.timesCj);
-      out << ";  // " << assignment.comment << '\n';
+      std::string line = assignment.target + " = " + tokenOf(assignment.value);
+      if (assignment.subtracted != dae::kNoNode) line += " - " + tokenOf(assignment.subtracted);
+      if (assignment.timesCj != dae::kNoNode) line += " + cj * " + tokenOf(assignment.timesCj);
+      row.lines.push_back(line + ";");
+      rows.push_back(std::move(row));
     }
+    RowWriter writer;
+    for (Row& row : rows) writer.add(std::move(row));
+    writer.write(out, indent);
   }
 
   void locals(std::ostream& out) const {
@@ -796,10 +814,10 @@ class Generator {
       auto entry = [&](int slot) -> std::pair<NodeId, NodeId>& {
         return entries.try_emplace(slot, dae::kNoNode, dae::kNoNode).first->second;
       };
-      g_.variables(row, [&](std::uint32_t v, std::uint32_t order) {
-        if (auto it = ySlotOf.find({v, order}); it != ySlotOf.end()) entry(it->second).first = g_.partial(row, v, order);
-        if (auto it = ypSlotOf.find({v, order}); it != ypSlotOf.end()) entry(it->second).second = g_.partial(row, v, order);
-      });
+      for (const auto& [variable, derivative] : g_.gradient(row)) {
+        if (auto it = ySlotOf.find(variable); it != ySlotOf.end()) entry(it->second).first = derivative;
+        if (auto it = ypSlotOf.find(variable); it != ypSlotOf.end()) entry(it->second).second = derivative;
+      }
       auto absent = [&](NodeId d) { return d == dae::kNoNode || g_.isConstant(d, 0); };
       for (const auto& [slot, derivatives] : entries) {
         if (absent(derivatives.first) && absent(derivatives.second)) continue;
@@ -834,13 +852,13 @@ class Generator {
   void outputs(std::ostream& out) const {
     out << "  void outputs(double t, const double* y, const double* yp, const double* p, double* out) const override {\n"
         << "    double* w = work_;\n    locals(t, y, yp, p, w);\n";
+    RowWriter rows;
     for (std::uint32_t v = 0; v < d_.variables.size(); ++v) {
-      if (a_.aliases.value[v] != dae::kNoNode) {
-        out << "    out[" << v << "] = " << inlineExpression(a_.aliases.value[v]) << ";  // " << d_.variables[v].name << '\n';
-      } else if (a_.aliases.representative[v] == v) {
-        out << "    out[" << v << "] = " << variableToken(v, 0) << ";  // " << d_.variables[v].name << '\n';
-      }
+      const std::string target = "out[" + std::to_string(v) + "] = ";
+      if (a_.aliases.value[v] != dae::kNoNode) rows.add({{target + inlineExpression(a_.aliases.value[v]) + ";"}, d_.variables[v].name});
+      else if (a_.aliases.representative[v] == v) rows.add({{target + variableToken(v, 0) + ";"}, d_.variables[v].name});
     }
+    rows.write(out, "    ");
     out << "  }\n";
   }
 

@@ -1,11 +1,12 @@
 #include "symbolic/ExpressionGraph.h"
 
-#include "flat/Printer.h"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <map>
 #include <set>
+
+#include "flat/Printer.h"
 
 namespace vmt::symbolic {
 
@@ -193,9 +194,32 @@ NodeId ExpressionGraph::ifThenElse(NodeId condition, NodeId a, NodeId b) {
   return intern(std::move(n));
 }
 
-NodeId ExpressionGraph::relation(Op op, NodeId a, NodeId b) { return intern(binaryNode(op, a, b)); }
-NodeId ExpressionGraph::logical(Op op, NodeId a, NodeId b) { return intern(binaryNode(op, a, b)); }
+// Relations and logic of constants fold (Boolean true is 1), so that a binding such as
+// if i == j then 2 else 0, unrolled for each element, becomes its value.
+NodeId ExpressionGraph::relation(Op op, NodeId a, NodeId b) {
+  if (nodes_[a].op == Op::Constant && nodes_[b].op == Op::Constant) {
+    const double x = nodes_[a].value, y = nodes_[b].value;
+    switch (op) {
+      case Op::Less: return constant(x < y ? 1 : 0);
+      case Op::LessEq: return constant(x <= y ? 1 : 0);
+      case Op::Greater: return constant(x > y ? 1 : 0);
+      case Op::GreaterEq: return constant(x >= y ? 1 : 0);
+      case Op::Equal: return constant(x == y ? 1 : 0);
+      case Op::NotEqual: return constant(x != y ? 1 : 0);
+      default: break;
+    }
+  }
+  return intern(binaryNode(op, a, b));
+}
+NodeId ExpressionGraph::logical(Op op, NodeId a, NodeId b) {
+  if (nodes_[a].op == Op::Constant && nodes_[b].op == Op::Constant) {
+    const bool x = nodes_[a].value != 0, y = nodes_[b].value != 0;
+    return constant((op == Op::And ? x && y : x || y) ? 1 : 0);
+  }
+  return intern(binaryNode(op, a, b));
+}
 NodeId ExpressionGraph::logicalNot(NodeId a) {
+  if (nodes_[a].op == Op::Constant) return constant(nodes_[a].value != 0 ? 0 : 1);
   Node n;
   n.op = Op::Not;
   n.args = {a};
@@ -334,6 +358,76 @@ NodeId ExpressionGraph::partial(NodeId id, std::uint32_t index, std::uint32_t or
   }
   partials_[key] = result;
   return result;
+}
+
+std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, NodeId>> ExpressionGraph::gradient(NodeId root) {
+  // Post-order of the DAG below root: children before parents.
+  std::vector<NodeId> order;
+  std::unordered_map<NodeId, NodeId> adjoint;
+  std::vector<std::pair<NodeId, std::size_t>> stack{{root, 0}};
+  adjoint.emplace(root, constant(1));
+  std::unordered_map<NodeId, char> visited{{root, 1}};
+  while (!stack.empty()) {
+    auto& [id, next] = stack.back();
+    const Node& n = nodes_[id];
+    if (next < n.args.size()) {
+      NodeId child = n.args[next++];
+      if (visited.emplace(child, 1).second) stack.push_back({child, 0});
+      continue;
+    }
+    order.push_back(id);
+    stack.pop_back();
+  }
+  auto accumulate = [&](NodeId target, NodeId contribution) {
+    if (isConstant(contribution, 0)) return;
+    auto [it, added] = adjoint.emplace(target, contribution);
+    if (!added) it->second = add(it->second, contribution);
+  };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> result;
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const NodeId id = *it;
+    auto found = adjoint.find(id);
+    if (found == adjoint.end()) continue;
+    const NodeId a = found->second;
+    const Node n = nodes_[id];
+    switch (n.op) {
+      case Op::Variable: {
+        auto [entry, added] = result.emplace(std::make_pair(n.index, n.order), a);
+        if (!added) entry->second = add(entry->second, a);
+        break;
+      }
+      case Op::Add: accumulate(n.args[0], a); accumulate(n.args[1], a); break;
+      case Op::Sub: accumulate(n.args[0], a); accumulate(n.args[1], neg(a)); break;
+      case Op::Neg: accumulate(n.args[0], neg(a)); break;
+      case Op::Mul: accumulate(n.args[0], mul(a, n.args[1])); accumulate(n.args[1], mul(a, n.args[0])); break;
+      case Op::Div:
+        accumulate(n.args[0], div(a, n.args[1]));
+        accumulate(n.args[1], neg(div(mul(a, id), n.args[1])));
+        break;
+      case Op::Pow: {
+        const NodeId base = n.args[0], exponent = n.args[1];
+        accumulate(base, mul(a, mul(exponent, pow(base, sub(exponent, constant(1))))));
+        if (nodes_[exponent].op != Op::Constant) accumulate(exponent, mul(a, mul(id, call(Log, {base}))));
+        break;
+      }
+      case Op::If:
+        accumulate(n.args[1], ifThenElse(n.args[0], a, constant(0)));
+        accumulate(n.args[2], ifThenElse(n.args[0], constant(0), a));
+        break;
+      case Op::Call: {
+        std::vector<NodeId> distinct;
+        for (NodeId arg : n.args) {
+          if (std::find(distinct.begin(), distinct.end(), arg) == distinct.end()) distinct.push_back(arg);
+        }
+        for (NodeId arg : distinct)
+          accumulate(arg, mul(a, callDerivative(n, [&](NodeId x) { return constant(x == arg ? 1 : 0); })));
+        break;
+      }
+      default: break;  // constants, parameters, time; relations and logic are piecewise constant
+    }
+  }
+  std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, NodeId>> gradient(result.begin(), result.end());
+  return gradient;
 }
 
 NodeId ExpressionGraph::substitute(NodeId root, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement,

@@ -82,6 +82,11 @@ class ExpressionGraph {
   // Partial derivative with respect to Variable(index, order).
   NodeId partial(NodeId id, std::uint32_t index, std::uint32_t order);
 
+  // Every first partial derivative of `root` at once, by reverse accumulation over its DAG (one
+  // sweep, instead of one forward pass per variable): (index, order) -> d root / d Variable(index,
+  // order), for the variables root contains. Same rules as partial().
+  std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, NodeId>> gradient(NodeId root);
+
   // Rebuilds `id` with every Variable(index, order) replaced by replacement(index, order)
   // (which returns variable(index, order) to keep it), simplifying on the way. With
   // `insidePre` false, arguments of pre() are kept: pre(v) is the value before an event, a
