@@ -12,6 +12,7 @@ add_library(vmtrt STATIC
   DifferenceJacobian.cpp
   InitialSystem.cpp
   JacobianCheck.cpp
+  NameTable.cpp
   Simulator.cpp
   OutputSelection.cpp
   MatWriter.cpp
