@@ -278,10 +278,28 @@ def jacobians(vmtc, tmp):
     return count
 
 
+def dense_matrix(vmtc, tmp):
+    # Reference: the exact solution of the linear system z' = A z, z = (q, v), A = [[0, I], [-K, 0]],
+    # z(t) = expm(A t) z(0) (scipy.linalg.expm), with K and the start values of DenseMatrix.mo.
+    import numpy
+    from scipy.linalg import expm
+    n = 60
+    K = numpy.array([[2.0 + i / n if i == j else -1.0 / n for j in range(1, n + 1)] for i in range(1, n + 1)])
+    A = numpy.block([[numpy.zeros((n, n)), numpy.eye(n)], [-K, numpy.zeros((n, n))]])
+    z0 = numpy.concatenate([[0.01 * i / n for i in range(1, n + 1)], numpy.zeros(n)])
+    rows = simulate(vmtc, "DenseMatrix", os.path.join(tmp, "dense.csv"))
+    for r in rows:
+        z = expm(A * r["time"]) @ z0
+        for i in (1, n // 2, n):
+            check(f"q[{i}]({r['time']})", r[f"q[{i}]"], z[i - 1], 1e-8)
+            check(f"v[{i}]({r['time']})", r[f"v[{i}]"], z[n + i - 1], 1e-8)
+    return len(rows)
+
+
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
-         "jacobians": jacobians}
+         "jacobians": jacobians, "dense_matrix": dense_matrix}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]
