@@ -27,7 +27,9 @@ add_library(vmtfrontend STATIC
   blt/Blt.cpp
   initialization/Initialization.cpp
   structure/StructuralAnalysis.cpp
+  codegen/Builtins.cpp
   codegen/CodeGen.cpp
+  codegen/Functions.cpp
   codegen/LoopRolling.cpp
   ${BISON_ModelicaParser_OUTPUTS}
   ${FLEX_ModelicaLexer_OUTPUTS}

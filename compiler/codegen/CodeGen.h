@@ -7,14 +7,13 @@
 // temporary in node order (the expression graph is topologically sorted by construction), so
 // differentiated equations do not blow up the source.
 //
-// Not generated yet (reported as U002 instead): when-equations, sample(), events in general, and
-// calls of user functions; relations inside if-expressions are evaluated without zero-crossing
-// detection.
+// Not generated yet (reported as U002 instead): see docs/architecture.md (codegen and runtime).
 #pragma once
 
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "flat/FlatModel.h"
 #include "structure/StructuralAnalysis.h"
@@ -23,8 +22,13 @@ namespace vmt::codegen {
 
 // Returns the C++ source, or nullopt with errors in `sink`. `location` renders a span as
 // "file.mo:line" for the equation-source table.
+struct GeneratedCode {
+  std::string source;
+  std::vector<std::string> linkFlags;  // from the Library annotations of external functions
+};
+
 // The analysis is not const: the Jacobian's derivatives are added to its expression graph.
-std::optional<std::string> generate(const flat::FlatModel& model, structure::StructuralAnalysis& analysis,
+std::optional<GeneratedCode> generate(const flat::FlatModel& model, structure::StructuralAnalysis& analysis,
                                     const std::function<std::string(const Span&)>& location, DiagnosticSink& sink);
 
 }  // namespace vmt::codegen

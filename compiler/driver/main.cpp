@@ -111,9 +111,9 @@ int runDump(const Options& options, const std::string& what) {
   auto analysis = vmt::structure::analyze(*model, sink, what == "cpp" ? "init" : what);
   if (!analysis) return report(sink, sources, 1);
   if (what == "cpp") {
-    auto source = vmt::codegen::generate(*model, *analysis, spanLocation(sources), sink);
-    if (!source) return report(sink, sources, 1);
-    std::cout << *source;
+    auto generated = vmt::codegen::generate(*model, *analysis, spanLocation(sources), sink);
+    if (!generated) return report(sink, sources, 1);
+    std::cout << generated->source;
     return report(sink, sources, 0);
   }
   vmt::structure::dump(std::cout, *analysis, what);
@@ -149,19 +149,22 @@ std::string buildModel(const Options& options) {
   if (!model || sink.hasErrors()) return report(sink, sources, 1), "";
   auto analysis = vmt::structure::analyze(*model, sink);
   if (!analysis) return report(sink, sources, 1), "";
-  auto source = vmt::codegen::generate(*model, *analysis, spanLocation(sources), sink);
-  if (!source) return report(sink, sources, 1), "";
+  auto generated = vmt::codegen::generate(*model, *analysis, spanLocation(sources), sink);
+  if (!generated) return report(sink, sources, 1), "";
   report(sink, sources, 0);
+  const std::string& source = generated->source;
 
   std::string compile = std::string(VMT_CXX) + " -std=c++20 -O2 -I" + shellQuote(VMT_RUNTIME_INCLUDE_DIR);
-  std::string link = std::string(VMT_RUNTIME_LINK);
+  std::string libraries;
+  for (const std::string& flag : generated->linkFlags) libraries += " " + shellQuote(flag);
+  std::string link = libraries + " " + std::string(VMT_RUNTIME_LINK);
   std::ostringstream hash;
   // The runtime library's size and time stamp are in the key too: a rebuilt runtime relinks.
   std::string runtime = VMT_RUNTIME_LIBRARY;
   std::error_code ignored;
   std::string runtimeStamp = std::to_string(std::filesystem::file_size(runtime, ignored)) + ":" +
                              std::to_string(std::filesystem::last_write_time(runtime, ignored).time_since_epoch().count());
-  hash << std::hex << std::setw(16) << std::setfill('0') << std::hash<std::string>{}(*source + compile + link + runtimeStamp);
+  hash << std::hex << std::setw(16) << std::setfill('0') << std::hash<std::string>{}(source + compile + link + runtimeStamp);
   std::filesystem::path dir = cacheDirectory() / hash.str();
   std::filesystem::path exe = dir / "model";
   if (std::filesystem::exists(exe)) return exe.string();
@@ -172,16 +175,27 @@ std::string buildModel(const Options& options) {
               << "\nhelp: set VMT_CACHE_DIR to a writable directory\n";
     return "";
   }
-  std::ofstream(dir / "model.cpp") << *source;
-  std::filesystem::path temporary = dir / ("model.tmp." + std::to_string(getpid()));
-  std::string command = compile + " " + shellQuote((dir / "model.cpp").string()) + " -o " + shellQuote(temporary.string()) + " " + link +
-                        " > " + shellQuote((dir / "compile.log").string()) + " 2>&1";
+  // Per-process names until the end, so that two builds of one model cannot mix their files.
+  const std::string process = std::to_string(getpid());
+  const std::filesystem::path cpp = dir / ("model." + process + ".cpp"), log = dir / ("compile." + process + ".log");
+  std::ofstream(cpp) << source;
+  std::filesystem::path temporary = dir / ("model.tmp." + process);
+  std::string command = compile + " " + shellQuote(cpp.string()) + " -o " + shellQuote(temporary.string()) + " " + link + " > " +
+                        shellQuote(log.string()) + " 2>&1";
   if (std::system(command.c_str()) != 0) {
-    std::ifstream log(dir / "compile.log");
-    std::cerr << "vmtc: internal error[D021]: the C++ compiler rejected the generated model\n" << log.rdbuf()
-              << "help: the generated source is " << (dir / "model.cpp") << "; please report this with the model\n";
+    std::ifstream text(log);
+    if (!generated->linkFlags.empty()) {
+      std::cerr << "vmtc: error[D023]: the generated model does not compile or link with the libraries of its external functions ("
+                << libraries.substr(1) << ")\n" << text.rdbuf()
+                << "help: check the Library and LibraryDirectory annotations; the generated source is " << cpp << '\n';
+    } else {
+      std::cerr << "vmtc: internal error[D021]: the C++ compiler rejected the generated model\n" << text.rdbuf()
+                << "help: the generated source is " << cpp << "; please report this with the model\n";
+    }
     return "";
   }
+  std::filesystem::rename(cpp, dir / "model.cpp", error);
+  std::filesystem::rename(log, dir / "compile.log", error);
   std::filesystem::rename(temporary, exe, error);
   return exe.string();
 }

@@ -352,6 +352,11 @@ NodeId ExpressionGraph::partial(NodeId id, std::uint32_t index, std::uint32_t or
     default: {
       Chain chain{*this, [&](NodeId a) { return partial(a, index, order); }};
       result = chain.apply(id, n, [&](const Node& c, NodeId) {
+        // A call whose arguments do not contain the variable does not depend on it, even when
+        // its function (a user function) has no known derivative.
+        const bool independent =
+            std::all_of(c.args.begin(), c.args.end(), [&](NodeId a) { return isConstant(partial(a, index, order), 0); });
+        if (independent) return constant(0);
         return callDerivative(c, [&](NodeId a) { return partial(a, index, order); });
       });
     }
@@ -417,7 +422,10 @@ std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, NodeId>> Expressi
       case Op::Call: {
         std::vector<NodeId> distinct;
         for (NodeId arg : n.args) {
-          if (std::find(distinct.begin(), distinct.end(), arg) == distinct.end()) distinct.push_back(arg);
+          bool variable = false;
+          variables(arg, [&](std::uint32_t, std::uint32_t) { variable = true; });
+          // Arguments free of variables take no adjoint: a user function of time alone needs no derivative.
+          if (variable && std::find(distinct.begin(), distinct.end(), arg) == distinct.end()) distinct.push_back(arg);
         }
         for (NodeId arg : distinct)
           accumulate(arg, mul(a, callDerivative(n, [&](NodeId x) { return constant(x == arg ? 1 : 0); })));

@@ -11,8 +11,7 @@ JacobianCheckResult checkJacobian(const Model& model, const double* p, double t)
   JacobianCheckResult result;
   const std::size_t n = model.size();
   if (!model.hasJacobian()) {
-    result.report = "the model has no analytic Jacobian";
-    result.passed = false;
+    result.report = "the model has no analytic Jacobian (the runtime differences its residual): nothing to check";
     return result;
   }
   std::vector<double> y(n), yp(n);

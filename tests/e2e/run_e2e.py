@@ -260,6 +260,9 @@ def contradictory_starts(vmtc, tmp):
     return 1
 
 
+NO_JACOBIAN = {"UserFunctions"}
+
+
 def jacobians(vmtc, tmp):
     # Reference: central differences of each model's own residual (runtime/solver/JacobianCheck.h),
     # an independent computation of the analytic Jacobian that vmtc generates from the symbolic
@@ -272,7 +275,9 @@ def jacobians(vmtc, tmp):
             model = name[:-3]
             command = [vmtc, "simulate", os.path.join(directory, name), "-m", model, "--check-jacobian"]
             run = subprocess.run(command, capture_output=True, text=True, timeout=600)
-            if run.returncode != 0 or "Jacobian check passed" not in run.stdout:
+            # Models calling user functions have no analytic Jacobian (no derivatives of functions yet).
+            expected = "no analytic Jacobian" if model in NO_JACOBIAN else "Jacobian check passed"
+            if run.returncode != 0 or expected not in run.stdout:
                 sys.exit(f"{model}: {run.stdout}{run.stderr}")
             count += 1
     return count
@@ -296,10 +301,26 @@ def dense_matrix(vmtc, tmp):
     return len(rows)
 
 
+def user_functions(vmtc, tmp):
+    # Reference: x' = exp(-t) |-2| / 2 with x(0) = 0 gives x = 1 - exp(-t); z' = -z/2, z(0) = 1
+    # gives z = exp(-t/2); y is the Taylor sum
+    # of exp(-t) to 20 terms, summed here independently; the Collatz iteration from 27 takes 111
+    # steps (OEIS A006577, a(27) = 111).
+    rows = simulate(vmtc, "UserFunctions", os.path.join(tmp, "functions.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"x({t})", r["x"], 1 - math.exp(-t), 1e-7)
+        check(f"z({t})", r["z"], math.exp(-t / 2), 1e-7)
+        check(f"y({t})", r["y"], sum((-t) ** i / math.factorial(i) for i in range(21)), 1e-12)
+        check(f"collatz({t})", r["collatz"], 111, 0)
+    return len(rows)
+
+
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
-         "jacobians": jacobians, "dense_matrix": dense_matrix}
+         "jacobians": jacobians, "dense_matrix": dense_matrix,
+         "user_functions": user_functions}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]

@@ -1,0 +1,301 @@
+#include "codegen/Functions.h"
+
+#include <algorithm>
+
+#include "codegen/Builtins.h"
+#include "flat/Printer.h"
+#include "symbolic/ExpressionGraph.h"
+
+namespace vmt::codegen {
+
+namespace {
+
+using ast::Expr;
+using ast::ExprKind;
+
+std::string number(double v) {
+  std::string text = flat::formatReal(v);
+  return v < 0 ? "(" + text + ")" : text;
+}
+
+bool scalar(const flat::Variable& v) { return v.dimensions.empty() && v.dimensionExpressions.empty(); }
+
+bool integral(const flat::Variable& v) { return v.typeName == "Integer" || v.typeName == "Boolean"; }
+
+}  // namespace
+
+// The names visible in a function body and their C++ spelling.
+struct FunctionWriter::Scope {
+  const flat::Function* function = nullptr;
+  std::map<std::string, std::string> names;
+};
+
+FunctionWriter::FunctionWriter(const flat::FlatModel& model) {
+  for (const auto& f : model.functions) functions_.emplace(f.name, &f);
+}
+
+const flat::Function& FunctionWriter::function(const std::string& name) const {
+  auto it = functions_.find(name);
+  if (it == functions_.end()) throw UnsupportedFunction{"the function '" + name + "' (not found in the flat model)"};
+  return *it->second;
+}
+
+std::string FunctionWriter::identifier(const std::string& name) const {
+  std::string id = "fn_";
+  for (char c : name) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return id;
+}
+
+std::string FunctionWriter::call(const std::string& name, const std::vector<std::string>& arguments) {
+  const flat::Function& f = function(name);
+  if (!defined_.count(name)) {
+    defined_.insert(name);
+    if (f.external) defineExternal(f);
+    else define(f);
+  }
+  if (arguments.size() > f.inputs.size())
+    throw UnsupportedFunction{"the call of '" + name + "' with " + std::to_string(arguments.size()) + " arguments for " +
+                              std::to_string(f.inputs.size()) + " inputs"};
+  std::string callee = identifier(name);
+  if (arguments.size() < f.inputs.size()) {
+    wrapper(f, arguments.size());
+    callee += "_" + std::to_string(arguments.size());
+  }
+  std::string text = callee + "(";
+  for (std::size_t i = 0; i < arguments.size(); ++i) text += (i ? ", " : "") + arguments[i];
+  return text + ")";
+}
+
+// fn_f_k(first k inputs): the remaining inputs from their default bindings, in order.
+void FunctionWriter::wrapper(const flat::Function& f, std::size_t arity) {
+  if (!wrappers_.insert({f.name, arity}).second) return;
+  Scope scope{&f, {}};
+  std::string parameters, body, arguments;
+  for (std::size_t i = 0; i < f.inputs.size(); ++i) {
+    const auto& input = f.inputs[i];
+    const std::string name = "v_" + input.name;
+    if (i < arity) {
+      parameters += std::string(parameters.empty() ? "" : ", ") + "double " + name;
+    } else {
+      if (!input.binding) throw UnsupportedFunction{"a call of '" + f.name + "' without a value for its input '" + input.name + "'"};
+      body += "  const double " + name + " = " + expression(*input.binding, scope) + ";\n";
+    }
+    scope.names[input.name] = name;
+    arguments += std::string(arguments.empty() ? "" : ", ") + name;
+  }
+  const std::string callee = identifier(f.name) + "_" + std::to_string(arity);
+  declarations_.push_back("double " + callee + "(" + parameters + ");");
+  definitions_.push_back("double " + callee + "(" + parameters + ") {\n" + body + "  return " + identifier(f.name) + "(" + arguments +
+                         ");\n}\n");
+}
+
+void FunctionWriter::define(const flat::Function& f) {
+  if (f.outputs.size() != 1 || !scalar(f.outputs[0]))
+    throw UnsupportedFunction{"the function '" + f.name + "' (only functions with one scalar output are generated)"};
+  Scope scope{&f, {}};
+  std::string parameters;
+  for (const auto& input : f.inputs) {
+    if (!scalar(input)) throw UnsupportedFunction{"the array input '" + input.name + "' of function '" + f.name + "'"};
+    parameters += std::string(parameters.empty() ? "" : ", ") + "double v_" + input.name;
+    scope.names[input.name] = "v_" + input.name;
+  }
+  std::string body;
+  for (const auto* list : {&f.outputs, &f.locals}) {
+    for (const auto& v : *list) {
+      if (!scalar(v)) throw UnsupportedFunction{"the array variable '" + v.name + "' of function '" + f.name + "'"};
+      scope.names[v.name] = "v_" + v.name;
+    }
+  }
+  // Outputs and protected variables in declaration order, with their bindings.
+  for (const auto* list : {&f.outputs, &f.locals}) {
+    for (const auto& v : *list) body += "  double v_" + v.name + " = " + (v.binding ? expression(*v.binding, scope) : "0.0") + ";\n";
+  }
+  for (const auto& algorithm : f.algorithms) statements(algorithm, scope, "  ", body);
+  const std::string signature = "double " + identifier(f.name) + "(" + parameters + ")";
+  declarations_.push_back(signature + ";  // " + f.name);
+  definitions_.push_back(signature + " {\n" + body + "  return v_" + f.outputs[0].name + ";\n}\n");
+}
+
+void FunctionWriter::defineExternal(const flat::Function& f) {
+  const ast::ExternalDecl& e = *f.external;
+  if (e.language != "C") throw UnsupportedFunction{"the external \"" + e.language + "\" function '" + f.name + "' (only \"C\")"};
+  if (f.outputs.size() > 1) throw UnsupportedFunction{"the external function '" + f.name + "' with several outputs"};
+  Scope scope{&f, {}};
+  std::string parameters;
+  for (const auto& input : f.inputs) {
+    if (!scalar(input)) throw UnsupportedFunction{"the array input '" + input.name + "' of external function '" + f.name + "'"};
+    parameters += std::string(parameters.empty() ? "" : ", ") + "double v_" + input.name;
+    scope.names[input.name] = "v_" + input.name;
+  }
+  // The C call: the declared one, or the default (the function's last name, inputs in order).
+  std::string cName = e.functionName;
+  std::vector<std::string> cArguments, cTypes;
+  if (e.hasCall) {
+    for (const auto& argument : e.arguments) {
+      if (argument->kind != ExprKind::Ref || argument->path.size() != 1 || !scope.names.count(argument->path[0].name))
+        throw UnsupportedFunction{"the external call of '" + f.name + "' (arguments must be inputs)"};
+      auto input = std::find_if(f.inputs.begin(), f.inputs.end(), [&](const flat::Variable& v) { return v.name == argument->path[0].name; });
+      cArguments.push_back(integral(*input) ? "static_cast<int>(v_" + input->name + ")" : "v_" + input->name);
+      cTypes.push_back(integral(*input) ? "int" : "double");
+    }
+  } else {
+    cName = f.name.substr(f.name.rfind('.') + 1);
+    for (const auto& input : f.inputs) {
+      cArguments.push_back(integral(input) ? "static_cast<int>(v_" + input.name + ")" : "v_" + input.name);
+      cTypes.push_back(integral(input) ? "int" : "double");
+    }
+  }
+  if (f.outputs.empty()) throw UnsupportedFunction{"the external function '" + f.name + "' without an output"};
+  const std::string resultType = integral(f.outputs[0]) ? "int" : "double";
+  std::string types;
+  for (const auto& t : cTypes) types += (types.empty() ? "" : ", ") + t;
+  declarations_.push_back("extern \"C\" " + resultType + " " + cName + "(" + types + ");");
+  std::string arguments;
+  for (const auto& a : cArguments) arguments += (arguments.empty() ? "" : ", ") + a;
+  const std::string signature = "double " + identifier(f.name) + "(" + parameters + ")";
+  declarations_.push_back(signature + ";  // " + f.name + " (external \"C\" " + cName + ")");
+  definitions_.push_back(signature + " {\n  return static_cast<double>(" + cName + "(" + arguments + "));\n}\n");
+  libraries(e.annotation);
+  libraries(f.annotation);
+}
+
+// annotation(Library = "m" | {"a", "b"}, LibraryDirectory = "file:///dir")
+void FunctionWriter::libraries(const ast::ModificationPtr& annotation) {
+  if (!annotation) return;
+  for (const auto& argument : annotation->arguments) {
+    if (!argument.modification || !argument.modification->binding) continue;
+    const Expr& value = *argument.modification->binding;
+    const std::string name = argument.path.str();
+    std::vector<std::string> texts;
+    if (value.kind == ExprKind::String) texts.push_back(value.text);
+    for (const auto& c : value.children)
+      if (value.kind == ExprKind::Array && c->kind == ExprKind::String) texts.push_back(c->text);
+    for (const auto& text : texts) {
+      std::string flag;
+      if (name == "Library") flag = "-l" + text;
+      if (name == "LibraryDirectory") {
+        if (text.rfind("file://", 0) != 0) throw UnsupportedFunction{"LibraryDirectory \"" + text + "\" (only file:// directories)"};
+        flag = "-L" + text.substr(7);
+      }
+      if (!flag.empty() && std::find(linkFlags_.begin(), linkFlags_.end(), flag) == linkFlags_.end()) linkFlags_.push_back(flag);
+    }
+  }
+}
+
+std::string FunctionWriter::expression(const Expr& e, const Scope& scope) {
+  auto truth = [](const std::string& x) { return "(" + x + " != 0.0)"; };
+  auto boolean = [](const std::string& x) { return "(" + x + " ? 1.0 : 0.0)"; };
+  switch (e.kind) {
+    case ExprKind::Real: return number(e.realValue);
+    case ExprKind::Integer: return number(static_cast<double>(e.intValue));
+    case ExprKind::Boolean: return e.boolValue ? "1.0" : "0.0";
+    case ExprKind::Ref: {
+      if (e.path.size() == 1 && e.path[0].subscripts.empty()) {
+        if (auto it = scope.names.find(e.path[0].name); it != scope.names.end()) return it->second;
+      }
+      break;
+    }
+    case ExprKind::Unary: {
+      const std::string x = expression(*e.children[0], scope);
+      if (e.op == ast::Op::Neg) return "(-" + x + ")";
+      if (e.op == ast::Op::Not) return boolean("!" + truth(x));
+      return x;
+    }
+    case ExprKind::Binary: {
+      const std::string a = expression(*e.children[0], scope), b = expression(*e.children[1], scope);
+      switch (e.op) {
+        case ast::Op::Add: case ast::Op::ElemAdd: return "(" + a + " + " + b + ")";
+        case ast::Op::Sub: case ast::Op::ElemSub: return "(" + a + " - " + b + ")";
+        case ast::Op::Mul: case ast::Op::ElemMul: return "(" + a + " * " + b + ")";
+        case ast::Op::Div: case ast::Op::ElemDiv: return "(" + a + " / " + b + ")";
+        case ast::Op::Pow: case ast::Op::ElemPow: return "std::pow(" + a + ", " + b + ")";
+        case ast::Op::Less: return boolean(a + " < " + b);
+        case ast::Op::LessEq: return boolean(a + " <= " + b);
+        case ast::Op::Greater: return boolean(a + " > " + b);
+        case ast::Op::GreaterEq: return boolean(a + " >= " + b);
+        case ast::Op::Equal: return boolean(a + " == " + b);
+        case ast::Op::NotEqual: return boolean(a + " != " + b);
+        case ast::Op::And: return boolean(truth(a) + " && " + truth(b));
+        case ast::Op::Or: return boolean(truth(a) + " || " + truth(b));
+        default: break;
+      }
+      break;
+    }
+    case ExprKind::If: {
+      std::string text = expression(*e.children.back(), scope);
+      for (std::size_t i = e.children.size() - 1; i >= 2; i -= 2)
+        text = "(" + truth(expression(*e.children[i - 2], scope)) + " ? " + expression(*e.children[i - 1], scope) + " : " + text + ")";
+      return text;
+    }
+    case ExprKind::Call: {
+      if (!e.namedArgs.empty() || !e.iterators.empty()) break;
+      std::vector<std::string> arguments;
+      for (const auto& c : e.children) arguments.push_back(expression(*c, scope));
+      const std::string& name = e.path[0].name;
+      if (functions_.count(name)) return call(name, arguments);
+      if (auto text = builtinCall(symbolic::builtinByName(name), arguments)) return "(" + *text + ")";
+      break;
+    }
+    default: break;
+  }
+  throw UnsupportedFunction{"the expression " + flat::toString(e) + " in function '" + scope.function->name + "'"};
+}
+
+void FunctionWriter::statements(const std::vector<ast::Statement>& list, const Scope& scope, const std::string& indent, std::string& out) {
+  for (const ast::Statement& s : list) {
+    switch (s.kind) {
+      case ast::StatementKind::Assign: {
+        if (s.lhs->kind != ExprKind::Ref || s.lhs->path.size() != 1 || !s.lhs->path[0].subscripts.empty() ||
+            !scope.names.count(s.lhs->path[0].name))
+          throw UnsupportedFunction{"the assignment to " + flat::toString(*s.lhs) + " in function '" + scope.function->name + "'"};
+        out += indent + scope.names.at(s.lhs->path[0].name) + " = " + expression(*s.rhs, scope) + ";\n";
+        break;
+      }
+      case ast::StatementKind::If: {
+        for (std::size_t b = 0; b < s.branches.size(); ++b) {
+          const auto& branch = s.branches[b];
+          if (branch.condition) out += indent + (b ? "} else if (" : "if (") + expression(*branch.condition, scope) + " != 0.0) {\n";
+          else out += indent + "} else {\n";
+          statements(branch.body, scope, indent + "  ", out);
+        }
+        out += indent + "}\n";
+        break;
+      }
+      case ast::StatementKind::For: {
+        if (s.iterators.size() != 1 || !s.iterators[0].range || s.iterators[0].range->kind != ExprKind::Range)
+          throw UnsupportedFunction{"a for-loop without a range start:stop in function '" + scope.function->name + "'"};
+        const Expr& range = *s.iterators[0].range;
+        Scope inner = scope;
+        const std::string name = "v_" + s.iterators[0].name;
+        inner.names[s.iterators[0].name] = name;
+        const std::string start = expression(*range.children.front(), scope), stop = expression(*range.children.back(), scope);
+        const std::string step = range.children.size() == 3 ? expression(*range.children[1], scope) : "1.0";
+        out += indent + "for (double " + name + " = " + start + ", step = " + step + ", stop = " + stop + "; step > 0 ? " + name +
+               " <= stop : " + name + " >= stop; " + name + " += step) {\n";
+        statements(s.body, inner, indent + "  ", out);
+        out += indent + "}\n";
+        break;
+      }
+      case ast::StatementKind::While:
+        out += indent + "while (" + expression(*s.branches[0].condition, scope) + " != 0.0) {\n";
+        statements(s.branches[0].body, scope, indent + "  ", out);
+        out += indent + "}\n";
+        break;
+      case ast::StatementKind::Return: out += indent + "return v_" + scope.function->outputs[0].name + ";\n"; break;
+      case ast::StatementKind::Break: out += indent + "break;\n"; break;
+      default:
+        throw UnsupportedFunction{"this statement in function '" + scope.function->name + "' (" +
+                                  (s.kind == ast::StatementKind::Call ? "a call" : "a when-statement") + ")"};
+    }
+  }
+}
+
+std::string FunctionWriter::code() const {
+  std::string text = "// Functions of the model.\n";
+  for (const auto& d : declarations_) text += d + "\n";
+  text += "\n";
+  for (const auto& d : definitions_) text += d + "\n";
+  return text;
+}
+
+}  // namespace vmt::codegen

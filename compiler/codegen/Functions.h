@@ -1,0 +1,58 @@
+// Modelica functions called by a simulated model -> C++ functions of doubles.
+//
+// Scalar Real, Integer and Boolean inputs, one scalar output, protected scalars; algorithm
+// sections with assignments, if/elseif/else, for over ranges, while, break and return; calls of
+// built-ins and other functions (recursion included). Every value is a double, as in the rest of
+// the generated code (Integer and Boolean values are exact in a double). A call with fewer
+// arguments than inputs gets the input's default binding, computed from the earlier inputs by a
+// wrapper per arity. `external "C"` functions are declared with C linkage and called directly
+// (Real as double, Integer and Boolean as int); their Library annotations become link flags.
+// Anything else is UnsupportedFunction, naming the function.
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "flat/FlatModel.h"
+
+namespace vmt::codegen {
+
+struct UnsupportedFunction {
+  std::string message;
+};
+
+class FunctionWriter {
+ public:
+  explicit FunctionWriter(const flat::FlatModel& model);
+
+  // The C++ call of Modelica function `name` with the given argument texts; generates the function
+  // (and those it calls) on first use.
+  std::string call(const std::string& name, const std::vector<std::string>& arguments);
+
+  bool empty() const { return definitions_.empty(); }
+  // Declarations first (so that functions may call each other in any order), then definitions.
+  std::string code() const;
+  // -l and -L flags from the Library / LibraryDirectory annotations of external functions.
+  const std::vector<std::string>& linkFlags() const { return linkFlags_; }
+
+ private:
+  struct Scope;
+  const flat::Function& function(const std::string& name) const;
+  std::string identifier(const std::string& name) const;
+  void define(const flat::Function& f);
+  void defineExternal(const flat::Function& f);
+  void wrapper(const flat::Function& f, std::size_t arity);
+  std::string expression(const ast::Expr& e, const Scope& scope);
+  void statements(const std::vector<ast::Statement>& list, const Scope& scope, const std::string& indent, std::string& out);
+  void libraries(const ast::ModificationPtr& annotation);
+
+  std::map<std::string, const flat::Function*> functions_;
+  std::set<std::string> defined_;                        // function names generated (or being generated)
+  std::set<std::pair<std::string, std::size_t>> wrappers_;  // (function, arity) wrappers generated
+  std::vector<std::string> declarations_, definitions_;
+  std::vector<std::string> linkFlags_;
+};
+
+}  // namespace vmt::codegen
