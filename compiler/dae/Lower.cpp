@@ -55,6 +55,13 @@ class Lowerer {
     for (int k = 0; k < 5; ++k) enumLiterals_[std::string("StateSelect.") + stateSelect[k]] = k + 1;
     enumLiterals_["AssertionLevel.error"] = 1;
     enumLiterals_["AssertionLevel.warning"] = 2;
+    // Derivative annotations let index reduction and the Jacobian differentiate through calls.
+    for (const flat::Function& f : model.functions) {
+      if (f.derivative.empty()) continue;
+      std::vector<bool> differentiated;
+      for (const flat::Variable& input : f.inputs) differentiated.push_back(input.typeName == "Real");
+      dae.graph.setDerivative(dae.graph.userFunction(f.name), dae.graph.userFunction(f.derivative), std::move(differentiated));
+    }
   }
 
   void run() {

@@ -56,7 +56,11 @@ struct Function {
   std::vector<Variable> locals;      // protected components
   std::vector<std::vector<ast::Statement>> algorithms;
   std::optional<ast::ExternalDecl> external;
-  ast::ModificationPtr annotation;   // derivative, Inline, Library, Include, ... kept as written
+  ast::ModificationPtr annotation;   // derivative, Inline, Library, Include, ... (derivative resolved)
+  // annotation(derivative = fder) (MLS 12.7.1): the flat name of fder, which takes the inputs and
+  // then the derivatives of the Real inputs, and returns the derivative of the output; empty when
+  // absent (or given with order / noDerivative / zeroDerivative, which are not used).
+  std::string derivative;
   bool pure = true;
   std::string description;
   Span span;

@@ -174,13 +174,45 @@ class Flattener {
     return name;
   }
 
+  // annotation(derivative = fder): looked up from the function's scope (MLS 12.7.1) and flattened
+  // with the other functions; the flat annotation names it in full, so the flat model stays
+  // self-contained.
+  void resolveDerivative(const ast::ClassDef* cls, flat::Function& f) {
+    f.annotation = cls->annotation;
+    if (!cls->annotation) return;
+    auto annotation = std::make_shared<ast::Modification>(*cls->annotation);
+    for (auto& argument : annotation->arguments) {
+      if (argument.path.str() != "derivative" || !argument.modification || !argument.modification->binding) continue;
+      const ast::Expr& target = *argument.modification->binding;
+      if (target.kind != ExprKind::Ref) continue;
+      ast::Name name;
+      for (const auto& part : target.path) name.parts.push_back(part.name);
+      name.global = target.global;
+      name.span = target.span;
+      try {
+        const ast::ClassDef* derivative = in_.resolveShortClass(in_.requireClass(name, cls));
+        const std::string flatName = functionName(derivative);
+        if (argument.modification->arguments.empty()) f.derivative = flatName;
+        auto resolved = std::make_shared<ast::Expr>(target);
+        resolved->path = {ast::RefPart{flatName, {}}};
+        resolved->global = false;
+        auto modification = std::make_shared<ast::Modification>(*argument.modification);
+        modification->binding = resolved;
+        argument.modification = modification;
+      } catch (const UserError& err) {
+        in_.report(err);
+      }
+    }
+    f.annotation = annotation;
+  }
+
   flat::Function function(const ast::ClassDef* cls, const std::string& name) {
     flat::Function f;
     f.name = name;
     f.pure = cls->pure;
     f.description = cls->description;
     f.span = cls->span;
-    f.annotation = cls->annotation;
+    resolveDerivative(cls, f);
     auto scope = std::make_unique<Instance>();
     scope->cls = cls;
     Instance& instance = *scope;

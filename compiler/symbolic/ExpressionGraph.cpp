@@ -232,6 +232,10 @@ std::uint32_t ExpressionGraph::userFunction(const std::string& name) {
   return it->second;
 }
 
+void ExpressionGraph::setDerivative(std::uint32_t function, std::uint32_t derivative, std::vector<bool> differentiated) {
+  derivatives_[function] = {derivative, std::move(differentiated)};
+}
+
 const std::string& ExpressionGraph::functionName(std::uint32_t function) const {
   static const std::vector<std::string> builtin(std::begin(kBuiltinNames), std::end(kBuiltinNames));
   return function < BuiltinCount ? builtin[function] : userFunctions_.at(function - BuiltinCount);
@@ -318,6 +322,17 @@ NodeId ExpressionGraph::callDerivative(const Node& n, const std::function<NodeId
     case Smooth: return d(n.args[1]);
     case Homotopy: return call(Homotopy, {d(n.args[0]), d(n.args[1])});
     default: break;
+  }
+  if (auto it = derivatives_.find(n.index); it != derivatives_.end()) {
+    const Derivative& derivative = it->second;
+    if (n.args.size() != derivative.differentiated.size())
+      throw DifferentiationError{functionName(n.index), "the derivative of '" + functionName(n.index) +
+                                                            "' is used only in calls that give every input (no defaults)"};
+    std::vector<NodeId> args(n.args);
+    for (std::size_t i = 0; i < n.args.size(); ++i) {
+      if (derivative.differentiated[i]) args.push_back(d(n.args[i]));
+    }
+    return call(derivative.function, std::move(args));
   }
   throw DifferentiationError{functionName(n.index), "no derivative is known for function '" + functionName(n.index) + "'"};
 }

@@ -74,6 +74,9 @@ class ExpressionGraph {
 
   // User functions: registered by name; their ids start at BuiltinCount.
   std::uint32_t userFunction(const std::string& name);
+  // A derivative annotation (MLS 12.7.1): d f(x) = derivative(x, dx for each input with
+  // differentiated[i] set, i.e. the Real ones).
+  void setDerivative(std::uint32_t function, std::uint32_t derivative, std::vector<bool> differentiated);
   const std::string& functionName(std::uint32_t function) const;
 
   // d/dt of an expression; variables of order k become order k+1, parameters and constants 0.
@@ -118,6 +121,11 @@ class ExpressionGraph {
   std::unordered_map<NodeId, NodeId> timeDerivatives_;
   std::unordered_map<std::uint64_t, NodeId> partials_;  // (node, variable key) -> partial
   std::vector<std::string> userFunctions_;
+  struct Derivative {
+    std::uint32_t function;
+    std::vector<bool> differentiated;
+  };
+  std::unordered_map<std::uint32_t, Derivative> derivatives_;
   std::unordered_map<std::string, std::uint32_t> userFunctionIds_;
 };
 

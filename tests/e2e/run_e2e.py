@@ -316,11 +316,24 @@ def user_functions(vmtc, tmp):
     return len(rows)
 
 
+def function_derivatives(vmtc, tmp):
+    # Reference: s = a sin t prescribed, so v = a cos t and f = m s'' = -m a sin t; z' = -z/2,
+    # z(0) = 1 gives z = exp(-t/2).
+    m, a = 2.0, 0.05
+    rows = simulate(vmtc, "FunctionDerivatives", os.path.join(tmp, "derivatives.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"v({t})", r["v"], a * math.cos(t), 1e-9)
+        check(f"f({t})", r["f"], -m * a * math.sin(t), 1e-9)
+        check(f"z({t})", r["z"], math.exp(-t / 2), 1e-7)
+    return len(rows)
+
+
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
-         "user_functions": user_functions}
+         "user_functions": user_functions, "function_derivatives": function_derivatives}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]
