@@ -3,9 +3,9 @@
 #include "flat/Printer.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
-#include <set>
 
 namespace vmt::symbolic {
 
@@ -31,30 +31,62 @@ std::uint32_t builtinByName(const std::string& name) {
   return BuiltinCount;
 }
 
-std::size_t ExpressionGraph::KeyHash::operator()(const Node& n) const {
-  std::size_t h = static_cast<std::size_t>(n.op) * 0x9e3779b97f4a7c15ULL;
-  auto mix = [&](std::size_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); };
-  mix(n.index);
-  mix(n.order);
-  mix(std::hash<double>()(n.value));
-  for (NodeId a : n.args) mix(a);
-  return h;
+void ExpressionGraph::NodeStore::push_back(Node node) {
+  if ((size_ & (kChunkSize - 1)) == 0) chunks_.push_back(std::make_unique<Node[]>(kChunkSize));
+  chunks_.back()[size_ & (kChunkSize - 1)] = std::move(node);
+  ++size_;
 }
 
-bool ExpressionGraph::KeyEqual::operator()(const Node& a, const Node& b) const {
-  return a.op == b.op && a.index == b.index && a.order == b.order &&
-         (a.value == b.value || (std::isnan(a.value) && std::isnan(b.value))) && a.args == b.args;
+std::uint32_t ExpressionGraph::hashOf(const NodeKey& key) {
+  std::uint64_t h = static_cast<std::uint64_t>(key.op) * 0x9e3779b97f4a7c15ULL;
+  auto mix = [&](std::uint64_t v) { h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2); };
+  mix(key.index);
+  mix(key.order);
+  mix(std::hash<double>()(key.value));
+  for (NodeId a : key.args) mix(a);
+  // Final avalanche (from MurmurHash3): the table takes its slot from the low bits.
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdULL;
+  h ^= h >> 33;
+  return static_cast<std::uint32_t>(h);
 }
 
-ExpressionGraph::ExpressionGraph() = default;
+bool ExpressionGraph::matches(const Node& node, const NodeKey& key) {
+  return node.op == key.op && node.index == key.index && node.order == key.order &&
+         (node.value == key.value || (std::isnan(node.value) && std::isnan(key.value))) &&
+         std::equal(node.args.begin(), node.args.end(), key.args.begin(), key.args.end());
+}
 
-NodeId ExpressionGraph::intern(Node node) {
-  if (isCommutative(node.op) && node.args.size() == 2 && node.args[0] > node.args[1]) std::swap(node.args[0], node.args[1]);
-  auto it = interned_.find(node);
-  if (it != interned_.end()) return it->second;
-  NodeId id = static_cast<NodeId>(nodes_.size());
-  nodes_.push_back(node);
-  interned_.emplace(std::move(node), id);
+ExpressionGraph::ExpressionGraph() : table_(1024) {}
+
+void ExpressionGraph::growTable() {
+  std::vector<Slot> old(table_.size() * 2);
+  old.swap(table_);
+  const std::size_t mask = table_.size() - 1;
+  for (const Slot& slot : old) {
+    if (slot.id == kNone) continue;
+    std::size_t i = slot.hash & mask;
+    while (table_[i].id != kNone) i = (i + 1) & mask;
+    table_[i] = slot;
+  }
+}
+
+NodeId ExpressionGraph::intern(NodeKey key) {
+  std::array<NodeId, 2> sorted;
+  if (isCommutative(key.op) && key.args.size() == 2 && key.args[0] > key.args[1]) {
+    sorted = {key.args[1], key.args[0]};
+    key.args = sorted;
+  }
+  const std::uint32_t hash = hashOf(key);
+  const std::size_t mask = table_.size() - 1;
+  std::size_t i = hash & mask;
+  for (; table_[i].id != kNone; i = (i + 1) & mask) {
+    if (table_[i].hash == hash && matches(nodes_[table_[i].id], key)) return table_[i].id;
+  }
+  const NodeId id = static_cast<NodeId>(nodes_.size());
+  nodes_.push_back(Node{key.op, key.index, key.order, key.value, std::vector<NodeId>(key.args.begin(), key.args.end())});
+  table_[i] = {hash, id};
+  if (2 * nodes_.size() > table_.size()) growTable();
   return id;
 }
 
@@ -62,41 +94,23 @@ NodeId ExpressionGraph::constant(double value) {
   // 0 and 1 are asked for constantly by differentiation: skip the hash lookup for them.
   if (value == 0 && zero_ != kNone) return zero_;
   if (value == 1 && one_ != kNone) return one_;
-  Node n;
-  n.op = Op::Constant;
-  n.value = value == 0 ? 0.0 : value;  // one zero, not +0 and -0
-  NodeId id = intern(std::move(n));
+  NodeId id = intern({.op = Op::Constant, .value = value == 0 ? 0.0 : value, .args = {}});  // one zero, not +0 and -0
   if (value == 0) zero_ = id;
   if (value == 1) one_ = id;
   return id;
 }
 
 NodeId ExpressionGraph::variable(std::uint32_t index, std::uint32_t order) {
-  Node n;
-  n.op = Op::Variable;
-  n.index = index;
-  n.order = order;
-  return intern(std::move(n));
+  return intern({.op = Op::Variable, .index = index, .order = order, .args = {}});
 }
 
-NodeId ExpressionGraph::parameter(std::uint32_t index) {
-  Node n;
-  n.op = Op::Parameter;
-  n.index = index;
-  return intern(std::move(n));
-}
+NodeId ExpressionGraph::parameter(std::uint32_t index) { return intern({.op = Op::Parameter, .index = index, .args = {}}); }
 
-NodeId ExpressionGraph::time() {
-  Node n;
-  n.op = Op::Time;
-  return intern(std::move(n));
-}
+NodeId ExpressionGraph::time() { return intern({.op = Op::Time, .args = {}}); }
 
-static Node binaryNode(Op op, NodeId a, NodeId b) {
-  Node n;
-  n.op = op;
-  n.args = {a, b};
-  return n;
+NodeId ExpressionGraph::binary(Op op, NodeId a, NodeId b) {
+  const NodeId args[] = {a, b};
+  return intern({.op = op, .args = args});
 }
 
 NodeId ExpressionGraph::add(NodeId a, NodeId b) {
@@ -106,7 +120,7 @@ NodeId ExpressionGraph::add(NodeId a, NodeId b) {
   if (isConstant(b, 0)) return a;
   if (y.op == Op::Neg) return sub(a, y.args[0]);
   if (x.op == Op::Neg) return sub(b, x.args[0]);
-  return intern(binaryNode(Op::Add, a, b));
+  return binary(Op::Add, a, b);
 }
 
 NodeId ExpressionGraph::sub(NodeId a, NodeId b) {
@@ -116,7 +130,7 @@ NodeId ExpressionGraph::sub(NodeId a, NodeId b) {
   if (isConstant(b, 0)) return a;
   if (isConstant(a, 0)) return neg(b);
   if (y.op == Op::Neg) return add(a, y.args[0]);
-  return intern(binaryNode(Op::Sub, a, b));
+  return binary(Op::Sub, a, b);
 }
 
 NodeId ExpressionGraph::mul(NodeId a, NodeId b) {
@@ -130,7 +144,7 @@ NodeId ExpressionGraph::mul(NodeId a, NodeId b) {
   if (x.op == Op::Neg && y.op == Op::Neg) return mul(x.args[0], y.args[0]);
   if (x.op == Op::Neg) return neg(mul(x.args[0], b));
   if (y.op == Op::Neg) return neg(mul(a, y.args[0]));
-  return intern(binaryNode(Op::Mul, a, b));
+  return binary(Op::Mul, a, b);
 }
 
 NodeId ExpressionGraph::div(NodeId a, NodeId b) {
@@ -141,7 +155,7 @@ NodeId ExpressionGraph::div(NodeId a, NodeId b) {
   if (isConstant(b, -1)) return neg(a);
   if (a == b) return constant(1);
   if (x.op == Op::Neg) return neg(div(x.args[0], b));
-  return intern(binaryNode(Op::Div, a, b));
+  return binary(Op::Div, a, b);
 }
 
 NodeId ExpressionGraph::pow(NodeId a, NodeId b) {
@@ -149,7 +163,7 @@ NodeId ExpressionGraph::pow(NodeId a, NodeId b) {
   if (x.op == Op::Constant && y.op == Op::Constant) return constant(std::pow(x.value, y.value));
   if (isConstant(b, 0)) return constant(1);
   if (isConstant(b, 1)) return a;
-  return intern(binaryNode(Op::Pow, a, b));
+  return binary(Op::Pow, a, b);
 }
 
 NodeId ExpressionGraph::neg(NodeId a) {
@@ -157,10 +171,8 @@ NodeId ExpressionGraph::neg(NodeId a) {
   if (x.op == Op::Constant) return constant(-x.value);
   if (x.op == Op::Neg) return x.args[0];
   if (x.op == Op::Sub) return sub(x.args[1], x.args[0]);
-  Node n;
-  n.op = Op::Neg;
-  n.args = {a};
-  return intern(std::move(n));
+  const NodeId args[] = {a};
+  return intern({.op = Op::Neg, .args = args});
 }
 
 NodeId ExpressionGraph::call(std::uint32_t function, std::vector<NodeId> args) {
@@ -177,29 +189,21 @@ NodeId ExpressionGraph::call(std::uint32_t function, std::vector<NodeId> args) {
     }
   }
   if ((function == NoEvent || function == Smooth) && nodes_[args.back()].op == Op::Constant) return args.back();
-  Node n;
-  n.op = Op::Call;
-  n.index = function;
-  n.args = std::move(args);
-  return intern(std::move(n));
+  return intern({.op = Op::Call, .index = function, .args = args});
 }
 
 NodeId ExpressionGraph::ifThenElse(NodeId condition, NodeId a, NodeId b) {
   if (a == b) return a;
   if (nodes_[condition].op == Op::Constant) return nodes_[condition].value != 0 ? a : b;
-  Node n;
-  n.op = Op::If;
-  n.args = {condition, a, b};
-  return intern(std::move(n));
+  const NodeId args[] = {condition, a, b};
+  return intern({.op = Op::If, .args = args});
 }
 
-NodeId ExpressionGraph::relation(Op op, NodeId a, NodeId b) { return intern(binaryNode(op, a, b)); }
-NodeId ExpressionGraph::logical(Op op, NodeId a, NodeId b) { return intern(binaryNode(op, a, b)); }
+NodeId ExpressionGraph::relation(Op op, NodeId a, NodeId b) { return binary(op, a, b); }
+NodeId ExpressionGraph::logical(Op op, NodeId a, NodeId b) { return binary(op, a, b); }
 NodeId ExpressionGraph::logicalNot(NodeId a) {
-  Node n;
-  n.op = Op::Not;
-  n.args = {a};
-  return intern(std::move(n));
+  const NodeId args[] = {a};
+  return intern({.op = Op::Not, .args = args});
 }
 
 std::uint32_t ExpressionGraph::userFunction(const std::string& name) {
@@ -299,8 +303,8 @@ NodeId ExpressionGraph::callDerivative(const Node& n, const std::function<NodeId
 }
 
 NodeId ExpressionGraph::timeDerivative(NodeId id) {
-  if (auto it = timeDerivatives_.find(id); it != timeDerivatives_.end()) return it->second;
-  Node n = nodes_[id];
+  if (id < timeDerivatives_.size() && timeDerivatives_[id] != kNone) return timeDerivatives_[id];
+  const Node& n = nodes_[id];
   NodeId result;
   switch (n.op) {
     case Op::Constant: case Op::Parameter: result = constant(0); break;
@@ -313,6 +317,7 @@ NodeId ExpressionGraph::timeDerivative(NodeId id) {
       });
     }
   }
+  if (timeDerivatives_.size() <= id) timeDerivatives_.resize(nodes_.size(), kNone);
   timeDerivatives_[id] = result;
   return result;
 }
@@ -320,7 +325,7 @@ NodeId ExpressionGraph::timeDerivative(NodeId id) {
 NodeId ExpressionGraph::partial(NodeId id, std::uint32_t index, std::uint32_t order) {
   std::uint64_t key = (static_cast<std::uint64_t>(id) << 32) | (static_cast<std::uint64_t>(index) << 4) | (order & 0xF);
   if (auto it = partials_.find(key); it != partials_.end()) return it->second;
-  Node n = nodes_[id];
+  const Node& n = nodes_[id];
   NodeId result;
   switch (n.op) {
     case Op::Constant: case Op::Parameter: case Op::Time: result = constant(0); break;
@@ -336,12 +341,27 @@ NodeId ExpressionGraph::partial(NodeId id, std::uint32_t index, std::uint32_t or
   return result;
 }
 
+namespace {
+
+// The next stamp of a stamped memo: marks of earlier runs compare unequal to it.
+std::uint32_t nextStamp(std::uint32_t& stamp, std::vector<std::uint32_t>& marks) {
+  if (++stamp == 0) {
+    std::fill(marks.begin(), marks.end(), 0);
+    stamp = 1;
+  }
+  return stamp;
+}
+
+}  // namespace
+
 NodeId ExpressionGraph::substitute(NodeId root, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement,
                                    bool insidePre) {
-  std::unordered_map<NodeId, NodeId> done;
+  // A replacement that substituted in turn would take a newer stamp: this call then only
+  // recomputes the nodes the inner one overwrote, with the same result.
+  const std::uint32_t stamp = nextStamp(substituteStamp_, substitutedStamp_);
   std::function<NodeId(NodeId)> visit = [&](NodeId id) -> NodeId {
-    if (auto it = done.find(id); it != done.end()) return it->second;
-    Node n = nodes_[id];
+    if (id < substitutedStamp_.size() && substitutedStamp_[id] == stamp) return substituted_[id];
+    const Node& n = nodes_[id];
     NodeId result = id;
     switch (n.op) {
       case Op::Constant: case Op::Parameter: case Op::Time: break;
@@ -363,29 +383,38 @@ NodeId ExpressionGraph::substitute(NodeId root, const std::function<NodeId(std::
       }
       default: result = relation(n.op, visit(n.args[0]), visit(n.args[1])); break;  // relations and logic
     }
-    done[id] = result;
+    if (substitutedStamp_.size() <= id) {
+      substitutedStamp_.resize(nodes_.size(), 0);
+      substituted_.resize(nodes_.size(), kNone);
+    }
+    substitutedStamp_[id] = stamp;
+    substituted_[id] = result;
     return result;
   };
   return visit(root);
 }
 
 void ExpressionGraph::variables(NodeId id, const std::function<void(std::uint32_t, std::uint32_t)>& f) const {
+  // The walk first, the calls after it: f may use the graph, even call variables() again.
+  if (visitedStamp_.size() < nodes_.size()) visitedStamp_.resize(nodes_.size(), 0);
+  const std::uint32_t stamp = nextStamp(variablesStamp_, visitedStamp_);
   std::vector<NodeId> stack{id};
-  std::set<NodeId> seen;
-  std::set<std::pair<std::uint32_t, std::uint32_t>> reported;
+  std::vector<NodeId> found;  // Variable nodes: interned, so each (index, order) is one node
   while (!stack.empty()) {
     NodeId top = stack.back();
     stack.pop_back();
-    if (!seen.insert(top).second) continue;
+    if (visitedStamp_[top] == stamp) continue;
+    visitedStamp_[top] = stamp;
     const Node& n = nodes_[top];
     if (n.op == Op::Variable) {
-      if (reported.insert({n.index, n.order}).second) f(n.index, n.order);
+      found.push_back(top);
       continue;
     }
     // pre(x) refers to the value before an event: a known quantity for the continuous system.
     if (n.op == Op::Call && n.index == Pre) continue;
     for (NodeId a : n.args) stack.push_back(a);
   }
+  for (NodeId v : found) f(nodes_[v].index, nodes_[v].order);
 }
 
 std::string ExpressionGraph::toString(NodeId id, const std::function<std::string(std::uint32_t, std::uint32_t)>& variableName,

@@ -11,6 +11,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -96,22 +98,57 @@ class ExpressionGraph {
                        const std::function<std::string(std::uint32_t)>& parameterName) const;
 
  private:
-  NodeId intern(Node node);
+  // The fields that identify a node, viewing its arguments: a lookup allocates nothing.
+  struct NodeKey {
+    Op op = Op::Constant;
+    std::uint32_t index = 0;
+    std::uint32_t order = 0;
+    double value = 0;
+    std::span<const NodeId> args;
+  };
+
+  // Nodes in fixed-size chunks, so that a `const Node&` stays valid while new nodes are interned
+  // (differentiation and substitution hold one across the calls that build their result).
+  class NodeStore {
+   public:
+    const Node& operator[](NodeId id) const { return chunks_[id >> kChunkBits][id & (kChunkSize - 1)]; }
+    std::size_t size() const { return size_; }
+    void push_back(Node node);
+
+   private:
+    static constexpr unsigned kChunkBits = 12;
+    static constexpr std::size_t kChunkSize = std::size_t{1} << kChunkBits;
+    std::vector<std::unique_ptr<Node[]>> chunks_;
+    std::size_t size_ = 0;
+  };
+
+  // One slot of the open-addressing table of interned nodes: the node's hash and id.
+  struct Slot {
+    std::uint32_t hash = 0;
+    NodeId id = static_cast<NodeId>(-1);
+  };
+
+  NodeId intern(NodeKey key);
+  NodeId binary(Op op, NodeId a, NodeId b);
+  static std::uint32_t hashOf(const NodeKey& key);
+  static bool matches(const Node& node, const NodeKey& key);
+  void growTable();
   NodeId callDerivative(const Node& n, const std::function<NodeId(NodeId)>& d);
 
-  struct KeyHash {
-    std::size_t operator()(const Node& n) const;
-  };
-  struct KeyEqual {
-    bool operator()(const Node& a, const Node& b) const;
-  };
   static constexpr NodeId kNone = static_cast<NodeId>(-1);
   NodeId zero_ = kNone;
   NodeId one_ = kNone;
-  std::vector<Node> nodes_;
-  std::unordered_map<Node, NodeId, KeyHash, KeyEqual> interned_;
-  std::unordered_map<NodeId, NodeId> timeDerivatives_;
+  NodeStore nodes_;
+  std::vector<Slot> table_;                      // power-of-two size, at most half full
+  std::vector<NodeId> timeDerivatives_;          // per node: d/dt, or kNone before it is asked for
   std::unordered_map<std::uint64_t, NodeId> partials_;  // (node, variable key) -> partial
+  // substitute()'s memo, valid where substitutedStamp_ equals the stamp of the running call.
+  std::vector<NodeId> substituted_;
+  std::vector<std::uint32_t> substitutedStamp_;
+  std::uint32_t substituteStamp_ = 0;
+  // variables()' marks of visited nodes, valid where equal to variablesStamp_.
+  mutable std::vector<std::uint32_t> visitedStamp_;
+  mutable std::uint32_t variablesStamp_ = 0;
   std::vector<std::string> userFunctions_;
   std::unordered_map<std::string, std::uint32_t> userFunctionIds_;
 };
