@@ -10,7 +10,6 @@
 
 #include <limits>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "ast/Ast.h"
@@ -89,8 +88,6 @@ struct Dae {
   std::vector<Equation> initialEquations;
   std::vector<WhenClause> whenClauses;
   std::vector<Assertion> assertions;
-  std::unordered_map<std::string, std::uint32_t> variableIndex;
-  std::unordered_map<std::string, std::uint32_t> parameterIndex;
 
   std::string variableName(std::uint32_t index, std::uint32_t order) const;
   std::string toString(NodeId id) const;

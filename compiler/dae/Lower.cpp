@@ -47,7 +47,7 @@ std::string indexSuffix(const std::vector<long long>& index) {
 class Lowerer {
  public:
   Lowerer(const flat::FlatModel& model, Dae& dae) : model_(model), dae_(dae), shapes_(model) {
-    for (const flat::Variable& v : model.variables) flatVariables_[v.name] = &v;
+    for (std::size_t i = 0; i < model.variables.size(); ++i) flatVariables_[model.variables[i].name] = i;
     for (const flat::EnumerationType& e : model.enumerations) {
       for (std::size_t k = 0; k < e.literals.size(); ++k) enumLiterals_[e.name + "." + e.literals[k].name] = static_cast<long long>(k + 1);
     }
@@ -66,9 +66,11 @@ class Lowerer {
       bool unknown = v.variability != ast::Variability::Parameter && v.variability != ast::Variability::Constant &&
                      v.causality != ast::Causality::Input;
       if (!v.binding || !unknown) continue;
+      const std::string text = v.name + " = " + flat::toString(v.binding);
+      std::uint32_t scalar = scalarsOf(v).first;
       forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
-        NodeId lhs = dae_.graph.variable(dae_.variableIndex.at(v.name + indexSuffix(index)));
-        dae_.equations.push_back({dae_.graph.sub(lhs, at(*v.binding, index)), v.span, false, v.name + " = " + flat::toString(v.binding)});
+        NodeId lhs = dae_.graph.variable(scalar++);
+        dae_.equations.push_back({dae_.graph.sub(lhs, at(*v.binding, index)), v.span, false, text});
       });
     }
     if (!model_.algorithms.empty() || !model_.initialAlgorithms.empty())
@@ -78,28 +80,47 @@ class Lowerer {
   }
 
  private:
+  // Where the scalars of a flat variable went: its elements, in row-major order, are the
+  // parameters (or unknowns) first, first + 1, ...
+  struct Scalars {
+    bool parameter = false;
+    std::uint32_t first = 0;
+  };
+
+  const Scalars& scalarsOf(const flat::Variable& v) const {
+    return scalars_[static_cast<std::size_t>(&v - model_.variables.data())];
+  }
+
   void declare() {
+    std::size_t parameterCount = 0, variableCount = 0;
+    for (const flat::Variable& v : model_.variables) {
+      bool isParameter = v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant;
+      bool isInput = !isParameter && v.causality == ast::Causality::Input;
+      std::size_t& count = isParameter || isInput ? parameterCount : variableCount;
+      scalars_.push_back({isParameter || isInput, static_cast<std::uint32_t>(count)});
+      count += static_cast<std::size_t>(flat::product(v.dimensions));
+    }
+    dae_.parameters.reserve(parameterCount);
+    dae_.variables.reserve(variableCount);
     for (const flat::Variable& v : model_.variables) {
       bool isParameter = v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant;
       bool isInput = !isParameter && v.causality == ast::Causality::Input;
       forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
         std::string name = v.name + indexSuffix(index);
         if (isParameter || isInput) {
-          dae_.parameterIndex[name] = static_cast<std::uint32_t>(dae_.parameters.size());
           Parameter p;
           p.name = name;
           p.constant = v.variability == ast::Variability::Constant;
           p.input = isInput;
           p.span = v.span;
-          dae_.parameters.push_back(p);
+          dae_.parameters.push_back(std::move(p));
         } else {
-          dae_.variableIndex[name] = static_cast<std::uint32_t>(dae_.variables.size());
           Variable d;
           d.name = name;
           d.discrete = v.typeName != "Real" || v.variability == ast::Variability::Discrete;
           d.description = v.description;
           d.span = v.span;
-          dae_.variables.push_back(d);
+          dae_.variables.push_back(std::move(d));
         }
       });
     }
@@ -118,18 +139,18 @@ class Lowerer {
   }
 
   void attributes(const flat::Variable& v, bool parameters) {
+    const Scalars& scalars = scalarsOf(v);
+    if (scalars.parameter != parameters) return;
+    std::uint32_t scalar = scalars.first;
     forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
-      std::string name = v.name + indexSuffix(index);
       auto elementOf = [&](const flat::Attribute& a) { return a.each ? at(*a.value, {}) : at(*a.value, index); };
-      bool isParameter = dae_.parameterIndex.count(name) > 0;
-      if (isParameter != parameters) return;
-      if (auto p = dae_.parameterIndex.find(name); p != dae_.parameterIndex.end()) {
-        Parameter& parameter = dae_.parameters[p->second];
+      if (scalars.parameter) {
+        Parameter& parameter = dae_.parameters[scalar++];
         if (v.binding) parameter.binding = at(*v.binding, index);
         else if (const flat::Attribute* start = v.attribute("start")) parameter.binding = elementOf(*start);
         return;
       }
-      Variable& d = dae_.variables[dae_.variableIndex.at(name)];
+      Variable& d = dae_.variables[scalar++];
       if (const flat::Attribute* a = v.attribute("start")) d.start = elementOf(*a);
       if (const flat::Attribute* a = v.attribute("nominal")) d.nominal = elementOf(*a);
       if (const flat::Attribute* a = v.attribute("fixed")) {
@@ -172,15 +193,16 @@ class Lowerer {
             if (it->first == e.path[0].name) return it->second;
           }
         }
-        auto v = flatVariables_.find(e.path[0].name);
-        if (v != flatVariables_.end() && v->second->binding && v->second->dimensions.empty() &&
-            (v->second->variability == ast::Variability::Parameter || v->second->variability == ast::Variability::Constant))
-          return integer(*v->second->binding);
+        auto found = flatVariables_.find(e.path[0].name);
+        if (found == flatVariables_.end()) break;
+        const flat::Variable& v = model_.variables[found->second];
+        if (v.binding && v.dimensions.empty() && (v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant))
+          return integer(*v.binding);
         break;
       }
       case ExprKind::Call:
         if (e.path[0].name == "size" && e.children.size() == 2) {
-          auto shape = shapes_.of(*e.children[0]);
+          const auto& shape = shapeIfKnown(*e.children[0]);
           long long k = integer(*e.children[1]);
           if (shape && k >= 1 && k <= static_cast<long long>(shape->size())) return (*shape)[static_cast<std::size_t>(k - 1)];
         }
@@ -194,6 +216,27 @@ class Lowerer {
     throw LowerError{e.span, "not supported: a subscript whose value is not known before simulation (" + flat::toString(e) + ")"};
   }
 
+  // What a reference names, looked up once per expression node: for-loops lower the same node
+  // once per iteration.
+  struct Referent {
+    const flat::Variable* variable = nullptr;  // null: an enumeration literal
+    long long literal = 0;
+  };
+
+  const Referent& referent(const Expr& e) {
+    if (auto known = referents_.find(&e); known != referents_.end()) return known->second;
+    Referent r;
+    std::string full = flat::toString(e.path);
+    if (auto literal = enumLiterals_.find(full); literal != enumLiterals_.end()) {
+      r.literal = literal->second;
+    } else {
+      auto v = flatVariables_.find(e.path[0].name);
+      if (v == flatVariables_.end()) throw LowerError{e.span, "internal error: unresolved name '" + full + "' after flattening"};
+      r.variable = &model_.variables[v->second];
+    }
+    return referents_.emplace(&e, r).first->second;
+  }
+
   NodeId reference(const Expr& e, const std::vector<long long>& index) {
     const ast::RefPart& part = e.path[0];
     if (e.path.size() == 1 && part.subscripts.empty()) {
@@ -202,31 +245,37 @@ class Lowerer {
       }
       if (part.name == "time") return dae_.graph.time();
     }
-    std::string full = flat::toString(e.path);
-    if (auto literal = enumLiterals_.find(full); literal != enumLiterals_.end()) return dae_.graph.constant(static_cast<double>(literal->second));
-    auto v = flatVariables_.find(part.name);
-    if (v == flatVariables_.end()) throw LowerError{e.span, "internal error: unresolved name '" + full + "' after flattening"};
-    std::vector<long long> element;
+    const Referent& r = referent(e);
+    if (!r.variable) return dae_.graph.constant(static_cast<double>(r.literal));
+    const flat::Variable& v = *r.variable;
+    // The row-major position of the element among the variable's scalars.
+    std::uint32_t offset = 0;
     std::size_t free = 0;
-    for (std::size_t k = 0; k < v->second->dimensions.size(); ++k) {
+    for (std::size_t k = 0; k < v.dimensions.size(); ++k) {
+      long long i;
       if (k < part.subscripts.size() && part.subscripts[k]->kind != ExprKind::Colon) {
-        long long i = integer(*part.subscripts[k]);
-        if (i < 1 || i > v->second->dimensions[k])
+        i = integer(*part.subscripts[k]);
+        if (i < 1 || i > v.dimensions[k])
           throw LowerError{part.subscripts[k]->span, "subscript " + std::to_string(i) + " of '" + part.name + "' is out of bounds 1.." +
-                           std::to_string(v->second->dimensions[k])};
-        element.push_back(i);
+                           std::to_string(v.dimensions[k])};
       } else {
-        if (free >= index.size()) throw LowerError{e.span, "'" + full + "' is an array where a scalar is expected"};
-        element.push_back(index[free++]);
+        if (free >= index.size()) throw LowerError{e.span, "'" + flat::toString(e.path) + "' is an array where a scalar is expected"};
+        i = index[free++];
       }
+      offset = offset * static_cast<std::uint32_t>(v.dimensions[k]) + static_cast<std::uint32_t>(i - 1);
     }
-    std::string name = part.name + indexSuffix(element);
-    if (auto it = dae_.variableIndex.find(name); it != dae_.variableIndex.end()) return dae_.graph.variable(it->second);
-    return dae_.graph.parameter(dae_.parameterIndex.at(name));
+    const Scalars& scalars = scalarsOf(v);
+    return scalars.parameter ? dae_.graph.parameter(scalars.first + offset) : dae_.graph.variable(scalars.first + offset);
   }
 
-  Shape shapeOf(const Expr& e) {
-    auto shape = shapes_.of(e);
+  // Shapes do not depend on iterator values: inferred once per expression node.
+  const std::optional<Shape>& shapeIfKnown(const Expr& e) {
+    if (auto known = shapeMemo_.find(&e); known != shapeMemo_.end()) return known->second;
+    return shapeMemo_.emplace(&e, shapes_.of(e)).first->second;
+  }
+
+  const Shape& shapeOf(const Expr& e) {
+    const auto& shape = shapeIfKnown(e);
     if (!shape) throw LowerError{e.span, "not supported: the size of '" + flat::toString(e) + "' is not known before simulation"};
     return *shape;
   }
@@ -301,7 +350,7 @@ class Lowerer {
       case ast::Op::Or: return g.logical(Op::Or, at(a, {}), at(b, {}));
       default: break;
     }
-    Shape sa = shapeOf(a), sb = shapeOf(b);
+    const Shape &sa = shapeOf(a), &sb = shapeOf(b);
     auto side = [&](const Expr& x, const Shape& s) { return at(x, s.empty() ? std::vector<long long>{} : index); };
     if (e.op == ast::Op::Mul && !sa.empty() && !sb.empty()) {
       // Matrix and vector products (MLS 10.6.4): sum over the shared dimension.
@@ -340,13 +389,13 @@ class Lowerer {
       throw LowerError{e.span, "not supported in equations: named arguments or reductions in " + flat::toString(e)};
     if (name == "der") return g.timeDerivative(at(arg(0), index));
     if (name == "sum" || name == "product") {
-      Shape s = shapeOf(arg(0));
+      const Shape& s = shapeOf(arg(0));
       NodeId acc = g.constant(name == "sum" ? 0 : 1);
       forEachIndex(s, [&](const std::vector<long long>& i) { acc = name == "sum" ? g.add(acc, at(arg(0), i)) : g.mul(acc, at(arg(0), i)); });
       return acc;
     }
     if ((name == "min" || name == "max") && e.children.size() == 1) {
-      Shape s = shapeOf(arg(0));
+      const Shape& s = shapeOf(arg(0));
       std::optional<NodeId> acc;
       forEachIndex(s, [&](const std::vector<long long>& i) {
         NodeId x = at(arg(0), i);
@@ -371,7 +420,7 @@ class Lowerer {
     std::vector<NodeId> args;
     bool elementWise = builtin != symbolic::BuiltinCount && builtin != Builtin::Sample && builtin != Builtin::Delay;
     for (const auto& a : e.children) {
-      Shape s = shapeOf(*a);
+      const Shape& s = shapeOf(*a);
       if (!s.empty() && !elementWise)
         throw LowerError{a->span, "not supported: array arguments to '" + name + "' in equations"};
       args.push_back(at(*a, s.empty() ? std::vector<long long>{} : index));
@@ -382,6 +431,12 @@ class Lowerer {
 
   // ---- equations ------------------------------------------------------------------------------
 
+  // The source text of a simple equation, written once however often a for-loop repeats it.
+  const std::string& equationText(const ast::Equation& eq) {
+    if (auto known = equationTexts_.find(&eq); known != equationTexts_.end()) return known->second;
+    return equationTexts_.emplace(&eq, flat::toString(eq.lhs) + " = " + flat::toString(eq.rhs)).first->second;
+  }
+
   void equations(const std::vector<ast::Equation>& list, std::vector<Equation>& out, bool inWhen) {
     for (const ast::Equation& eq : list) equation(eq, out, inWhen);
   }
@@ -391,10 +446,10 @@ class Lowerer {
       case ast::EquationKind::Simple: {
         if (eq.lhs->kind == ExprKind::Tuple)
           throw LowerError{eq.span, "not supported: equations with several outputs of a function call"};
-        auto shape = shapes_.of(*eq.lhs);
-        if (!shape || shape->empty()) shape = shapes_.of(*eq.rhs);
-        Shape s = shape.value_or(Shape{});
-        std::string text = flat::toString(eq.lhs) + " = " + flat::toString(eq.rhs);
+        const std::optional<Shape>* shape = &shapeIfKnown(*eq.lhs);
+        if (!*shape || (*shape)->empty()) shape = &shapeIfKnown(*eq.rhs);
+        const Shape s = shape->value_or(Shape{});
+        const std::string& text = equationText(eq);
         forEachIndex(s, [&](const std::vector<long long>& index) {
           NodeId residual = dae_.graph.sub(at(*eq.lhs, index), at(*eq.rhs, index));
           out.push_back({residual, eq.span, inWhen, text});
@@ -554,7 +609,11 @@ class Lowerer {
   const flat::FlatModel& model_;
   Dae& dae_;
   flat::ShapeInference shapes_;
-  std::unordered_map<std::string, const flat::Variable*> flatVariables_;
+  std::unordered_map<std::string, std::size_t> flatVariables_;  // name -> index in model_.variables
+  std::vector<Scalars> scalars_;                                  // per flat variable
+  std::unordered_map<const Expr*, Referent> referents_;
+  std::unordered_map<const Expr*, std::optional<Shape>> shapeMemo_;
+  std::unordered_map<const ast::Equation*, std::string> equationTexts_;
   std::unordered_map<std::string, long long> enumLiterals_;
   std::vector<std::pair<std::string, long long>> iterators_;
 };
