@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <functional>
-#include <map>
+#include <span>
 #include <set>
 
 namespace vmt::alias {
@@ -174,8 +174,15 @@ AliasResult eliminateAliases(dae::Dae& dae, DiagnosticSink& sink) {
 
   // Choose each set's representative: differentiated first, then stateSelect, then a fixed start,
   // then the shortest (least nested) name, then declaration order.
-  std::map<std::uint32_t, std::vector<std::uint32_t>> members;
-  for (std::uint32_t v = 0; v < n; ++v) members[sets.find(v).first].push_back(v);
+  // The members of each set, sets in the order of their roots (a counting sort: roots are variables).
+  std::vector<std::uint32_t> rootOf(n), firstMember(n + 1, 0), members(n);
+  for (std::uint32_t v = 0; v < n; ++v) {
+    rootOf[v] = sets.find(v).first;
+    ++firstMember[rootOf[v] + 1];
+  }
+  for (std::size_t r = 0; r < n; ++r) firstMember[r + 1] += firstMember[r];
+  std::vector<std::uint32_t> nextSlot(firstMember.begin(), firstMember.end() - 1);
+  for (std::uint32_t v = 0; v < n; ++v) members[nextSlot[rootOf[v]]++] = v;
   result.representative.resize(n);
   result.negated.resize(n);
   result.value.assign(n, kNoNode);
@@ -184,7 +191,9 @@ AliasResult eliminateAliases(dae::Dae& dae, DiagnosticSink& sink) {
     return std::make_tuple(!differentiated[v], -static_cast<int>(d.stateSelect), !d.fixed,
                            std::count(d.name.begin(), d.name.end(), '.'), d.name.size(), v);
   };
-  for (auto& [root, list] : members) {
+  for (std::uint32_t root = 0; root < n; ++root) {
+    const std::span<const std::uint32_t> list(members.data() + firstMember[root], members.data() + firstMember[root + 1]);
+    if (list.empty()) continue;
     std::uint32_t best = *std::min_element(list.begin(), list.end(), [&](std::uint32_t x, std::uint32_t y) { return rank(x) < rank(y); });
     bool bestNegated = sets.find(best).second;
     NodeId rootValue = sets.valueOfRoot(root);

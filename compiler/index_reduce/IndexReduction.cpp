@@ -12,8 +12,9 @@ namespace vmt::index_reduce {
 using dae::NodeId;
 
 int IndexReduction::node(std::uint32_t variable, std::uint32_t order) const {
-  auto it = nodeIndex.find({variable, order});
-  return it == nodeIndex.end() ? -1 : it->second;
+  int n = variable < nodeOfVariable.size() ? nodeOfVariable[variable] : -1;
+  for (std::uint32_t k = 0; k < order && n >= 0; ++k) n = nodes[static_cast<std::size_t>(n)].derivative;
+  return n;
 }
 
 namespace {
@@ -26,6 +27,7 @@ class Reducer {
       : dae_(dae), aliases_(aliases), r_(r), sink_(sink) {}
 
   bool run() {
+    r_.nodeOfVariable.assign(dae_.variables.size(), -1);
     collect();
     if (!checkExtendedMatching()) return false;
     if (!pantelides()) return false;
@@ -39,8 +41,8 @@ class Reducer {
     int lower = order > 0 ? ensureNode(variable, order - 1) : -1;
     int id = static_cast<int>(r_.nodes.size());
     r_.nodes.push_back({variable, order, -1, lower});
-    r_.nodeIndex[{variable, order}] = id;
     if (lower >= 0) r_.nodes[static_cast<std::size_t>(lower)].derivative = id;
+    else r_.nodeOfVariable[variable] = id;
     // Only highest derivatives are unknowns for Pantelides' matching.
     allowed_.push_back(1);
     if (lower >= 0) allowed_[static_cast<std::size_t>(lower)] = 0;
@@ -49,21 +51,27 @@ class Reducer {
     return id;
   }
 
-  // Counts the leaf occurrences of each variable in the expression tree of `id` (shared nodes
-  // counted once per use), noting those under piecewise-constant functions. Returns false when
-  // the tree is too large to walk cheaply.
-  bool countOccurrences(NodeId id, std::map<std::pair<std::uint32_t, std::uint32_t>, int>& count, int& budget, bool flat) {
+  struct Occurrence {
+    std::uint32_t variable, order;
+    int count;
+    auto key() const { return std::make_pair(variable, order); }
+  };
+
+  // Lists the leaf occurrences of variables in the expression tree of `id` (shared nodes once per
+  // use), those under piecewise-constant functions counting twice. Returns false when the tree is
+  // too large to walk cheaply.
+  bool listOccurrences(NodeId id, std::vector<Occurrence>& leaves, int& budget, bool flat) {
     if (--budget < 0) return false;
     const symbolic::Node& n = dae_.graph.node(id);
     if (n.op == symbolic::Op::Variable) {
-      count[{n.index, n.order}] += flat ? 2 : 1;  // under sign(), floor(), ...: must be checked
+      leaves.push_back({n.index, n.order, flat ? 2 : 1});  // under sign(), floor(), ...: must be checked
       return true;
     }
     bool piecewiseConstant = n.op == symbolic::Op::Call &&
                              (n.index == symbolic::Sign || n.index == symbolic::Floor || n.index == symbolic::Ceil ||
                               n.index == symbolic::Integer || n.index == symbolic::Div_ || n.index >= symbolic::BuiltinCount);
     for (NodeId a : n.args) {
-      if (!countOccurrences(a, count, budget, flat || piecewiseConstant)) return false;
+      if (!listOccurrences(a, leaves, budget, flat || piecewiseConstant)) return false;
     }
     return true;
   }
@@ -72,13 +80,26 @@ class Reducer {
   // so x + y - x does not contain x. A variable that occurs once, outside piecewise-constant
   // functions, cannot cancel, so only repeated occurrences pay for a symbolic partial.
   std::vector<int> incidence(NodeId residual) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> occurrences;
+    occurrences_.clear();
     int budget = 4096;
-    bool counted = countOccurrences(residual, occurrences, budget, false);
+    bool counted = listOccurrences(residual, occurrences_, budget, false);
+    // Sorted by variable and summed: one entry per variable, found by binary search.
+    std::sort(occurrences_.begin(), occurrences_.end(), [](const Occurrence& a, const Occurrence& b) { return a.key() < b.key(); });
+    std::size_t distinct = 0;
+    for (const Occurrence& o : occurrences_) {
+      if (distinct > 0 && occurrences_[distinct - 1].key() == o.key()) occurrences_[distinct - 1].count += o.count;
+      else occurrences_[distinct++] = o;
+    }
+    occurrences_.resize(distinct);
+    auto repeated = [&](std::uint32_t v, std::uint32_t order) {
+      auto it = std::lower_bound(occurrences_.begin(), occurrences_.end(), std::make_pair(v, order),
+                                 [](const Occurrence& o, const std::pair<std::uint32_t, std::uint32_t>& key) { return o.key() < key; });
+      return it != occurrences_.end() && it->key() == std::make_pair(v, order) && it->count > 1;
+    };
     std::vector<int> nodes;
     dae_.graph.variables(residual, [&](std::uint32_t v, std::uint32_t order) {
       bool incident = true;
-      if (!counted || occurrences[{v, order}] > 1) {
+      if (!counted || repeated(v, order)) {
         try {
           incident = !dae_.graph.isConstant(dae_.graph.partial(residual, v, order), 0);
         } catch (const symbolic::DifferentiationError&) {
@@ -404,6 +425,7 @@ class Reducer {
   match::BipartiteGraph graph_;
   match::Matching matching_;
   std::vector<char> allowed_;  // per node: the highest derivative of its variable
+  std::vector<Occurrence> occurrences_;  // incidence()'s scratch list, kept to reuse its memory
 };
 
 }  // namespace

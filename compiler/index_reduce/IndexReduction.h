@@ -9,7 +9,6 @@
 // DAE: nodes, the augmented equation list, and per node whether it is a state or a dummy.
 #pragma once
 
-#include <map>
 #include <string>
 #include <vector>
 
@@ -36,7 +35,7 @@ struct SystemEquation {
 
 struct IndexReduction {
   std::vector<VariableNode> nodes;
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> nodeIndex;
+  std::vector<int> nodeOfVariable;  // per DAE variable: its node of order 0, or -1 (derivatives follow `derivative`)
   std::vector<SystemEquation> equations;
   std::vector<char> isState;  // per node: integrated by the solver (its derivative is the unknown)
   std::vector<char> isDummy;  // per node: a derivative made algebraic by the dummy-derivative method

@@ -1,7 +1,6 @@
 #include "initialization/Initialization.h"
 
 #include <algorithm>
-#include <set>
 
 #include "match/Matching.h"
 
@@ -26,10 +25,11 @@ class Analysis {
       : d_(dae), aliases_(aliases), r_(reduced), result_(result), sink_(sink) {}
 
   bool run() {
+    known_.assign(r_.nodes.size(), 0);
     for (const dae::Equation& eq : d_.equations) {
       if (eq.inWhen && eq.assigned >= 0) {
         int u = r_.node(static_cast<std::uint32_t>(eq.assigned), 0);
-        if (u >= 0) known_.insert(u);
+        if (u >= 0) known_[static_cast<std::size_t>(u)] = 1;
       }
     }
     collect();
@@ -48,7 +48,7 @@ class Analysis {
       const dae::Variable& var = d_.variables[v];
       if (!var.fixed || var.start == dae::kNoNode || !aliases_.kept(v)) continue;
       int u = r_.node(v, 0);
-      if (u < 0 || known_.count(u)) continue;  // discrete: its start is its value before the first event
+      if (u < 0 || known_[static_cast<std::size_t>(u)]) continue;  // discrete: its start is its value before the first event
       add(InitialCondition::Kind::FixedStart, d_.graph.sub(d_.graph.variable(v), var.start), var.span,
           var.name + " = " + d_.toString(var.start) + " (fixed start value)");
       result_.conditions.back().variable = d_.graph.variable(v);
@@ -75,7 +75,7 @@ class Analysis {
     d_.graph.variables(residual, [&](std::uint32_t v, std::uint32_t order) {
       int u = r_.node(v, order);
       if (u >= 0) {
-        if (!known_.count(u)) row.push_back(u);
+        if (!known_[static_cast<std::size_t>(u)]) row.push_back(u);
         return;
       }
       sink_.error("S031", span, "the initial condition " + text + " uses " + d_.variableName(v, order) + ", which the equations do not contain",
@@ -96,7 +96,7 @@ class Analysis {
       if (d_.equations[static_cast<std::size_t>(eq.source)].inWhen) continue;
       std::vector<int> row;
       for (int u : eq.incidence) {
-        if (!known_.count(u)) row.push_back(u);
+        if (!known_[static_cast<std::size_t>(u)]) row.push_back(u);
       }
       systemEquations.push_back(graph.equationCount());
       graph.adjacency.push_back(std::move(row));
@@ -136,7 +136,7 @@ class Analysis {
     result_.conditions.resize(kept);
     // Step 4: states nothing else determines keep their start values.
     for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
-      if (!r_.isState[u] || matching.equationOfUnknown[u] != match::kUnmatched || known_.count(static_cast<int>(u))) continue;
+      if (!r_.isState[u] || matching.equationOfUnknown[u] != match::kUnmatched || known_[u]) continue;
       const auto& node = r_.nodes[u];
       const dae::Variable& var = d_.variables[node.variable];
       NodeId start = node.order == 0 && var.start != dae::kNoNode ? var.start : d_.graph.constant(0);
@@ -153,9 +153,10 @@ class Analysis {
     }
     // The solver's consistent initialization keeps every state at its value: enough when each
     // condition fixes a different state to a known value.
-    std::set<int> fixedStates;
+    std::vector<char> fixedState(r_.nodes.size(), 0);
     for (const auto& c : result_.conditions) {
-      if (c.state < 0 || !fixedStates.insert(c.state).second) result_.startValuesOnly = false;
+      if (c.state < 0 || fixedState[static_cast<std::size_t>(c.state)]) result_.startValuesOnly = false;
+      else fixedState[static_cast<std::size_t>(c.state)] = 1;
     }
   }
 
@@ -187,7 +188,7 @@ class Analysis {
   const index_reduce::IndexReduction& r_;
   Initialization& result_;
   DiagnosticSink& sink_;
-  std::set<int> known_;                // discrete nodes: their start values hold at the start
+  std::vector<char> known_;            // per node: discrete, its start value holds at the start
   std::vector<std::vector<int>> rows_;  // per condition: the unknown nodes it contains, sorted
 };
 

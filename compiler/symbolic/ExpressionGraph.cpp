@@ -323,27 +323,30 @@ NodeId ExpressionGraph::timeDerivative(NodeId id) {
 }
 
 NodeId ExpressionGraph::partial(NodeId id, std::uint32_t index, std::uint32_t order) {
-  std::uint64_t key = (static_cast<std::uint64_t>(id) << 32) | (static_cast<std::uint64_t>(index) << 4) | (order & 0xF);
-  if (auto it = partials_.find(key); it != partials_.end()) return it->second;
+  return partialOf(id, index, order, partials_.begin());
+}
+
+NodeId ExpressionGraph::partialOf(NodeId id, std::uint32_t index, std::uint32_t order, std::uint32_t stamp) {
+  if (partials_.has(id, stamp)) return partials_.result[id];
   const Node& n = nodes_[id];
   NodeId result;
   switch (n.op) {
     case Op::Constant: case Op::Parameter: case Op::Time: result = constant(0); break;
     case Op::Variable: result = constant(n.index == index && n.order == order ? 1 : 0); break;
     default: {
-      Chain chain{*this, [&](NodeId a) { return partial(a, index, order); }};
+      Chain chain{*this, [&](NodeId a) { return partialOf(a, index, order, stamp); }};
       result = chain.apply(id, n, [&](const Node& c, NodeId) {
-        return callDerivative(c, [&](NodeId a) { return partial(a, index, order); });
+        return callDerivative(c, [&](NodeId a) { return partialOf(a, index, order, stamp); });
       });
     }
   }
-  partials_[key] = result;
+  partials_.store(id, stamp, result, nodes_.size());
   return result;
 }
 
 namespace {
 
-// The next stamp of a stamped memo: marks of earlier runs compare unequal to it.
+// The next stamp of stamped marks: marks of earlier runs compare unequal to it.
 std::uint32_t nextStamp(std::uint32_t& stamp, std::vector<std::uint32_t>& marks) {
   if (++stamp == 0) {
     std::fill(marks.begin(), marks.end(), 0);
@@ -354,41 +357,64 @@ std::uint32_t nextStamp(std::uint32_t& stamp, std::vector<std::uint32_t>& marks)
 
 }  // namespace
 
+std::uint32_t ExpressionGraph::NodeMemo::begin() { return nextStamp(latest, stamp); }
+
+void ExpressionGraph::NodeMemo::store(NodeId id, std::uint32_t current, NodeId value, std::size_t nodeCount) {
+  if (stamp.size() <= id) {
+    stamp.resize(nodeCount, 0);
+    result.resize(nodeCount, kNone);
+  }
+  stamp[id] = current;
+  result[id] = value;
+}
+
 NodeId ExpressionGraph::substitute(NodeId root, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement,
                                    bool insidePre) {
-  // A replacement that substituted in turn would take a newer stamp: this call then only
-  // recomputes the nodes the inner one overwrote, with the same result.
-  const std::uint32_t stamp = nextStamp(substituteStamp_, substitutedStamp_);
+  const std::uint32_t stamp = substituted_.begin();
   std::function<NodeId(NodeId)> visit = [&](NodeId id) -> NodeId {
-    if (id < substitutedStamp_.size() && substitutedStamp_[id] == stamp) return substituted_[id];
+    if (substituted_.has(id, stamp)) return substituted_.result[id];
     const Node& n = nodes_[id];
     NodeId result = id;
+    // A node whose arguments all stay is kept as it is: every node was made by the simplifying
+    // builders, so building it again from the same arguments would return it unchanged.
     switch (n.op) {
       case Op::Constant: case Op::Parameter: case Op::Time: break;
       case Op::Variable: result = replacement(n.index, n.order); break;
-      case Op::Add: result = add(visit(n.args[0]), visit(n.args[1])); break;
-      case Op::Sub: result = sub(visit(n.args[0]), visit(n.args[1])); break;
-      case Op::Mul: result = mul(visit(n.args[0]), visit(n.args[1])); break;
-      case Op::Div: result = div(visit(n.args[0]), visit(n.args[1])); break;
-      case Op::Pow: result = pow(visit(n.args[0]), visit(n.args[1])); break;
-      case Op::Neg: result = neg(visit(n.args[0])); break;
-      case Op::If: result = ifThenElse(visit(n.args[0]), visit(n.args[1]), visit(n.args[2])); break;
-      case Op::Not: result = logicalNot(visit(n.args[0])); break;
       case Op::Call: {
         if (n.index == Pre && !insidePre) break;
         std::vector<NodeId> args;
-        for (NodeId a : n.args) args.push_back(visit(a));
-        result = call(n.index, std::move(args));
+        bool changed = false;
+        for (NodeId a : n.args) {
+          args.push_back(visit(a));
+          changed |= args.back() != a;
+        }
+        if (changed) result = call(n.index, std::move(args));
         break;
       }
-      default: result = relation(n.op, visit(n.args[0]), visit(n.args[1])); break;  // relations and logic
+      default: {
+        // Right to left, as GCC evaluated the arguments of `add(visit(a), visit(b))` before: the
+        // order in which new nodes get their ids, which printing sums and products follows.
+        NodeId args[3];
+        bool changed = false;
+        for (std::size_t k = n.args.size(); k-- > 0;) {
+          args[k] = visit(n.args[k]);
+          changed |= args[k] != n.args[k];
+        }
+        if (!changed) break;
+        switch (n.op) {
+          case Op::Add: result = add(args[0], args[1]); break;
+          case Op::Sub: result = sub(args[0], args[1]); break;
+          case Op::Mul: result = mul(args[0], args[1]); break;
+          case Op::Div: result = div(args[0], args[1]); break;
+          case Op::Pow: result = pow(args[0], args[1]); break;
+          case Op::Neg: result = neg(args[0]); break;
+          case Op::If: result = ifThenElse(args[0], args[1], args[2]); break;
+          case Op::Not: result = logicalNot(args[0]); break;
+          default: result = relation(n.op, args[0], args[1]); break;  // relations and logic
+        }
+      }
     }
-    if (substitutedStamp_.size() <= id) {
-      substitutedStamp_.resize(nodes_.size(), 0);
-      substituted_.resize(nodes_.size(), kNone);
-    }
-    substitutedStamp_[id] = stamp;
-    substituted_[id] = result;
+    substituted_.store(id, stamp, result, nodes_.size());
     return result;
   };
   return visit(root);

@@ -134,6 +134,20 @@ class ExpressionGraph {
   static bool matches(const Node& node, const NodeKey& key);
   void growTable();
   NodeId callDerivative(const Node& n, const std::function<NodeId(NodeId)>& d);
+  NodeId partialOf(NodeId id, std::uint32_t index, std::uint32_t order, std::uint32_t stamp);
+
+  // A memo from node to node for one top-level call (of partial or substitute). Entries of earlier
+  // calls carry older stamps, so a new call clears nothing; a call nested in another (through a
+  // callback) takes a newer stamp, and the outer one then recomputes what the inner overwrote.
+  struct NodeMemo {
+    std::vector<NodeId> result;
+    std::vector<std::uint32_t> stamp;
+    std::uint32_t latest = 0;
+
+    std::uint32_t begin();
+    bool has(NodeId id, std::uint32_t current) const { return id < stamp.size() && stamp[id] == current; }
+    void store(NodeId id, std::uint32_t current, NodeId value, std::size_t nodeCount);
+  };
 
   static constexpr NodeId kNone = static_cast<NodeId>(-1);
   NodeId zero_ = kNone;
@@ -141,11 +155,8 @@ class ExpressionGraph {
   NodeStore nodes_;
   std::vector<Slot> table_;                      // power-of-two size, at most half full
   std::vector<NodeId> timeDerivatives_;          // per node: d/dt, or kNone before it is asked for
-  std::unordered_map<std::uint64_t, NodeId> partials_;  // (node, variable key) -> partial
-  // substitute()'s memo, valid where substitutedStamp_ equals the stamp of the running call.
-  std::vector<NodeId> substituted_;
-  std::vector<std::uint32_t> substitutedStamp_;
-  std::uint32_t substituteStamp_ = 0;
+  NodeMemo partials_;
+  NodeMemo substituted_;
   // variables()' marks of visited nodes, valid where equal to variablesStamp_.
   mutable std::vector<std::uint32_t> visitedStamp_;
   mutable std::uint32_t variablesStamp_ = 0;
