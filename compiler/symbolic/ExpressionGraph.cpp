@@ -71,6 +71,20 @@ void ExpressionGraph::growTable() {
   }
 }
 
+NodeArgs ExpressionGraph::store(std::span<const NodeId> args) {
+  NodeArgs stored;
+  stored.count_ = static_cast<std::uint32_t>(args.size());
+  if (args.size() <= NodeArgs::kInPlace) {
+    std::copy(args.begin(), args.end(), stored.inPlace_);
+    return stored;
+  }
+  longArgumentLists_.push_back(std::make_unique<NodeId[]>(args.size()));
+  std::copy(args.begin(), args.end(), longArgumentLists_.back().get());
+  const NodeId* list = longArgumentLists_.back().get();
+  std::memcpy(stored.inPlace_, &list, sizeof list);
+  return stored;
+}
+
 NodeId ExpressionGraph::intern(NodeKey key) {
   std::array<NodeId, 2> sorted;
   if (isCommutative(key.op) && key.args.size() == 2 && key.args[0] > key.args[1]) {
@@ -84,7 +98,7 @@ NodeId ExpressionGraph::intern(NodeKey key) {
     if (table_[i].hash == hash && matches(nodes_[table_[i].id], key)) return table_[i].id;
   }
   const NodeId id = static_cast<NodeId>(nodes_.size());
-  nodes_.push_back(Node{key.op, key.index, key.order, key.value, std::vector<NodeId>(key.args.begin(), key.args.end())});
+  nodes_.push_back(Node{key.op, key.index, key.order, key.value, store(key.args)});
   table_[i] = {hash, id};
   if (2 * nodes_.size() > table_.size()) growTable();
   return id;

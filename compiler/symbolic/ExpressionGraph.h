@@ -10,6 +10,8 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
+#include <iterator>
 #include <functional>
 #include <memory>
 #include <span>
@@ -40,12 +42,39 @@ enum Builtin : std::uint32_t {
   BuiltinCount
 };
 
+// The arguments of a node, a read-only range. Up to three (every operator and most calls) are
+// stored in place, so that a node costs no allocation of its own; a longer list lives in its
+// graph, and the place holds a pointer to it.
+class NodeArgs {
+ public:
+  const NodeId* begin() const {
+    if (count_ <= kInPlace) return inPlace_;
+    const NodeId* list;
+    std::memcpy(&list, inPlace_, sizeof list);
+    return list;
+  }
+  const NodeId* end() const { return begin() + count_; }
+  std::reverse_iterator<const NodeId*> rbegin() const { return std::reverse_iterator<const NodeId*>(end()); }
+  std::reverse_iterator<const NodeId*> rend() const { return std::reverse_iterator<const NodeId*>(begin()); }
+  std::size_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  NodeId operator[](std::size_t i) const { return begin()[i]; }
+  NodeId back() const { return begin()[count_ - 1]; }
+
+ private:
+  friend class ExpressionGraph;
+  static constexpr std::uint32_t kInPlace = 3;
+  static_assert(sizeof(const NodeId*) <= kInPlace * sizeof(NodeId));
+  NodeId inPlace_[kInPlace] = {};
+  std::uint32_t count_ = 0;
+};
+
 struct Node {
   Op op = Op::Constant;
   std::uint32_t index = 0;
   std::uint32_t order = 0;
   double value = 0;
-  std::vector<NodeId> args;
+  NodeArgs args;
 };
 
 class ExpressionGraph {
@@ -129,6 +158,7 @@ class ExpressionGraph {
   };
 
   NodeId intern(NodeKey key);
+  NodeArgs store(std::span<const NodeId> args);
   NodeId binary(Op op, NodeId a, NodeId b);
   static std::uint32_t hashOf(const NodeKey& key);
   static bool matches(const Node& node, const NodeKey& key);
@@ -160,6 +190,7 @@ class ExpressionGraph {
   // variables()' marks of visited nodes, valid where equal to variablesStamp_.
   mutable std::vector<std::uint32_t> visitedStamp_;
   mutable std::uint32_t variablesStamp_ = 0;
+  std::vector<std::unique_ptr<NodeId[]>> longArgumentLists_;  // of nodes with more than NodeArgs::kInPlace
   std::vector<std::string> userFunctions_;
   std::unordered_map<std::string, std::uint32_t> userFunctionIds_;
 };
