@@ -240,6 +240,7 @@ AliasResult eliminateAliases(dae::Dae& dae, DiagnosticSink& sink) {
       for (std::uint32_t k = 0; k < order; ++k) x = g.timeDerivative(x);
       return x;
     }
+    if (result.representative[v] == v) return symbolic::ExpressionGraph::kKeepVariable;
     NodeId rep = g.variable(result.representative[v], order);
     return result.negated[v] ? g.neg(rep) : rep;
   };

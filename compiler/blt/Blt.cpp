@@ -125,7 +125,7 @@ bool sortBlocks(dae::Dae& dae, const IndexReduction& reduced, Blt& result, Diagn
         dae::NodeId rest = g.substitute(
             residual,
             [&](std::uint32_t v, std::uint32_t order) {
-              return v == node.variable && order == node.order ? g.constant(0) : g.variable(v, order);
+              return v == node.variable && order == node.order ? g.constant(0) : symbolic::ExpressionGraph::kKeepVariable;
             },
             false);
         block.isExplicit = true;

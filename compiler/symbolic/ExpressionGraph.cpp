@@ -393,7 +393,9 @@ NodeId ExpressionGraph::substitute(NodeId root, const std::function<NodeId(std::
     // builders, so building it again from the same arguments would return it unchanged.
     switch (n.op) {
       case Op::Constant: case Op::Parameter: case Op::Time: break;
-      case Op::Variable: result = replacement(n.index, n.order); break;
+      case Op::Variable:
+        if (NodeId replaced = replacement(n.index, n.order); replaced != kKeepVariable) result = replaced;
+        break;
       case Op::Call: {
         if (n.index == Pre && !insidePre) break;
         std::vector<NodeId> args;

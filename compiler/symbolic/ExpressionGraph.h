@@ -114,10 +114,11 @@ class ExpressionGraph {
   NodeId partial(NodeId id, std::uint32_t index, std::uint32_t order);
 
   // Rebuilds `id` with every Variable(index, order) replaced by replacement(index, order)
-  // (which returns variable(index, order) to keep it), simplifying on the way. With
+  // (which returns kKeepVariable to keep it), simplifying on the way. With
   // `insidePre` false, arguments of pre() are kept: pre(v) is the value before an event, a
   // different quantity from v when solving an equation for v.
   NodeId substitute(NodeId id, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement, bool insidePre = true);
+  static constexpr NodeId kKeepVariable = static_cast<NodeId>(-1);
 
   // Calls f(index, order) once per variable occurrence kind in `id` (each distinct pair once).
   void variables(NodeId id, const std::function<void(std::uint32_t, std::uint32_t)>& f) const;
