@@ -31,10 +31,10 @@ def arguments(default_max=100000):
 
 
 def model_files(tmp, families, limit):
-    """Yields (family, equations, path, model) for 10^3, 10^4, 10^5 equations of each family;
-    a family is (name, template with {n}, model name, equations per element)."""
+    """Yields (family, equations, path, model) for 10^3, 10^4, 10^5 (and, with limit 10^6, 10^6)
+    equations of each family; a family is (name, template with {n}, model name, equations per element)."""
     for family, template, model, per_element in families:
-        for equations in (1000, 10000, 100000):
+        for equations in (1000, 10000, 100000, 1000000):
             if equations > limit:
                 break
             n = equations // per_element

@@ -4,8 +4,8 @@
   cascade - N first-order systems in a cascade, x[i]' = x[i-1] - x[i] (no index reduction)
   rigid   - a chain of N masses where every neighbour pair is coupled rigidly through a
             massless rod (s[i+1] = s[i] + 1), so index reduction is needed at every joint
-Sizes are in scalar equations (10^3 .. 10^5). Prints the median over REPEAT runs of each pass and
-of their sum, and the growth ratio of the sum between sizes.
+Sizes are in scalar equations (10^3 .. 10^5, and 10^6 with --max 1000000). Prints the median over
+REPEAT runs of each pass and of their sum, and the growth ratio of the sum between sizes.
 Usage: bench/structure/structure_bench.py [path/to/vmtc] [--repeat K] [--max N]
 """
 import os
@@ -50,7 +50,8 @@ def timings(vmtc, path, model):
 
 def main():
     vmtc, repeat, limit = benchlib.arguments()
-    print(f"{'model':8} {'equations':>10} {'lower ms':>9} {'alias ms':>9} {'index ms':>9} {'blt ms':>8} {'total ms':>9} {'ratio':>6}")
+    print(f"{'model':8} {'equations':>10} {'lower ms':>9} {'alias ms':>9} {'index ms':>9} {'blt ms':>8} {'init ms':>8} "
+          f"{'total ms':>9} {'ratio':>6}")
     previous = {}
     with tempfile.TemporaryDirectory() as tmp:
         families = (("cascade", benchlib.CASCADE, "Cascade", 1), ("rigid", RIGID, "RigidChain", 3))
@@ -61,7 +62,8 @@ def main():
             ratio = f"{total / previous[family]:.1f}x" if family in previous else "-"
             previous[family] = total
             print(f"{family:8} {equations:>10} {median.get('lower', 0):>9.1f} {median.get('alias', 0):>9.1f} "
-                  f"{median.get('index_reduce', 0):>9.1f} {median.get('blt', 0):>8.1f} {total:>9.1f} {ratio:>6}")
+                  f"{median.get('index_reduce', 0):>9.1f} {median.get('blt', 0):>8.1f} {median.get('initialization', 0):>8.1f} "
+                  f"{total:>9.1f} {ratio:>6}")
 
 
 if __name__ == "__main__":

@@ -92,22 +92,24 @@ class Lowerer {
   }
 
   void declare() {
+    auto isParameter = [](const flat::Variable& v) {
+      return v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant;
+    };
     std::size_t parameterCount = 0, variableCount = 0;
     for (const flat::Variable& v : model_.variables) {
-      bool isParameter = v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant;
-      bool isInput = !isParameter && v.causality == ast::Causality::Input;
-      std::size_t& count = isParameter || isInput ? parameterCount : variableCount;
-      scalars_.push_back({isParameter || isInput, static_cast<std::uint32_t>(count)});
+      bool known = isParameter(v) || v.causality == ast::Causality::Input;
+      std::size_t& count = known ? parameterCount : variableCount;
+      scalars_.push_back({known, static_cast<std::uint32_t>(count)});
       count += static_cast<std::size_t>(flat::product(v.dimensions));
     }
     dae_.parameters.reserve(parameterCount);
     dae_.variables.reserve(variableCount);
     for (const flat::Variable& v : model_.variables) {
-      bool isParameter = v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant;
-      bool isInput = !isParameter && v.causality == ast::Causality::Input;
+      bool known = scalarsOf(v).parameter;
+      bool isInput = known && !isParameter(v);
       forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
         std::string name = v.name + indexSuffix(index);
-        if (isParameter || isInput) {
+        if (known) {
           Parameter p;
           p.name = name;
           p.constant = v.variability == ast::Variability::Constant;

@@ -11,8 +11,8 @@
 
 #include <cstdint>
 #include <cstring>
-#include <iterator>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <span>
 #include <string>
