@@ -188,7 +188,8 @@ class ExpressionGraph {
   std::vector<NodeId> timeDerivatives_;          // per node: d/dt, or kNone before it is asked for
   NodeMemo partials_;
   NodeMemo substituted_;
-  // variables()' marks of visited nodes, valid where equal to variablesStamp_.
+  // variables()' marks of visited nodes, valid where equal to variablesStamp_ (so variables(),
+  // though const, must not run in two threads at once).
   mutable std::vector<std::uint32_t> visitedStamp_;
   mutable std::uint32_t variablesStamp_ = 0;
   std::vector<std::unique_ptr<NodeId[]>> longArgumentLists_;  // of nodes with more than NodeArgs::kInPlace
