@@ -114,7 +114,7 @@ class Reducer {
 
   int addEquation(SystemEquation eq) {
     eq.incidence = incidence(eq.residual);
-    r_.equations.push_back(eq);
+    r_.equations.push_back(std::move(eq));
     graph_.adjacency.push_back(r_.equations.back().incidence);
     matching_.unknownOfEquation.push_back(match::kUnmatched);
     return static_cast<int>(r_.equations.size() - 1);
@@ -129,7 +129,7 @@ class Reducer {
       SystemEquation eq;
       eq.residual = dae_.equations[i].residual;
       eq.source = static_cast<int>(i);
-      addEquation(eq);
+      addEquation(std::move(eq));
     }
   }
 
@@ -315,7 +315,7 @@ class Reducer {
                         "give function '" + err.function + "' a derivative annotation, or an algorithm body vmtc can differentiate");
             return false;
           }
-          int id = addEquation(derived);
+          int id = addEquation(std::move(derived));
           r_.equations[static_cast<std::size_t>(l)].derivative = id;
         }
         for (int j : coloredNodes) {
