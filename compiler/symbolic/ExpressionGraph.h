@@ -10,7 +10,11 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <functional>
+#include <iterator>
+#include <memory>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -38,12 +42,39 @@ enum Builtin : std::uint32_t {
   BuiltinCount
 };
 
+// The arguments of a node, a read-only range. Up to three (every operator and most calls) are
+// stored in place, so that a node costs no allocation of its own; a longer list lives in its
+// graph, and the place holds a pointer to it.
+class NodeArgs {
+ public:
+  const NodeId* begin() const {
+    if (count_ <= kInPlace) return inPlace_;
+    const NodeId* list;
+    std::memcpy(&list, inPlace_, sizeof list);
+    return list;
+  }
+  const NodeId* end() const { return begin() + count_; }
+  std::reverse_iterator<const NodeId*> rbegin() const { return std::reverse_iterator<const NodeId*>(end()); }
+  std::reverse_iterator<const NodeId*> rend() const { return std::reverse_iterator<const NodeId*>(begin()); }
+  std::size_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  NodeId operator[](std::size_t i) const { return begin()[i]; }
+  NodeId back() const { return begin()[count_ - 1]; }
+
+ private:
+  friend class ExpressionGraph;
+  static constexpr std::uint32_t kInPlace = 3;
+  static_assert(sizeof(const NodeId*) <= kInPlace * sizeof(NodeId));
+  NodeId inPlace_[kInPlace] = {};
+  std::uint32_t count_ = 0;
+};
+
 struct Node {
   Op op = Op::Constant;
   std::uint32_t index = 0;
   std::uint32_t order = 0;
   double value = 0;
-  std::vector<NodeId> args;
+  NodeArgs args;
 };
 
 class ExpressionGraph {
@@ -91,10 +122,11 @@ class ExpressionGraph {
   std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, NodeId>> gradient(NodeId root);
 
   // Rebuilds `id` with every Variable(index, order) replaced by replacement(index, order)
-  // (which returns variable(index, order) to keep it), simplifying on the way. With
+  // (which returns kKeepVariable to keep it), simplifying on the way. With
   // `insidePre` false, arguments of pre() are kept: pre(v) is the value before an event, a
   // different quantity from v when solving an equation for v.
   NodeId substitute(NodeId id, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement, bool insidePre = true);
+  static constexpr NodeId kKeepVariable = static_cast<NodeId>(-1);
 
   // Calls f(index, order) once per variable occurrence kind in `id` (each distinct pair once).
   void variables(NodeId id, const std::function<void(std::uint32_t, std::uint32_t)>& f) const;
@@ -104,22 +136,71 @@ class ExpressionGraph {
                        const std::function<std::string(std::uint32_t)>& parameterName) const;
 
  private:
-  NodeId intern(Node node);
-  NodeId callDerivative(const Node& n, const std::function<NodeId(NodeId)>& d);
+  // The fields that identify a node, viewing its arguments: a lookup allocates nothing.
+  struct NodeKey {
+    Op op = Op::Constant;
+    std::uint32_t index = 0;
+    std::uint32_t order = 0;
+    double value = 0;
+    std::span<const NodeId> args;
+  };
 
-  struct KeyHash {
-    std::size_t operator()(const Node& n) const;
+  // Nodes in fixed-size chunks, so that a `const Node&` stays valid while new nodes are interned
+  // (differentiation and substitution hold one across the calls that build their result).
+  class NodeStore {
+   public:
+    const Node& operator[](NodeId id) const { return chunks_[id >> kChunkBits][id & (kChunkSize - 1)]; }
+    std::size_t size() const { return size_; }
+    void push_back(Node node);
+
+   private:
+    static constexpr unsigned kChunkBits = 12;
+    static constexpr std::size_t kChunkSize = std::size_t{1} << kChunkBits;
+    std::vector<std::unique_ptr<Node[]>> chunks_;
+    std::size_t size_ = 0;
   };
-  struct KeyEqual {
-    bool operator()(const Node& a, const Node& b) const;
+
+  // One slot of the open-addressing table of interned nodes: the node's hash and id.
+  struct Slot {
+    std::uint32_t hash = 0;
+    NodeId id = static_cast<NodeId>(-1);
   };
+
+  NodeId intern(NodeKey key);
+  NodeArgs store(std::span<const NodeId> args);
+  NodeId binary(Op op, NodeId a, NodeId b);
+  static std::uint32_t hashOf(const NodeKey& key);
+  static bool matches(const Node& node, const NodeKey& key);
+  void growTable();
+  NodeId callDerivative(const Node& n, const std::function<NodeId(NodeId)>& d);
+  NodeId partialOf(NodeId id, std::uint32_t index, std::uint32_t order, std::uint32_t stamp);
+
+  // A memo from node to node for one top-level call (of partial or substitute). Entries of earlier
+  // calls carry older stamps, so a new call clears nothing; a call nested in another (through a
+  // callback) takes a newer stamp, and the outer one then recomputes what the inner overwrote.
+  struct NodeMemo {
+    std::vector<NodeId> result;
+    std::vector<std::uint32_t> stamp;
+    std::uint32_t latest = 0;
+
+    std::uint32_t begin();
+    bool has(NodeId id, std::uint32_t current) const { return id < stamp.size() && stamp[id] == current; }
+    void store(NodeId id, std::uint32_t current, NodeId value, std::size_t nodeCount);
+  };
+
   static constexpr NodeId kNone = static_cast<NodeId>(-1);
   NodeId zero_ = kNone;
   NodeId one_ = kNone;
-  std::vector<Node> nodes_;
-  std::unordered_map<Node, NodeId, KeyHash, KeyEqual> interned_;
-  std::unordered_map<NodeId, NodeId> timeDerivatives_;
-  std::unordered_map<std::uint64_t, NodeId> partials_;  // (node, variable key) -> partial
+  NodeStore nodes_;
+  std::vector<Slot> table_;                      // power-of-two size, at most half full
+  std::vector<NodeId> timeDerivatives_;          // per node: d/dt, or kNone before it is asked for
+  NodeMemo partials_;
+  NodeMemo substituted_;
+  // variables()' marks of visited nodes, valid where equal to variablesStamp_ (so variables(),
+  // though const, must not run in two threads at once).
+  mutable std::vector<std::uint32_t> visitedStamp_;
+  mutable std::uint32_t variablesStamp_ = 0;
+  std::vector<std::unique_ptr<NodeId[]>> longArgumentLists_;  // of nodes with more than NodeArgs::kInPlace
   std::vector<std::string> userFunctions_;
   struct Derivative {
     std::uint32_t function;
