@@ -89,16 +89,22 @@ void FunctionWriter::wrapper(const flat::Function& f, std::size_t arity) {
                          ");\n}\n");
 }
 
-void FunctionWriter::define(const flat::Function& f) {
-  if (f.outputs.size() != 1 || !scalar(f.outputs[0]))
-    throw UnsupportedFunction{"the function '" + f.name + "' (only functions with one scalar output are generated)"};
-  Scope scope{&f, {}};
+// The C++ parameter list of f's inputs (all scalar), each entered in `scope`.
+std::string FunctionWriter::inputParameters(const flat::Function& f, Scope& scope) const {
   std::string parameters;
   for (const auto& input : f.inputs) {
     if (!scalar(input)) throw UnsupportedFunction{"the array input '" + input.name + "' of function '" + f.name + "'"};
     parameters += std::string(parameters.empty() ? "" : ", ") + "double v_" + input.name;
     scope.names[input.name] = "v_" + input.name;
   }
+  return parameters;
+}
+
+void FunctionWriter::define(const flat::Function& f) {
+  if (f.outputs.size() != 1 || !scalar(f.outputs[0]))
+    throw UnsupportedFunction{"the function '" + f.name + "' (only functions with one scalar output are generated)"};
+  Scope scope{&f, {}};
+  const std::string parameters = inputParameters(f, scope);
   std::string body;
   for (const auto* list : {&f.outputs, &f.locals}) {
     for (const auto& v : *list) {
@@ -121,12 +127,7 @@ void FunctionWriter::defineExternal(const flat::Function& f) {
   if (e.language != "C") throw UnsupportedFunction{"the external \"" + e.language + "\" function '" + f.name + "' (only \"C\")"};
   if (f.outputs.size() > 1) throw UnsupportedFunction{"the external function '" + f.name + "' with several outputs"};
   Scope scope{&f, {}};
-  std::string parameters;
-  for (const auto& input : f.inputs) {
-    if (!scalar(input)) throw UnsupportedFunction{"the array input '" + input.name + "' of external function '" + f.name + "'"};
-    parameters += std::string(parameters.empty() ? "" : ", ") + "double v_" + input.name;
-    scope.names[input.name] = "v_" + input.name;
-  }
+  const std::string parameters = inputParameters(f, scope);
   // The C call: the declared one, or the default (the function's last name, inputs in order).
   std::string cName = e.functionName;
   std::vector<std::string> cArguments, cTypes;

@@ -41,6 +41,7 @@ class FunctionWriter {
   struct Scope;
   const flat::Function& function(const std::string& name) const;
   std::string identifier(const std::string& name) const;
+  std::string inputParameters(const flat::Function& f, Scope& scope) const;
   void define(const flat::Function& f);
   void defineExternal(const flat::Function& f);
   void wrapper(const flat::Function& f, std::size_t arity);
