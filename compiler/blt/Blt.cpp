@@ -67,6 +67,93 @@ std::vector<std::vector<int>> stronglyConnected(const std::vector<std::vector<in
   return components;
 }
 
+// The solution of residual = 0 for `node` when the residual is linear in it with a coefficient
+// free of it (residual = slope * u + rest -> u = -rest / slope), else kNoNode.
+dae::NodeId solveFor(symbolic::ExpressionGraph& g, dae::NodeId residual, const index_reduce::VariableNode& node) {
+  dae::NodeId slope = g.constant(0);
+  try {
+    slope = g.partial(residual, node.variable, node.order);
+  } catch (const symbolic::DifferentiationError&) {
+    return dae::kNoNode;  // through a function without a derivative: left to the solver
+  }
+  bool freeOfUnknown = true;
+  g.variables(slope, [&](std::uint32_t v, std::uint32_t order) {
+    if (v == node.variable && order == node.order) freeOfUnknown = false;
+  });
+  if (!freeOfUnknown || g.isConstant(slope, 0)) return dae::kNoNode;
+  dae::NodeId rest = g.substitute(
+      residual,
+      [&](std::uint32_t v, std::uint32_t order) {
+        return v == node.variable && order == node.order ? g.constant(0) : symbolic::ExpressionGraph::kKeepVariable;
+      },
+      false);
+  return g.div(g.neg(rest), slope);
+}
+
+// Tearing of an algebraic loop, Cellier's heuristic (Cellier and Kofman, Continuous System
+// Simulation, 2006, ch. 7), in steps:
+//   1. An equation with exactly one unknown of the loop not yet known, linear in it, is solved for
+//      it (an inner assignment); repeat while one exists.
+//   2. Otherwise the unknown not yet known that occurs in the most remaining equations becomes a
+//      tear unknown (known from then on: the solver iterates on it); back to 1.
+//   3. The equations left over are the residuals, as many as there are tear unknowns.
+// A loop without any inner assignment stays as it is.
+void tear(Block& block, const IndexReduction& reduced, const match::BipartiteGraph& graph, symbolic::ExpressionGraph& g) {
+  std::vector<int> unknowns = block.unknowns;
+  std::sort(unknowns.begin(), unknowns.end());
+  auto inLoop = [&](int u) { return std::binary_search(unknowns.begin(), unknowns.end(), u); };
+  std::vector<int> known;  // sorted
+  auto isKnown = [&](int u) { return std::binary_search(known.begin(), known.end(), u); };
+  auto learn = [&](int u) { known.insert(std::upper_bound(known.begin(), known.end(), u), u); };
+  std::vector<char> used(block.equations.size(), 0);
+  std::vector<int> tears;
+  std::vector<InnerAssignment> inner;
+  while (known.size() < unknowns.size()) {
+    bool progress = false;
+    for (std::size_t k = 0; k < block.equations.size(); ++k) {
+      if (used[k]) continue;
+      const int e = block.equations[k];
+      int open = -1, count = 0;
+      for (int u : graph.adjacency[static_cast<std::size_t>(e)]) {
+        if (inLoop(u) && !isKnown(u)) {
+          open = u;
+          ++count;
+        }
+      }
+      if (count != 1) continue;
+      const dae::NodeId solution = solveFor(g, reduced.equations[static_cast<std::size_t>(e)].residual, reduced.nodes[static_cast<std::size_t>(open)]);
+      if (solution == dae::kNoNode) continue;
+      inner.push_back({e, open, solution});
+      learn(open);
+      used[k] = 1;
+      progress = true;
+    }
+    if (progress) continue;
+    int best = -1, bestCount = -1;
+    for (int u : block.unknowns) {
+      if (isKnown(u)) continue;
+      int count = 0;
+      for (std::size_t k = 0; k < block.equations.size(); ++k) {
+        if (used[k]) continue;
+        const auto& row = graph.adjacency[static_cast<std::size_t>(block.equations[k])];
+        count += static_cast<int>(std::count(row.begin(), row.end(), u));
+      }
+      if (count > bestCount) {
+        best = u;
+        bestCount = count;
+      }
+    }
+    tears.push_back(best);
+    learn(best);
+  }
+  if (inner.empty()) return;
+  block.tearUnknowns = std::move(tears);
+  block.inner = std::move(inner);
+  for (std::size_t k = 0; k < block.equations.size(); ++k) {
+    if (!used[k]) block.residualEquations.push_back(block.equations[k]);
+  }
+}
+
 }  // namespace
 
 bool sortBlocks(dae::Dae& dae, const IndexReduction& reduced, Blt& result, DiagnosticSink& sink) {
@@ -108,29 +195,9 @@ bool sortBlocks(dae::Dae& dae, const IndexReduction& reduced, Blt& result, Diagn
     block.equations = component;
     for (int e : component) block.unknowns.push_back(matching.unknownOfEquation[static_cast<std::size_t>(e)]);
     if (component.size() == 1) {
-      const auto& node = reduced.nodes[static_cast<std::size_t>(block.unknowns[0])];
-      dae::NodeId residual = reduced.equations[static_cast<std::size_t>(component[0])].residual;
-      dae::NodeId slope = g.constant(0);
-      try {
-        slope = g.partial(residual, node.variable, node.order);
-      } catch (const symbolic::DifferentiationError&) {
-        // Through a function without a derivative: not solved explicitly, left to the solver.
-      }
-      bool freeOfUnknown = true;
-      g.variables(slope, [&](std::uint32_t v, std::uint32_t order) {
-        if (v == node.variable && order == node.order) freeOfUnknown = false;
-      });
-      if (freeOfUnknown && !g.isConstant(slope, 0)) {
-        // residual = slope * u + rest  ->  u = -rest / slope
-        dae::NodeId rest = g.substitute(
-            residual,
-            [&](std::uint32_t v, std::uint32_t order) {
-              return v == node.variable && order == node.order ? g.constant(0) : symbolic::ExpressionGraph::kKeepVariable;
-            },
-            false);
-        block.isExplicit = true;
-        block.solution = g.div(g.neg(rest), slope);
-      }
+      block.solution = solveFor(g, reduced.equations[static_cast<std::size_t>(component[0])].residual,
+                                reduced.nodes[static_cast<std::size_t>(block.unknowns[0])]);
+      block.isExplicit = block.solution != dae::kNoNode;
     }
     if (block.isExplicit) {
       ++result.explicitCount;
@@ -139,7 +206,9 @@ bool sortBlocks(dae::Dae& dae, const IndexReduction& reduced, Blt& result, Diagn
       if (component.size() > 1) {
         ++result.algebraicLoops;
         result.largestLoop = std::max(result.largestLoop, static_cast<int>(component.size()));
+        tear(block, reduced, graph, g);
       }
+      result.tornSize += static_cast<int>(block.inner.empty() ? component.size() : block.tearUnknowns.size());
     }
     result.blocks.push_back(std::move(block));
   }

@@ -147,6 +147,18 @@ class Generator {
       if (block.isExplicit && ypSlot_[static_cast<std::size_t>(u)] < 0) {
         localSlot_[static_cast<std::size_t>(u)] = static_cast<int>(locals_.size());
         locals_.push_back({u, block.solution, block.equations[0]});
+      } else if (!block.inner.empty()) {
+        // A torn loop: its inner assignments are explicit unknowns (a state derivative stays the
+        // solver's, with its equation as a row), its residual equations rows for the tear unknowns.
+        for (const auto& assignment : block.inner) {
+          if (ypSlot_[static_cast<std::size_t>(assignment.unknown)] >= 0) {
+            order_.push_back(assignment.equation);
+            continue;
+          }
+          localSlot_[static_cast<std::size_t>(assignment.unknown)] = static_cast<int>(locals_.size());
+          locals_.push_back({assignment.unknown, assignment.solution, assignment.equation});
+        }
+        for (int e : block.residualEquations) order_.push_back(e);
       } else {
         for (int e : block.equations) order_.push_back(e);
       }

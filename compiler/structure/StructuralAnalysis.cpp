@@ -88,7 +88,9 @@ void printSummary(std::ostream& out, const StructuralAnalysis& a) {
       << "  dummy derivatives: " << dummies.size() << ": " << list(dummies) << '\n'
       << "  blocks:           " << a.blt.blocks.size() << " (" << a.blt.explicitCount << " explicit assignments)\n"
       << "  implicit system:  " << a.blt.implicitSize << " equations, " << a.blt.algebraicLoops << " algebraic loops (largest "
-      << a.blt.largestLoop << ")\n";
+      << a.blt.largestLoop << ")";
+  if (a.blt.tornSize != a.blt.implicitSize) out << ", torn to " << a.blt.tornSize << " iteration variables";
+  out << '\n';
   const auto& init = a.initialization;
   out << "  initialization:   " << init.conditions.size() << " conditions (" << init.conditions.size() - static_cast<std::size_t>(init.defaultedStates)
       << " given, " << init.defaultedStates << " states at their start values), "
@@ -174,6 +176,13 @@ void dump(std::ostream& out, const StructuralAnalysis& a, const std::string& pas
       for (int u : block.unknowns) out << ' ' << nodeName(a, u);
       out << '\n';
       for (int e : block.equations) out << "     0 = " << d.toString(a.reduced.equations[static_cast<std::size_t>(e)].residual) << "  // " << equationLabel(a, e) << '\n';
+      if (block.inner.empty()) continue;
+      out << "     torn: iterating on";
+      for (int u : block.tearUnknowns) out << ' ' << nodeName(a, u);
+      out << '\n';
+      for (const auto& assignment : block.inner)
+        out << "       " << nodeName(a, assignment.unknown) << " := " << d.toString(assignment.solution) << "  // "
+            << equationLabel(a, assignment.equation) << '\n';
     }
   }
 }

@@ -23,7 +23,7 @@ end AlgebraicLoop;
 //   states:           0: none
 //   dummy derivatives: 0: none
 //   blocks:           2 (1 explicit assignments)
-//   implicit system:  2 equations, 1 algebraic loops (largest 2)
+//   implicit system:  2 equations, 1 algebraic loops (largest 2), torn to 1 iteration variables
 //   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
 // exit: 0
 // endResult

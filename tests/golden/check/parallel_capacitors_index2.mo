@@ -47,7 +47,7 @@ end TwoCaps;
 //   states:           1: c1.p.v
 //   dummy derivatives: 2: der(c1.v), der(c2.v)
 //   blocks:           4 (3 explicit assignments)
-//   implicit system:  4 equations, 1 algebraic loops (largest 4)
+//   implicit system:  4 equations, 1 algebraic loops (largest 4), torn to 1 iteration variables
 //   initialization:   1 conditions (0 given, 1 states at their start values), start values of the states
 // exit: 0
 // endResult

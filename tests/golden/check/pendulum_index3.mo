@@ -35,7 +35,7 @@ end Pendulum;
 //   states:           2: y, vy
 //   dummy derivatives: 4: der(x), der(vx), der(der(x)), der(der(y))
 //   blocks:           5 (3 explicit assignments)
-//   implicit system:  6 equations, 1 algebraic loops (largest 5)
+//   implicit system:  6 equations, 1 algebraic loops (largest 5), torn to 2 iteration variables
 //   initialization:   2 conditions (0 given, 2 states at their start values), start values of the states
 // exit: 0
 // endResult

@@ -38,7 +38,7 @@ end BallScrewDrive;
 //   states:           7: motor.rotor.w, coupling.phi_rel, screwInertia.w, ballScrew.shaftTorsion.phi_rel, ballScrew.screw.flangeR.phi, ballScrew.axialCompliance.s_rel, table.v
 //   dummy derivatives: 4: der(motor.rotor.phi), der(screwInertia.phi), der(table.s), der(ballScrew.screw.flangeT.s)
 //   blocks:           21 (20 explicit assignments)
-//   implicit system:  8 equations, 1 algebraic loops (largest 8)
+//   implicit system:  8 equations, 1 algebraic loops (largest 8), torn to 1 iteration variables
 //   initialization:   7 conditions (7 given, 0 states at their start values), solved as a system
 // ../../library/VMT/Mechanics/Translational/PartialCompliantWithRelativeStates.mo:5:18: warning[S030]: the initial condition ballScrew.axialCompliance.v_rel = 0.0 (fixed start value) over-determines the initialization: the equations and the other initial conditions already determine what it involves; it is left out, and checked when the simulation starts
 //  5 |   Units.Velocity v_rel(start = 0, stateSelect = stateSelect) "relative speed, der(s_rel)";

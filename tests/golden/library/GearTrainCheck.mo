@@ -17,7 +17,7 @@
 //   states:           4: motor.rotor.phi, gearbox.inputInertia.w, gearbox.outputCompliance.phi_rel, load.w
 //   dummy derivatives: 5: der(motor.rotor.w), der(load.phi), der(bearingFriction.phi_rel), der(der(motor.rotor.phi)), der(gearbox.gear.flange_b.phi)
 //   blocks:           23 (22 explicit assignments)
-//   implicit system:  6 equations, 1 algebraic loops (largest 6)
+//   implicit system:  6 equations, 1 algebraic loops (largest 6), torn to 1 iteration variables
 //   initialization:   4 conditions (4 given, 0 states at their start values), solved as a system
 // ../../library/VMT/Mechanics/Rotational/PartialCompliant.mo:4:15: warning[S020]: 'bearingFriction.phi_rel' has stateSelect = StateSelect.prefer but was not chosen as a state
 //  4 |   Units.Angle phi_rel "relative rotation angle, flange_b.phi - flange_a.phi";

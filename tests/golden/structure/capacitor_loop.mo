@@ -22,7 +22,7 @@ end CapacitorLoop;
 //   states:           1: v2
 //   dummy derivatives: 1: der(v1)
 //   blocks:           2 (1 explicit assignments)
-//   implicit system:  3 equations, 1 algebraic loops (largest 3)
+//   implicit system:  3 equations, 1 algebraic loops (largest 3), torn to 1 iteration variables
 //   initialization:   1 conditions (0 given, 1 states at their start values), start values of the states
 // exit: 0
 // endResult

@@ -26,7 +26,7 @@ end RigidGear;
 //   states:           2: phi2, w2
 //   dummy derivatives: 4: der(phi1), der(w1), der(der(phi1)), der(der(phi2))
 //   blocks:           5 (4 explicit assignments)
-//   implicit system:  5 equations, 1 algebraic loops (largest 5)
+//   implicit system:  5 equations, 1 algebraic loops (largest 5), torn to 1 iteration variables
 //   initialization:   2 conditions (0 given, 2 states at their start values), start values of the states
 // exit: 0
 // endResult

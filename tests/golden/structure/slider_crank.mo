@@ -29,7 +29,7 @@ end SliderCrank;
 //   states:           2: phi, w
 //   dummy derivatives: 6: der(xs), der(vs), der(beta), der(der(phi)), der(der(beta)), der(der(xs))
 //   blocks:           7 (5 explicit assignments)
-//   implicit system:  8 equations, 1 algebraic loops (largest 7)
+//   implicit system:  8 equations, 1 algebraic loops (largest 7), torn to 2 iteration variables
 //   initialization:   2 conditions (0 given, 2 states at their start values), start values of the states
 // exit: 0
 // endResult
