@@ -83,6 +83,10 @@ class Generator {
     }
     parameters(out);
     out << "  std::size_t size() const override { return " << slots_ << "; }\n";
+    // The algebraic unknowns leave IDA's error test after index reduction (the dummy derivatives)
+    // and without states (IDA's error estimate needs a differential unknown).
+    out << "  bool suppressAlgebraicErrors() const override { return " << (r_.differentiatedEquations > 0 || states_ == 0 ? "true" : "false")
+        << "; }\n";
     out << "  void differentialIds(double* id) const override {\n";
     RowWriter ids;
     for (int i = 0; i < slots_; ++i) ids.add({{"id[" + std::to_string(i) + "] = " + (i < states_ ? "1.0;" : "0.0;")}, ""});

@@ -101,6 +101,10 @@ class Model {
                        double* /*values*/) const {
     return -1;
   }
+  // Whether IDA should leave the algebraic unknowns out of its error test (IDASetSuppressAlg):
+  // what index-reduced mechanics needs (docs/runtime.md); an index-1 model is better off with
+  // them in, since its algebraic unknowns are then accurate between steps too.
+  virtual bool suppressAlgebraicErrors() const { return true; }
   // Source location of residual row i ("file.mo:12"), for solver failure reports.
   virtual const char* equationSource(std::size_t i) const = 0;
 

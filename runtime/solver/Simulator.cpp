@@ -195,7 +195,8 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
   // 50 / 101 / 191 steps to t = 0.4 and the run reaches t = 1.78; kept in the test, 117 / 28889
   // steps and a failure at 1e-10, and the run stops at t = 0.59. The price, on index-1 Robertson:
   // y3 is 1.2 % off at t = 0.4 instead of 0.002 %.
-  session_.check(IDASetSuppressAlg(ida, options_.suppressAlgebraic ? SUNTRUE : SUNFALSE), "IDASetSuppressAlg");
+  const bool suppress = options_.suppressAlgebraic && model_.suppressAlgebraicErrors();
+  session_.check(IDASetSuppressAlg(ida, suppress ? SUNTRUE : SUNFALSE), "IDASetSuppressAlg");
   if (options_.maxStep > 0) session_.check(IDASetMaxStep(ida, options_.maxStep), "IDASetMaxStep");
   session_.check(IDASetStopTime(ida, options_.stopTime), "IDASetStopTime");
 

@@ -329,11 +329,29 @@ def function_derivatives(vmtc, tmp):
     return len(rows)
 
 
+def torn_loop(vmtc, tmp):
+    # Reference: eliminating b and c gives a^2/2 - a - 0.8 + sin t = 0; the root next to the start
+    # value 0 is a = 1 - sqrt(2.6 - 2 sin t) (quadratic formula), then c = a^2/4 + 0.1, b = 2c - 1;
+    # x is the integral of a (scipy.integrate.quad).
+    from scipy.integrate import quad
+    root = lambda t: 1 - math.sqrt(2.6 - 2 * math.sin(t))
+    rows = simulate(vmtc, "TornLoop", os.path.join(tmp, "torn.csv"))
+    for r in rows:
+        t = r["time"]
+        a = root(t)
+        check(f"x({t})", r["x"], quad(root, 0, t, epsabs=1e-13)[0], 1e-7)
+        check(f"a({t})", r["a"], a, 1e-8)
+        check(f"c({t})", r["c"], a * a / 4 + 0.1, 1e-8)
+        check(f"b({t})", r["b"], 2 * (a * a / 4 + 0.1) - 1, 1e-8)
+    return len(rows)
+
+
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
-         "user_functions": user_functions, "function_derivatives": function_derivatives}
+         "user_functions": user_functions, "function_derivatives": function_derivatives,
+         "torn_loop": torn_loop}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]

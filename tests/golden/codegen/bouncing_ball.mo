@@ -68,6 +68,7 @@ end BouncingBall;
 //     if (!overridden[0]) p[0] = 0.8;  // e
 //   }
 //   std::size_t size() const override { return 2; }
+//   bool suppressAlgebraicErrors() const override { return false; }
 //   void differentialIds(double* id) const override {
 //     id[0] = 1.0;
 //     id[1] = 1.0;

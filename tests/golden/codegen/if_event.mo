@@ -56,6 +56,7 @@ end IfEvent;
 //     (void)overridden;
 //   }
 //   std::size_t size() const override { return 1; }
+//   bool suppressAlgebraicErrors() const override { return false; }
 //   void differentialIds(double* id) const override {
 //     id[0] = 1.0;
 //   }

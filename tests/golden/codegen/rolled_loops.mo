@@ -90,6 +90,7 @@ end RolledLoops;
 //     if (!overridden[6]) p[6] = 6.0;  // a[6]
 //   }
 //   std::size_t size() const override { return 6; }
+//   bool suppressAlgebraicErrors() const override { return false; }
 //   void differentialIds(double* id) const override {
 //     for (int k = 0; k < 6; ++k) {
 //       id[k] = 1.0;
