@@ -219,6 +219,9 @@ class Generator {
       case Builtin::Initial:
         if (context_ == Context::Conditions) return "(initialActive ? 1.0 : 0.0)";
         throw Unsupported{"initial() outside when-conditions"};
+      case Builtin::Terminal:
+        if (context_ == Context::Conditions) return "(terminalActive ? 1.0 : 0.0)";
+        throw Unsupported{"terminal() outside when-conditions"};
       default: break;
     }
     if (n.index >= symbolic::BuiltinCount) {
@@ -682,8 +685,8 @@ class Generator {
 
     // The when-conditions, numbered across clauses and branches.
     out << "  void conditions(double t, const double* y, const double* yp, const double* p, double* c, bool samplesActive,\n"
-        << "                  bool initialActive) const {\n"
-        << "    (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive;\n";
+        << "                  bool initialActive, bool terminalActive) const {\n"
+        << "    (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive; (void)terminalActive;\n";
     std::vector<Assignment> conditionValues;
     std::vector<std::vector<std::vector<std::size_t>>> conditionIndex;  // clause, branch -> c[] entries
     std::vector<bool> activeAtStart;  // contains initial() or sample(): may fire at the initial event
@@ -709,18 +712,18 @@ class Generator {
 
     // event(): the event iteration of MLS 8.6.
     out << "  vmt::runtime::EventOutcome event(double t, double* y, const double* yp, const double* p, const int* crossed,\n"
-        << "                                 bool initial) const override {\n"
+        << "                                 vmt::runtime::EventKind kind) const override {\n"
         << "    vmt::runtime::EventOutcome outcome;\n";
     if (d_.whenClauses.empty() && crossings_.empty()) {
-      out << "    (void)t; (void)y; (void)yp; (void)p; (void)crossed; (void)initial;\n    return outcome;\n  }\n";
+      out << "    (void)t; (void)y; (void)yp; (void)p; (void)crossed; (void)kind;\n    return outcome;\n  }\n";
       return;
     }
     const std::size_t conditionCount = std::max<std::size_t>(1, conditionValues.size());
     out << "    for (int iteration = 0; iteration < vmt::runtime::kMaxEventIterations; ++iteration) {\n"
         << "      bool changed = updateRelations(t, y, yp, p, crossed);\n"
         << "      double c[" << conditionCount << "] = {};\n"
-        << "      conditions(t, y, yp, p, c, true, initial);\n"
-        << "      const bool atStart = initial && iteration == 0;\n";
+        << "      conditions(t, y, yp, p, c, true, kind == vmt::runtime::EventKind::Initial, kind == vmt::runtime::EventKind::Terminal);\n"
+        << "      const bool atStart = kind == vmt::runtime::EventKind::Initial && iteration == 0;\n";
     // Which branch of each clause fires: the first whose condition rises (at the initial event:
     // only conditions with initial() or sample() fire; the others only take their values).
     out << "      int fired[" << std::max<std::size_t>(1, d_.whenClauses.size()) << "] = {};\n";
@@ -792,7 +795,7 @@ class Generator {
     // Once time moves on, sample() and initial() are false again.
     out << "  void finishEvent(double t, const double* y, const double* yp, const double* p) const override {\n"
         << "    double c[" << conditionCount << "] = {};\n"
-        << "    conditions(t, y, yp, p, c, false, false);\n"
+        << "    conditions(t, y, yp, p, c, false, false, false);\n"
         << "    for (std::size_t j = 0; j < " << conditionValues.size() << "; ++j) c_[j] = c[j];\n  }\n";
   }
 

@@ -39,6 +39,10 @@ struct EventOutcome {
 };
 constexpr int kMaxEventIterations = 100;
 
+// Initial: at the start (initial() is true); Ordinary: a time or state event; Terminal: at the
+// end of a successful run (terminal() is true).
+enum class EventKind { Initial, Ordinary, Terminal };
+
 struct AssertionInfo {
   const char* message;
   const char* source;  // "file.mo:12"
@@ -152,12 +156,13 @@ class Model {
                                const int* /*crossed*/) const {
     return false;
   }
-  // Handles an event at t: the initial event (`initial`: when-equations with initial() or a
-  // sample() due now fire, the others only take the values of their conditions), a time event, or
-  // the zero crossings in `crossed`. Iterates until relations and discrete variables no longer
-  // change; reinit() writes into y. The solver must restart when the outcome says `changed`.
+  // Handles an event at t: the initial event (when-equations with initial() or a sample() due
+  // now fire, the others only take the values of their conditions), a time event or the zero
+  // crossings in `crossed`, or the terminal event. Iterates until relations and discrete
+  // variables no longer change; reinit() writes into y. The solver must restart when the outcome
+  // says `changed`.
   virtual EventOutcome event(double /*t*/, double* /*y*/, const double* /*yp*/, const double* /*p*/,
-                             const int* /*crossed*/, bool /*initial*/) const {
+                             const int* /*crossed*/, EventKind /*kind*/) const {
     return {};
   }
   // Ends an event once the solver has consistent values again: conditions with sample() or

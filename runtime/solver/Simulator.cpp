@@ -131,7 +131,9 @@ class SimulationRun {
   void collect(SimulationStatistics& statistics) const;
   // Runs the model's event iteration at `time` and restarts IDA when something changed; returns
   // the outcome (terminate requests pass through).
-  EventOutcome handleEvent(double time, const int* crossed, bool initial, SimulationStatistics& statistics);
+  EventOutcome handleEvent(double time, const int* crossed, EventKind kind, SimulationStatistics& statistics);
+  // The terminal event at the end of a completed run; writes the point after it when it changed.
+  void terminalEvent(double time, SimulationStatistics& statistics);
   // At the end of an event: fills trends_ for the zero-crossing functions that are exactly zero
   // (+1 rising, -1 falling); false when none is.
   bool exactZeroTrends(double time);
@@ -288,7 +290,7 @@ void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std
 
 // The initial event: when-equations with initial() or a sample() due at the start time.
 void SimulationRun::initialEvent(SimulationStatistics& statistics) {
-  const EventOutcome outcome = handleEvent(options_.startTime, nullptr, true, statistics);
+  const EventOutcome outcome = handleEvent(options_.startTime, nullptr, EventKind::Initial, statistics);
   if (outcome.terminate) {
     terminated_ = true;
     terminateMessage_ = outcome.message;
@@ -337,7 +339,7 @@ SimulationStatus SimulationRun::tabulate(double& time, const std::atomic<bool>* 
     }
     if (stateEvent || time == event) {
       if (!output) emit(time, session_.y, session_.yp, statistics);
-      const EventOutcome outcome = handleEvent(time, stateEvent ? roots_.data() : nullptr, false, statistics);
+      const EventOutcome outcome = handleEvent(time, stateEvent ? roots_.data() : nullptr, EventKind::Ordinary, statistics);
       if (outcome.changed) emit(time, session_.y, session_.yp, statistics);
       if (outcome.terminate) {
         terminated_ = true;
@@ -395,7 +397,7 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
       if (flag == IDA_ROOT_RETURN) session_.check(IDAGetRootInfo(ida, roots_.data()), "IDAGetRootInfo");
       const bool lastWritten = next > 1 && outputTime(next - 1) == time;
       if (!lastWritten) emit(time, session_.y, session_.yp, statistics);
-      const EventOutcome outcome = handleEvent(time, flag == IDA_ROOT_RETURN ? roots_.data() : nullptr, false, statistics);
+      const EventOutcome outcome = handleEvent(time, flag == IDA_ROOT_RETURN ? roots_.data() : nullptr, EventKind::Ordinary, statistics);
       if (outcome.changed) emit(time, session_.y, session_.yp, statistics);
       if (outcome.terminate) {
         terminated_ = true;
@@ -411,7 +413,7 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
   return SimulationStatus::Completed;
 }
 
-EventOutcome SimulationRun::handleEvent(double time, const int* crossed, bool initial, SimulationStatistics& statistics) {
+EventOutcome SimulationRun::handleEvent(double time, const int* crossed, EventKind kind, SimulationStatistics& statistics) {
   ++statistics.events;
   void* ida = session_.ida();
   double* y = N_VGetArrayPointer(session_.y);
@@ -420,7 +422,8 @@ EventOutcome SimulationRun::handleEvent(double time, const int* crossed, bool in
   // algebraic unknowns and derivatives consistent, which may flip a relation again: repeat.
   const int* directions = crossed;
   for (int round = 0;; ++round) {
-    const EventOutcome step = model_.event(time, y, N_VGetArrayPointer(session_.yp), p_.data(), directions, initial && round == 0);
+    const EventOutcome step =
+        model_.event(time, y, N_VGetArrayPointer(session_.yp), p_.data(), directions, round == 0 ? kind : EventKind::Ordinary);
     if (!step.converged)
       throw SolverError("the event iteration at t = " + format("%.10g", time) + " does not settle within " +
                         std::to_string(kMaxEventIterations) + " iterations");
@@ -443,7 +446,7 @@ EventOutcome SimulationRun::handleEvent(double time, const int* crossed, bool in
     outcome.changed = true;
     if (round == kMaxEventIterations)
       throw SolverError("the event at t = " + format("%.10g", time) + " does not settle with consistent values");
-    if (model_.size() == 0) continue;  // nothing to make consistent
+    if (model_.size() == 0 || kind == EventKind::Terminal) continue;  // nothing to make consistent, or no integration after it
     collect(segments_);
     session_.check(IDAReInit(ida, time, session_.y, session_.yp), "IDAReInit");
     const double reach = std::max(1e-12 * std::max(1.0, std::abs(time)), 1e-6 * options_.interval);
@@ -468,6 +471,10 @@ void SimulationRun::checkRedundantStarts() {
                       " is left out as implied by the others, which give " + format("%.10g", actual[i]) + " instead of " +
                       format("%.10g", expected[i]) + "; remove fixed = true from it or change its start value");
   }
+}
+
+void SimulationRun::terminalEvent(double time, SimulationStatistics& statistics) {
+  if (handleEvent(time, nullptr, EventKind::Terminal, statistics).changed) emit(time, session_.y, session_.yp, statistics);
 }
 
 bool SimulationRun::exactZeroTrends(double time) {
@@ -629,6 +636,7 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
 
   try {
     result.status = run.integrate(result.time, stop, onStep, statistics, result.warnings);
+    if (result.status == SimulationStatus::Completed) run.terminalEvent(result.time, statistics);
     if (result.status == SimulationStatus::Interrupted)
       result.message = "interrupted at t = " + format("%.10g", result.time);
     if (run.terminated()) result.message = "terminate() at t = " + format("%.10g", result.time) + ": " + run.terminateMessage();

@@ -193,7 +193,8 @@ def robertson_roots(vmtc, tmp):
 def events(vmtc, tmp):
     # Reference: the model's semantics by hand (MLS 8.3.5, 8.5): x = min(t, 1) (the if-expression
     # switches at the state event x = 1); mode 0 before t = 0.5, 1 from the time event relation at
-    # 0.5, 2 from the elsewhen x >= 1 at t = 1; startedAt = 0 from initial(); terminate() at 1.5.
+    # 0.5, 2 from the elsewhen x >= 1 at t = 1; startedAt = 0 from initial(); terminate() at 1.5,
+    # then terminal(): endedAt = 1.5 in the last row only.
     path = os.path.join(tmp, "events.csv")
     run, rows = run_model(vmtc, "Events", path)
     if run.returncode != 0:
@@ -209,6 +210,7 @@ def events(vmtc, tmp):
         check(f"mode({t})", r["mode"], expected_mode, 0)
         check(f"startedAt({t})", r["startedAt"], 0, 0)
         check(f"reachedAt({t})", r["reachedAt"], -1 if expected_mode < 2 else 1.0, 1e-8)
+        check(f"endedAt({t}, row {i})", r["endedAt"], 1.5 if i == len(rows) - 1 else -1, 0)
     return len(rows)
 
 

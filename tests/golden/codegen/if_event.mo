@@ -105,17 +105,17 @@ end IfEvent;
 //     return changed;
 //   }
 //   void conditions(double t, const double* y, const double* yp, const double* p, double* c, bool samplesActive,
-//                   bool initialActive) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive;
+//                   bool initialActive, bool terminalActive) const {
+//     (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive; (void)terminalActive;
 //   }
 //   vmt::runtime::EventOutcome event(double t, double* y, const double* yp, const double* p, const int* crossed,
-//                                  bool initial) const override {
+//                                  vmt::runtime::EventKind kind) const override {
 //     vmt::runtime::EventOutcome outcome;
 //     for (int iteration = 0; iteration < vmt::runtime::kMaxEventIterations; ++iteration) {
 //       bool changed = updateRelations(t, y, yp, p, crossed);
 //       double c[1] = {};
-//       conditions(t, y, yp, p, c, true, initial);
-//       const bool atStart = initial && iteration == 0;
+//       conditions(t, y, yp, p, c, true, kind == vmt::runtime::EventKind::Initial, kind == vmt::runtime::EventKind::Terminal);
+//       const bool atStart = kind == vmt::runtime::EventKind::Initial && iteration == 0;
 //       int fired[1] = {};
 //       for (std::size_t j = 0; j < 0; ++j) c_[j] = c[j];
 //       double next[1];
@@ -134,7 +134,7 @@ end IfEvent;
 //   }
 //   void finishEvent(double t, const double* y, const double* yp, const double* p) const override {
 //     double c[1] = {};
-//     conditions(t, y, yp, p, c, false, false);
+//     conditions(t, y, yp, p, c, false, false, false);
 //     for (std::size_t j = 0; j < 0; ++j) c_[j] = c[j];
 //   }
 //   std::size_t assertionCount() const override { return 0; }

@@ -132,13 +132,13 @@ end RolledLoops;
 //     return false;
 //   }
 //   void conditions(double t, const double* y, const double* yp, const double* p, double* c, bool samplesActive,
-//                   bool initialActive) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive;
+//                   bool initialActive, bool terminalActive) const {
+//     (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive; (void)terminalActive;
 //   }
 //   vmt::runtime::EventOutcome event(double t, double* y, const double* yp, const double* p, const int* crossed,
-//                                  bool initial) const override {
+//                                  vmt::runtime::EventKind kind) const override {
 //     vmt::runtime::EventOutcome outcome;
-//     (void)t; (void)y; (void)yp; (void)p; (void)crossed; (void)initial;
+//     (void)t; (void)y; (void)yp; (void)p; (void)crossed; (void)kind;
 //     return outcome;
 //   }
 //   std::size_t assertionCount() const override { return 0; }
