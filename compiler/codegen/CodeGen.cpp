@@ -92,6 +92,7 @@ class Generator {
     for (int i = 0; i < slots_; ++i) ids.add({{"id[" + std::to_string(i) + "] = " + (i < states_ ? "1.0;" : "0.0;")}, ""});
     ids.write(out, "    ");
     out << "  }\n";
+    nominalValues(out);
     startValues(out);
     initialConditions(out);
     events(out);
@@ -475,6 +476,32 @@ class Generator {
       statements(out, values);
     }
     out << "  }\n";
+  }
+
+  // The nominal attribute of each solver unknown (1 for derivatives and where none is given).
+  void nominalValues(std::ostream& out) const {
+    RowWriter rows;
+    bool any = false;
+    for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
+      const int slot = ySlot_[u];
+      if (slot < 0) continue;
+      const auto& node = r_.nodes[u];
+      const auto& var = d_.variables[node.variable];
+      std::string value = "1.0";
+      if (node.order == 0 && var.nominal != dae::kNoNode) {
+        bool constant = true;
+        d_.graph.variables(var.nominal, [&](std::uint32_t, std::uint32_t) { constant = false; });
+        if (constant) {
+          value = inlineExpression(var.nominal);
+          any = true;
+        }
+      }
+      rows.add({{"nominal[" + std::to_string(slot) + "] = " + value + ";"}, d_.variableName(node.variable, node.order)});
+    }
+    if (!any) return;
+    out << "  bool nominalValues(const double* p, double* nominal) const override {\n    (void)p;\n";
+    rows.write(out, "    ");
+    out << "    return true;\n  }\n";
   }
 
   void startValues(std::ostream& out) const {

@@ -89,6 +89,9 @@ class Model {
   // The DAE.
   virtual std::size_t size() const = 0;
   virtual void differentialIds(double* id) const = 0;
+  // Nominal magnitudes of y (the `nominal` attributes): the absolute tolerance of y_i is
+  // rtol * |nominal_i|, as OpenModelica does. False when the model gives none (all 1).
+  virtual bool nominalValues(const double* /*p*/, double* /*nominal*/) const { return false; }
   // Start values of y and guesses of y' (the runtime then makes them consistent with IDACalcIC).
   virtual void startValues(const double* p, double* y, double* yp) const = 0;
   // r = F(t, y, y', p); returns 0, > 0 for a recoverable failure (IDA retries with a smaller

@@ -184,8 +184,12 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
   session_.check(IDAInit(ida, residualCallback, options_.startTime, session_.y, session_.yp), "IDAInit");
   session_.check(IDASetUserData(ida, &data_), "IDASetUserData");
   const auto& atol = options_.absoluteTolerance;
+  double* tolerances = N_VGetArrayPointer(session_.weights);
   if (atol.size() == n && n != 1) {
-    std::copy(atol.begin(), atol.end(), N_VGetArrayPointer(session_.weights));
+    std::copy(atol.begin(), atol.end(), tolerances);
+    session_.check(IDASVtolerances(ida, options_.relativeTolerance, session_.weights), "IDASVtolerances");
+  } else if (atol.empty() && model_.nominalValues(p_.data(), tolerances)) {
+    for (std::size_t i = 0; i < n; ++i) tolerances[i] = options_.relativeTolerance * std::fabs(tolerances[i]);
     session_.check(IDASVtolerances(ida, options_.relativeTolerance, session_.weights), "IDASVtolerances");
   } else {
     const double scalar = atol.empty() ? options_.relativeTolerance : atol[0];

@@ -348,12 +348,23 @@ def torn_loop(vmtc, tmp):
     return len(rows)
 
 
+def nominal(vmtc, tmp):
+    # Reference: x = 1e-9 exp(-t). With atol = rtol * nominal = 1e-15 the global relative error is
+    # a few tens of rtol (observed 1.6e-5 at t = 3 with rtol 1e-6); with atol = rtol * 1 = 1e-6 the
+    # error is not controlled at all (observed x(3) = -2.8e-11 instead of 5.0e-11).
+    rows = simulate(vmtc, "Nominal", os.path.join(tmp, "nominal.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"x({t})", r["x"], 1e-9 * math.exp(-t), 1e-4 * 1e-9 * math.exp(-t))
+    return len(rows)
+
+
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
          "user_functions": user_functions, "function_derivatives": function_derivatives,
-         "torn_loop": torn_loop}
+         "torn_loop": torn_loop, "nominal": nominal}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]
