@@ -69,7 +69,30 @@ std::vector<std::vector<int>> stronglyConnected(const std::vector<std::vector<in
 
 // The solution of residual = 0 for `node` when the residual is linear in it with a coefficient
 // free of it (residual = slope * u + rest -> u = -rest / slope), else kNoNode.
+// Whether Variable(v, order) occurs in `id` where the derivative rules see a constant although
+// the value depends on it: in a relation or an if-condition, or in a piecewise or
+// non-differentiable built-in (floor, sign, mod, ...). There, "linear with a slope free of
+// u" does not make `residual = slope * u + residual(u = 0)`.
+bool hiddenIn(const symbolic::ExpressionGraph& g, dae::NodeId id, std::uint32_t v, std::uint32_t order, bool hidden) {
+  using symbolic::Op;
+  const symbolic::Node& n = g.node(id);
+  if (n.op == Op::Variable) return hidden && n.index == v && n.order == order;
+  const bool relation = n.op == Op::Less || n.op == Op::LessEq || n.op == Op::Greater || n.op == Op::GreaterEq || n.op == Op::Equal ||
+                        n.op == Op::NotEqual || n.op == Op::And || n.op == Op::Or || n.op == Op::Not;
+  const bool piecewise = n.op == Op::Call && (n.index == symbolic::Sign || n.index == symbolic::Floor || n.index == symbolic::Ceil ||
+                                              n.index == symbolic::Integer || n.index == symbolic::Div_ || n.index == symbolic::Mod ||
+                                              n.index == symbolic::Rem || n.index == symbolic::Edge || n.index == symbolic::Change);
+  // pre(u) is another quantity than u (the value before the event): not a hiding place.
+  if (n.op == Op::Call && n.index == symbolic::Pre) return false;
+  for (std::size_t k = 0; k < n.args.size(); ++k) {
+    const bool condition = n.op == Op::If && k == 0;
+    if (hiddenIn(g, n.args[k], v, order, hidden || relation || piecewise || condition)) return true;
+  }
+  return false;
+}
+
 dae::NodeId solveFor(symbolic::ExpressionGraph& g, dae::NodeId residual, const index_reduce::VariableNode& node) {
+  if (hiddenIn(g, residual, node.variable, node.order, false)) return dae::kNoNode;
   dae::NodeId slope = g.constant(0);
   try {
     slope = g.partial(residual, node.variable, node.order);

@@ -749,7 +749,9 @@ class Generator {
     out << "    for (int iteration = 0; iteration < vmt::runtime::kMaxEventIterations; ++iteration) {\n"
         << "      bool changed = updateRelations(t, y, yp, p, crossed);\n"
         << "      double c[" << conditionCount << "] = {};\n"
-        << "      conditions(t, y, yp, p, c, true, kind == vmt::runtime::EventKind::Initial, kind == vmt::runtime::EventKind::Terminal);\n"
+        << "      // The terminal event is no sample instant: the one at the stop time has been handled.\n"
+        << "      conditions(t, y, yp, p, c, kind != vmt::runtime::EventKind::Terminal, kind == vmt::runtime::EventKind::Initial,\n"
+        << "                 kind == vmt::runtime::EventKind::Terminal);\n"
         << "      const bool atStart = kind == vmt::runtime::EventKind::Initial && iteration == 0;\n";
     // Which branch of each clause fires: the first whose condition rises (at the initial event:
     // only conditions with initial() or sample() fire; the others only take their values).

@@ -22,6 +22,12 @@ bool scalar(const flat::Variable& v) { return v.dimensions.empty() && v.dimensio
 
 bool integral(const flat::Variable& v) { return v.typeName == "Integer" || v.typeName == "Boolean"; }
 
+// Whether `e` refers to the name `name` (a variable of the function).
+bool mentions(const Expr& e, const std::string& name) {
+  if (e.kind == ExprKind::Ref && e.path.size() == 1 && e.path[0].name == name) return true;
+  return std::any_of(e.children.begin(), e.children.end(), [&](const ast::ExprPtr& c) { return c && mentions(*c, name); });
+}
+
 }  // namespace
 
 // The names visible in a function body and their C++ spelling.
@@ -112,9 +118,22 @@ void FunctionWriter::define(const flat::Function& f) {
       scope.names[v.name] = "v_" + v.name;
     }
   }
-  // Outputs and protected variables in declaration order, with their bindings.
+  // Outputs and protected variables, then their bindings in dependency order (a binding may use
+  // a variable declared after it).
+  std::vector<const flat::Variable*> pending;
   for (const auto* list : {&f.outputs, &f.locals}) {
-    for (const auto& v : *list) body += "  double v_" + v.name + " = " + (v.binding ? expression(*v.binding, scope) : "0.0") + ";\n";
+    for (const auto& v : *list) {
+      body += "  double v_" + v.name + " = 0.0;\n";
+      if (v.binding) pending.push_back(&v);
+    }
+  }
+  while (!pending.empty()) {
+    auto ready = std::find_if(pending.begin(), pending.end(), [&](const flat::Variable* v) {
+      return std::none_of(pending.begin(), pending.end(), [&](const flat::Variable* other) { return mentions(*v->binding, other->name); });
+    });
+    if (ready == pending.end()) throw UnsupportedFunction{"the bindings of function '" + f.name + "' depend on each other in a cycle"};
+    body += "  v_" + (*ready)->name + " = " + expression(*(*ready)->binding, scope) + ";\n";
+    pending.erase(ready);
   }
   for (const auto& algorithm : f.algorithms) statements(algorithm, scope, "  ", body);
   const std::string signature = "double " + identifier(f.name) + "(" + parameters + ")";
@@ -128,6 +147,12 @@ void FunctionWriter::defineExternal(const flat::Function& f) {
   if (f.outputs.size() > 1) throw UnsupportedFunction{"the external function '" + f.name + "' with several outputs"};
   Scope scope{&f, {}};
   const std::string parameters = inputParameters(f, scope);
+  for (const auto* list : {&f.inputs, &f.outputs}) {
+    for (const auto& v : *list) {
+      if (v.typeName != "Real" && !integral(v))
+        throw UnsupportedFunction{"the " + v.typeName + " argument '" + v.name + "' of external function '" + f.name + "' (only Real, Integer, Boolean)"};
+    }
+  }
   // The C call: the declared one, or the default (the function's last name, inputs in order).
   std::string cName = e.functionName;
   std::vector<std::string> cArguments, cTypes;
@@ -271,10 +296,13 @@ void FunctionWriter::statements(const std::vector<ast::Statement>& list, const S
         inner.names[s.iterators[0].name] = name;
         const std::string start = expression(*range.children.front(), scope), stop = expression(*range.children.back(), scope);
         const std::string step = range.children.size() == 3 ? expression(*range.children[1], scope) : "1.0";
-        out += indent + "for (double " + name + " = " + start + ", step = " + step + ", stop = " + stop + "; step > 0 ? " + name +
-               " <= stop : " + name + " >= stop; " + name + " += step) {\n";
-        statements(s.body, inner, indent + "  ", out);
-        out += indent + "}\n";
+        // a:step:b has floor((b - a)/step) + 1 elements a + k*step (MLS 10.4.2.1), counted once,
+        // so that rounding in a Real range cannot drop or add the last one.
+        out += indent + "{\n" + indent + "  const double start = " + start + ", step = " + step + ", stop = " + stop + ";\n" + indent +
+               "  const long count = step == 0.0 ? 0 : static_cast<long>(std::floor((stop - start) / step + 1e-10)) + 1;\n" + indent +
+               "  for (long k = 0; k < count; ++k) {\n" + indent + "    const double " + name + " = start + static_cast<double>(k) * step;\n";
+        statements(s.body, inner, indent + "    ", out);
+        out += indent + "  }\n" + indent + "}\n";
         break;
       }
       case ast::StatementKind::While:

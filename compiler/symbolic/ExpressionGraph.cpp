@@ -586,13 +586,16 @@ std::string ExpressionGraph::toString(NodeId id, const std::function<std::string
                   (op == Op::Constant && nodes_[a].value >= 0);
     return simple ? s(a) : "(" + s(a) + ")";
   };
+  // An if-expression inside a sum needs parentheses: `a + if c then 1 else 0 - b` means
+  // a + (if c then 1 else (0 - b)).
+  auto term = [&](NodeId a) { return nodes_[a].op == Op::If ? "(" + s(a) + ")" : s(a); };
   switch (n.op) {
     case Op::Constant: return flat::formatReal(n.value);
     case Op::Variable: return variableName(n.index, n.order);
     case Op::Parameter: return parameterName(n.index);
     case Op::Time: return "time";
-    case Op::Add: return s(n.args[0]) + " + " + s(n.args[1]);
-    case Op::Sub: return s(n.args[0]) + " - " + paren(n.args[1]);
+    case Op::Add: return term(n.args[0]) + " + " + term(n.args[1]);
+    case Op::Sub: return term(n.args[0]) + " - " + paren(n.args[1]);
     case Op::Mul: return paren(n.args[0]) + " * " + paren(n.args[1]);
     case Op::Div: return paren(n.args[0]) + " / " + paren(n.args[1]);
     case Op::Pow: return paren(n.args[0]) + " ^ " + paren(n.args[1]);

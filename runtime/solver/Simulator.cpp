@@ -170,14 +170,14 @@ class SimulationRun {
 
 void SimulationRun::setUp(SimulationStatistics& statistics) {
   const std::size_t n = model_.size();
-  if (n == 0) {  // outputs depend on time and parameters only: IDA has nothing to do
+  model_.initializeDiscrete(p_.data());
+  if (n == 0) {  // outputs depend on time, parameters and discrete variables only: IDA has nothing to do
     statistics.linearSolver = "none (no unknowns)";
     return;
   }
   void* ida = session_.ida();
   double* y = N_VGetArrayPointer(session_.y);
   double* yp = N_VGetArrayPointer(session_.yp);
-  model_.initializeDiscrete(p_.data());
   model_.startValues(p_.data(), y, yp);
   model_.differentialIds(N_VGetArrayPointer(session_.id));
 
@@ -189,7 +189,9 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
     std::copy(atol.begin(), atol.end(), tolerances);
     session_.check(IDASVtolerances(ida, options_.relativeTolerance, session_.weights), "IDASVtolerances");
   } else if (atol.empty() && model_.nominalValues(p_.data(), tolerances)) {
-    for (std::size_t i = 0; i < n; ++i) tolerances[i] = options_.relativeTolerance * std::fabs(tolerances[i]);
+    // A nominal of 0 would make the tolerance 0: such an entry keeps the default nominal 1.
+    for (std::size_t i = 0; i < n; ++i)
+      tolerances[i] = options_.relativeTolerance * (tolerances[i] != 0 ? std::fabs(tolerances[i]) : 1.0);
     session_.check(IDASVtolerances(ida, options_.relativeTolerance, session_.weights), "IDASVtolerances");
   } else {
     const double scalar = atol.empty() ? options_.relativeTolerance : atol[0];
@@ -396,7 +398,7 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
     }
     statistics.outputSeconds += secondsSince(outputStart);
     checkAssertions(time, session_.y, session_.yp, warnings);
-    const bool timeEvent = flag == IDA_TSTOP_RETURN && !atStop && time >= event;
+    const bool timeEvent = flag == IDA_TSTOP_RETURN && time >= event;  // also one at the stop time
     if (timeEvent || flag == IDA_ROOT_RETURN) {
       if (flag == IDA_ROOT_RETURN) session_.check(IDAGetRootInfo(ida, roots_.data()), "IDAGetRootInfo");
       const bool lastWritten = next > 1 && outputTime(next - 1) == time;
@@ -438,14 +440,13 @@ EventOutcome SimulationRun::handleEvent(double time, const int* crossed, EventKi
     if (!step.changed) {
       // A relation whose function sits exactly on zero takes the value it has just after the
       // event, from the trend of the function (a reinit may have reversed it): the next
-      // crossing must find it on the right side.
-      if (exactZeroTrends(time) &&
-          model_.updateRelations(time, y, N_VGetArrayPointer(session_.yp), p_.data(), trends_.data())) {
-        directions = trends_.data();
-        continue;
+      // crossing must find it on the right side. A flip changes the equations: restart.
+      if (!exactZeroTrends(time) ||
+          !model_.updateRelations(time, y, N_VGetArrayPointer(session_.yp), p_.data(), trends_.data())) {
+        model_.finishEvent(time, y, N_VGetArrayPointer(session_.yp), p_.data());
+        break;
       }
-      model_.finishEvent(time, y, N_VGetArrayPointer(session_.yp), p_.data());
-      break;
+      directions = trends_.data();
     }
     outcome.changed = true;
     if (round == kMaxEventIterations)

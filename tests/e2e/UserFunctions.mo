@@ -46,6 +46,15 @@ model UserFunctions
   external "C" j = abs(i);
   end cAbs;
 
+  function realRangeLength "iterations of a for-loop over 0:0.1:0.3 (4; rounding must not drop one)"
+    output Integer count;
+  algorithm
+    count := 0;
+    for v in 0:0.1:0.3 loop
+      count := count + 1;
+    end for;
+  end realRangeLength;
+
   function halve
     input Real u;
     output Real v;
@@ -57,10 +66,12 @@ model UserFunctions
   Real z(start = 1, fixed = true) "z = exp(-t/2)";
   Real y "taylorExp(-time)";
   Integer collatz "stepsToOne(27)";
+  Integer rangeLength "realRangeLength()";
 equation
   der(x) = cExp(-time) * cAbs(-2) / 2;
   der(z) = -halve(z);
   y = taylorExp(-time);
   collatz = stepsToOne(27);
+  rangeLength = realRangeLength();
   annotation(experiment(StopTime = 2, Interval = 0.1, Tolerance = 1e-9));
 end UserFunctions;

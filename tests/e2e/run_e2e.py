@@ -315,6 +315,7 @@ def user_functions(vmtc, tmp):
         check(f"z({t})", r["z"], math.exp(-t / 2), 1e-7)
         check(f"y({t})", r["y"], sum((-t) ** i / math.factorial(i) for i in range(21)), 1e-12)
         check(f"collatz({t})", r["collatz"], 111, 0)
+        check(f"rangeLength({t})", r["rangeLength"], 4, 0)  # 0:0.1:0.3 = {0, 0.1, 0.2, 0.3} (MLS 10.4.2.1)
     return len(rows)
 
 
@@ -359,12 +360,27 @@ def nominal(vmtc, tmp):
     return len(rows)
 
 
+def discrete_counters(vmtc, tmp):
+    # Reference: n starts at 5 and gains 1 at each of the 11 sample instants 0, 0.1, ..., 1 (the
+    # first at the initial event, the last at the stop time): after the instant k*0.1, n = 6 + k.
+    for model in ("DiscreteCounter", "SampledState"):
+        rows = simulate(vmtc, model, os.path.join(tmp, model + ".csv"))
+        for i, r in enumerate(rows):
+            t = r["time"]
+            before = i + 1 < len(rows) and rows[i + 1]["time"] == t
+            k = math.floor(t / 0.1 + 1e-9) - (1 if before and abs(t / 0.1 - round(t / 0.1)) < 1e-9 else 0)
+            check(f"{model}: n({t}, row {i})", r["n"], 6 + k, 0)
+        check(f"{model}: final n", rows[-1]["n"], 16, 0)
+    return 2
+
+
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
          "user_functions": user_functions, "function_derivatives": function_derivatives,
-         "torn_loop": torn_loop, "nominal": nominal}
+         "torn_loop": torn_loop, "nominal": nominal,
+         "discrete_counters": discrete_counters}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]

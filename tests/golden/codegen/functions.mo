@@ -58,9 +58,15 @@ end Functions;
 //
 // double fn_Functions_scaled(double v_u, double v_k) {
 //   double v_y = 0.0;
-//   double v_w = v_k;
-//   for (double v_i = 1.0, step = 1.0, stop = 3.0; step > 0 ? v_i <= stop : v_i >= stop; v_i += step) {
-//     v_w = (v_w + v_i);
+//   double v_w = 0.0;
+//   v_w = v_k;
+//   {
+//     const double start = 1.0, step = 1.0, stop = 3.0;
+//     const long count = step == 0.0 ? 0 : static_cast<long>(std::floor((stop - start) / step + 1e-10)) + 1;
+//     for (long k = 0; k < count; ++k) {
+//       const double v_i = start + static_cast<double>(k) * step;
+//       v_w = (v_w + v_i);
+//     }
 //   }
 //   v_y = (((v_u > 0.0 ? 1.0 : 0.0) != 0.0) ? (v_w * v_u) : (-v_w));
 //   return v_y;

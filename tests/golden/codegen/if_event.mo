@@ -114,7 +114,9 @@ end IfEvent;
 //     for (int iteration = 0; iteration < vmt::runtime::kMaxEventIterations; ++iteration) {
 //       bool changed = updateRelations(t, y, yp, p, crossed);
 //       double c[1] = {};
-//       conditions(t, y, yp, p, c, true, kind == vmt::runtime::EventKind::Initial, kind == vmt::runtime::EventKind::Terminal);
+//       // The terminal event is no sample instant: the one at the stop time has been handled.
+//       conditions(t, y, yp, p, c, kind != vmt::runtime::EventKind::Terminal, kind == vmt::runtime::EventKind::Initial,
+//                  kind == vmt::runtime::EventKind::Terminal);
 //       const bool atStart = kind == vmt::runtime::EventKind::Initial && iteration == 0;
 //       int fired[1] = {};
 //       for (std::size_t j = 0; j < 0; ++j) c_[j] = c[j];
