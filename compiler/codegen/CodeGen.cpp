@@ -98,12 +98,19 @@ class Generator {
     events(out);
     assertions(out);
     residual(out);
+    // Generated aside, so that a failure leaves no half of it: a user function without a
+    // derivative, or a derivative function that cannot be generated, makes the runtime difference
+    // the residual instead.
+    std::ostringstream jacobianCode;
     try {
-      jacobian(out);
+      jacobian(jacobianCode);
+      out << jacobianCode.str();
     } catch (const symbolic::DifferentiationError& e) {
-      // A user function without a derivative: the runtime differences the residual instead.
       expandedLocal_.clear();
       out << "  // No analytic Jacobian: " << e.message << ".\n";
+    } catch (const Unsupported& u) {
+      expandedLocal_.clear();
+      out << "  // No analytic Jacobian: " << u.message << ".\n";
     }
     out << "  const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }\n";
     out << "  std::size_t outputCount() const override { return " << d_.variables.size() << "; }\n"

@@ -46,18 +46,28 @@ const flat::Function& FunctionWriter::function(const std::string& name) const {
   return *it->second;
 }
 
+// fn_ + the name with '.' as _d, '_' as _u and anything else as _x: every '_' of the result is
+// followed by a marker, so that no two names collide and the wrapper suffix _w cannot occur.
 std::string FunctionWriter::identifier(const std::string& name) const {
   std::string id = "fn_";
-  for (char c : name) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  for (char c : name) {
+    if (std::isalnum(static_cast<unsigned char>(c))) id += c;
+    else id += c == '.' ? "_d" : c == '_' ? "_u" : "_x";
+  }
   return id;
 }
 
 std::string FunctionWriter::call(const std::string& name, const std::vector<std::string>& arguments) {
   const flat::Function& f = function(name);
   if (!defined_.count(name)) {
-    defined_.insert(name);
-    if (f.external) defineExternal(f);
-    else define(f);
+    defined_.insert(name);  // first, so that recursive calls find it
+    try {
+      if (f.external) defineExternal(f);
+      else define(f);
+    } catch (const UnsupportedFunction&) {
+      defined_.erase(name);
+      throw;
+    }
   }
   if (arguments.size() > f.inputs.size())
     throw UnsupportedFunction{"the call of '" + name + "' with " + std::to_string(arguments.size()) + " arguments for " +
@@ -65,7 +75,7 @@ std::string FunctionWriter::call(const std::string& name, const std::vector<std:
   std::string callee = identifier(name);
   if (arguments.size() < f.inputs.size()) {
     wrapper(f, arguments.size());
-    callee += "_" + std::to_string(arguments.size());
+    callee += "_w" + std::to_string(arguments.size());
   }
   std::string text = callee + "(";
   for (std::size_t i = 0; i < arguments.size(); ++i) text += (i ? ", " : "") + arguments[i];
@@ -89,7 +99,7 @@ void FunctionWriter::wrapper(const flat::Function& f, std::size_t arity) {
     scope.names[input.name] = name;
     arguments += std::string(arguments.empty() ? "" : ", ") + name;
   }
-  const std::string callee = identifier(f.name) + "_" + std::to_string(arity);
+  const std::string callee = identifier(f.name) + "_w" + std::to_string(arity);
   declarations_.push_back("double " + callee + "(" + parameters + ");");
   definitions_.push_back("double " + callee + "(" + parameters + ") {\n" + body + "  return " + identifier(f.name) + "(" + arguments +
                          ");\n}\n");

@@ -51,12 +51,12 @@ end Functions;
 // };
 //
 // // Functions of the model.
-// double fn_Functions_scaled(double v_u, double v_k);  // Functions.scaled
-// double fn_Functions_scaled_1(double v_u);
+// double fn_Functions_dscaled(double v_u, double v_k);  // Functions.scaled
+// double fn_Functions_dscaled_w1(double v_u);
 // extern "C" double cos(double);
-// double fn_Functions_cosine(double v_u);  // Functions.cosine (external "C" cos)
+// double fn_Functions_dcosine(double v_u);  // Functions.cosine (external "C" cos)
 //
-// double fn_Functions_scaled(double v_u, double v_k) {
+// double fn_Functions_dscaled(double v_u, double v_k) {
 //   double v_y = 0.0;
 //   double v_w = 0.0;
 //   v_w = v_k;
@@ -72,12 +72,12 @@ end Functions;
 //   return v_y;
 // }
 //
-// double fn_Functions_scaled_1(double v_u) {
+// double fn_Functions_dscaled_w1(double v_u) {
 //   const double v_k = (2.0 * v_u);
-//   return fn_Functions_scaled(v_u, v_k);
+//   return fn_Functions_dscaled(v_u, v_k);
 // }
 //
-// double fn_Functions_cosine(double v_u) {
+// double fn_Functions_dcosine(double v_u) {
 //   return static_cast<double>(cos(v_u));
 // }
 //
@@ -156,8 +156,8 @@ end Functions;
 //   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t2 = fn_Functions_scaled_1(t);
-//     const double t3 = fn_Functions_cosine(t);
+//     const double t2 = fn_Functions_dscaled_w1(t);
+//     const double t3 = fn_Functions_dcosine(t);
 //     const double t4 = t2 + t3;
 //     const double t7 = yp[0] - t4;
 //     r[0] = t7;  // der(x) = Functions.scaled(time) + Functions.cosine(time)
