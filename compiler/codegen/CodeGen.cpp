@@ -495,13 +495,9 @@ class Generator {
       const auto& node = r_.nodes[u];
       const auto& var = d_.variables[node.variable];
       std::string value = "1.0";
-      if (node.order == 0 && var.nominal != dae::kNoNode) {
-        bool constant = true;
-        d_.graph.variables(var.nominal, [&](std::uint32_t, std::uint32_t) { constant = false; });
-        if (constant) {
-          value = inlineExpression(var.nominal);
-          any = true;
-        }
+      if (auto nominal = node.order == 0 ? parameterExpression(var.nominal) : std::nullopt) {
+        value = *nominal;
+        any = true;
       }
       rows.add({{"nominal[" + std::to_string(slot) + "] = " + value + ";"}, d_.variableName(node.variable, node.order)});
     }
@@ -522,10 +518,8 @@ class Generator {
       std::string value = "0.0";
       if (auto initial = initialValue_.find(static_cast<int>(u)); initial != initialValue_.end()) {
         value = inlineExpression(initial->second);
-      } else if (node.order == 0 && var.start != dae::kNoNode) {
-        bool constant = true;
-        d_.graph.variables(var.start, [&](std::uint32_t, std::uint32_t) { constant = false; });
-        if (constant) value = inlineExpression(var.start);
+      } else if (auto start = node.order == 0 ? parameterExpression(var.start) : std::nullopt) {
+        value = *start;
       }
       rows.add({{"y[" + std::to_string(slot) + "] = " + value + ";"}, d_.variableName(node.variable, node.order)});
     }
@@ -653,18 +647,21 @@ class Generator {
     return dae::kNoNode;
   }
 
-  std::string constantStart(const dae::Variable& var) const {
-    if (var.start == dae::kNoNode) return "0.0";
+  // The C++ text of an attribute expression free of variables (start, nominal), or nullopt when
+  // it is absent or depends on variables.
+  std::optional<std::string> parameterExpression(NodeId id) const {
+    if (id == dae::kNoNode) return std::nullopt;
     bool constant = true;
-    d_.graph.variables(var.start, [&](std::uint32_t, std::uint32_t) { constant = false; });
-    return constant ? inlineExpression(var.start) : "0.0";
+    d_.graph.variables(id, [&](std::uint32_t, std::uint32_t) { constant = false; });
+    if (!constant) return std::nullopt;
+    return inlineExpression(id);
   }
 
   void events(std::ostream& out) {
     out << "  void initializeDiscrete(const double* p) const override {\n    (void)p;\n";
     for (std::size_t k = 0; k < discretes_.size(); ++k) {
       const auto& var = d_.variables[discretes_[k].variable];
-      out << "    d_[" << k << "] = " << constantStart(var) << ";  // " << var.name << '\n';
+      out << "    d_[" << k << "] = " << parameterExpression(var.start).value_or("0.0") << ";  // " << var.name << '\n';
     }
     out << "    for (double& z : z_) z = 0.0;\n    for (double& c : c_) c = 0.0;\n  }\n";
 
