@@ -120,7 +120,8 @@ dae::NodeId solveFor(symbolic::ExpressionGraph& g, dae::NodeId residual, const i
 //   2. Otherwise the unknown not yet known that occurs in the most remaining equations becomes a
 //      tear unknown (known from then on: the solver iterates on it); back to 1.
 //   3. The equations left over are the residuals, as many as there are tear unknowns.
-// A loop without any inner assignment stays as it is.
+// A loop without any inner assignment stays as it is. Equations of dynamic state sets are never
+// solved for one unknown (see index_reduce::StateSet): they stay residuals.
 void tear(Block& block, const IndexReduction& reduced, const match::BipartiteGraph& graph, symbolic::ExpressionGraph& g) {
   std::vector<int> unknowns = block.unknowns;
   std::sort(unknowns.begin(), unknowns.end());
@@ -143,7 +144,7 @@ void tear(Block& block, const IndexReduction& reduced, const match::BipartiteGra
           ++count;
         }
       }
-      if (count != 1) continue;
+      if (count != 1 || reduced.equations[static_cast<std::size_t>(e)].inStateSet) continue;
       const dae::NodeId solution = solveFor(g, reduced.equations[static_cast<std::size_t>(e)].residual, reduced.nodes[static_cast<std::size_t>(open)]);
       if (solution == dae::kNoNode) continue;
       inner.push_back({e, open, solution});
@@ -202,7 +203,7 @@ bool sortBlocks(dae::Dae& dae, const IndexReduction& reduced, Blt& result, Diagn
       const dae::Equation& source = dae.equations[static_cast<std::size_t>(reduced.equations[static_cast<std::size_t>(e)].source)];
       sink.error("S013", source.span, "after index reduction the equation " + source.text +
                  (reduced.equations[static_cast<std::size_t>(e)].derivativeOf >= 0 ? " (differentiated)" : "") + " has no unknown left to determine",
-                 "the chosen states over-constrain this equation; the model may need dynamic state selection, which vmtc does not do yet");
+                 "the chosen states over-constrain this equation; if its variables have stateSelect = prefer or always, which fix the choice of states, try removing it");
     }
     return false;
   }
@@ -217,7 +218,7 @@ bool sortBlocks(dae::Dae& dae, const IndexReduction& reduced, Blt& result, Diagn
     Block block;
     block.equations = component;
     for (int e : component) block.unknowns.push_back(matching.unknownOfEquation[static_cast<std::size_t>(e)]);
-    if (component.size() == 1) {
+    if (component.size() == 1 && !reduced.equations[static_cast<std::size_t>(component[0])].inStateSet) {
       block.solution = solveFor(g, reduced.equations[static_cast<std::size_t>(component[0])].residual,
                                 reduced.nodes[static_cast<std::size_t>(block.unknowns[0])]);
       block.isExplicit = block.solution != dae::kNoNode;

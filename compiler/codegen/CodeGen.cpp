@@ -116,6 +116,7 @@ class Generator {
     out << "  std::size_t outputCount() const override { return " << d_.variables.size() << "; }\n"
         << "  const OutputInfo* outputInfo() const override { return " << (d_.variables.empty() ? "nullptr" : "kOutputs") << "; }\n";
     outputs(out);
+    stateSets(out);
     out << "\n private:\n";
     locals(out);
     // Scratch for the explicit unknowns: allocated once with the model, never in a residual call.
@@ -982,6 +983,70 @@ class Generator {
     out << "  }\n";
   }
 
+
+  // Dynamic state sets: their tables, the constraints' Jacobian with respect to the candidate
+  // derivatives (partial derivatives of the residuals, the explicit unknowns read from w), and
+  // the candidates' values.
+  void stateSets(std::ostream& out) const {
+    const auto& sets = r_.stateSets;
+    if (sets.empty()) return;
+    std::string tables;
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      const auto& set = sets[k];
+      tables += "    static constexpr std::size_t kSlots" + std::to_string(k) + "[] = {";
+      for (std::size_t i = 0; i < set.states.size(); ++i)
+        tables += (i ? ", " : "") + std::to_string(ySlot_[static_cast<std::size_t>(r_.node(set.states[i], 0))]);
+      std::string names, orders;
+      for (std::size_t j = 0; j < set.candidates.size(); ++j) {
+        const auto& x = r_.nodes[static_cast<std::size_t>(r_.nodes[static_cast<std::size_t>(set.candidates[j])].integral)];
+        names += (j ? ", " : "") + quoted(d_.variableName(x.variable, x.order));
+        orders += (j ? ", " : "") + std::to_string(x.order);
+      }
+      tables += "};\n    static const char* const kNames" + std::to_string(k) + "[] = {" + names + "};\n    static constexpr int kOrders" +
+                std::to_string(k) + "[] = {" + orders + "};\n";
+    }
+    out << "  std::size_t stateSetCount() const override { return " << sets.size() << "; }\n"
+        << "  const vmt::runtime::StateSetInfo* stateSets() const override {\n" << tables
+        << "    static const vmt::runtime::StateSetInfo kSets[] = {\n";
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      out << "      {" << sets[k].candidates.size() << ", " << sets[k].constraints.size() << ", " << sets[k].firstSelection << ", kSlots" << k
+          << ", kNames" << k << ", kOrders" << k << "},\n";
+    }
+    out << "    };\n    return kSets;\n  }\n";
+    auto method = [&](const std::string& signature, auto&& assignmentsOf) {
+      out << "  void " << signature << " const override {\n"
+          << "    double* w = work_;\n    locals(t, y, yp, p, w);\n    switch (set) {\n";
+      for (std::size_t k = 0; k < sets.size(); ++k) {
+        out << "      case " << k << ": {\n";
+        statements(out, assignmentsOf(sets[k]), "        ");
+        out << "        return;\n      }\n";
+      }
+      out << "    }\n  }\n";
+    };
+    method("stateSetJacobian(std::size_t set, double t, const double* y, const double* yp, const double* p, double* jacobian)",
+           [&](const index_reduce::StateSet& set) {
+             std::vector<Assignment> assignments;
+             for (std::size_t i = 0; i < set.constraints.size(); ++i) {
+               const auto& eq = r_.equations[static_cast<std::size_t>(set.constraints[i])];
+               for (std::size_t j = 0; j < set.candidates.size(); ++j) {
+                 const auto& c = r_.nodes[static_cast<std::size_t>(set.candidates[j])];
+                 assignments.push_back({"jacobian[" + std::to_string(i * set.candidates.size() + j) + "]",
+                                        g_.partial(eq.residual, c.variable, c.order), "d/d " + d_.variableName(c.variable, c.order)});
+               }
+             }
+             return assignments;
+           });
+    method("stateSetCandidates(std::size_t set, double t, const double* y, const double* yp, const double* p, double* x, double* dx)",
+           [&](const index_reduce::StateSet& set) {
+             std::vector<Assignment> assignments;
+             for (std::size_t j = 0; j < set.candidates.size(); ++j) {
+               const auto& c = r_.nodes[static_cast<std::size_t>(set.candidates[j])];
+               assignments.push_back({"x[" + std::to_string(j) + "]", g_.variable(c.variable, c.order - 1), d_.variableName(c.variable, c.order - 1)});
+               assignments.push_back({"dx[" + std::to_string(j) + "]", g_.variable(c.variable, c.order), ""});
+             }
+             return assignments;
+           });
+  }
 
  public:
   // The source of what is being generated, for the location of an Unsupported error.

@@ -23,7 +23,7 @@ constexpr int kMaxDifferentiations = 10;
 
 class Reducer {
  public:
-  Reducer(dae::Dae& dae, const alias::AliasResult& aliases, IndexReduction& r, DiagnosticSink& sink)
+  Reducer(dae::Dae& dae, alias::AliasResult& aliases, IndexReduction& r, DiagnosticSink& sink)
       : dae_(dae), aliases_(aliases), r_(r), sink_(sink) {}
 
   bool run() {
@@ -347,8 +347,14 @@ class Reducer {
   //     derivative nodes they contain;
   //  2. choose |E| candidates that E can be matched to (structurally nonsingular block), trying
   //     stateSelect = never first and always last: these become dummy derivatives;
-  //  3. E = the same equations differentiated once less (if they are still derivatives),
-  //     candidates = the chosen dummies integrated once; repeat from 2 until E is empty.
+  //  3. split E and its candidates into connected parts; a part with more candidates than
+  //     equations whose Jacobian depends on the variables becomes a dynamic state set (see
+  //     StateSet): all its candidates are dummies, and the choice of step 2 is only where the
+  //     simulation starts;
+  //  4. E = the same equations differentiated once less (if they are still derivatives),
+  //     candidates = the dummies integrated once; repeat from 2 until E is empty;
+  //  5. every state set gets its states s, selection parameters A and equations s = A x,
+  //     der(s) = A der(x).
   void chooseDummyDerivatives() {
     r_.isDummy.assign(r_.nodes.size(), 0);
     std::vector<int> level;
@@ -376,12 +382,18 @@ class Reducer {
       }
       match::Matching chosen = match::maximumMatching(block);
       std::vector<char> next(r_.nodes.size(), 0);
-      for (std::size_t k = 0; k < level.size(); ++k) {
-        int u = chosen.unknownOfEquation[k];
-        if (u == match::kUnmatched) continue;
+      auto makeDummy = [&](int u) {
         r_.isDummy[static_cast<std::size_t>(u)] = 1;
         int lower = r_.nodes[static_cast<std::size_t>(u)].integral;
         if (lower >= 0 && r_.nodes[static_cast<std::size_t>(lower)].order > 0) next[static_cast<std::size_t>(lower)] = 1;
+      };
+      for (std::size_t k = 0; k < level.size(); ++k) {
+        int u = chosen.unknownOfEquation[k];
+        if (u != match::kUnmatched) makeDummy(u);
+      }
+      for (StateSet& set : dynamicParts(level, block, chosen)) {
+        for (int u : set.candidates) makeDummy(u);
+        r_.stateSets.push_back(std::move(set));
       }
       std::vector<int> lowerLevel;
       for (int e : level) {
@@ -396,7 +408,155 @@ class Reducer {
       int d = r_.nodes[u].derivative;
       r_.isState[u] = d >= 0 && !r_.isDummy[static_cast<std::size_t>(d)];
     }
+    for (std::size_t k = 0; k < r_.stateSets.size(); ++k) addStateSetEquations(r_.stateSets[k], k + 1);
     warnUnmetStateSelect();
+  }
+
+  // Step 3: the connected parts of one level (equations linked by shared candidates) that need
+  // dynamic selection. `block` has the level's equations as rows over candidate nodes;
+  // `chosen` is step 2's matching, whose unmatched candidates become the initial states.
+  std::vector<StateSet> dynamicParts(const std::vector<int>& level, const match::BipartiteGraph& block, const match::Matching& chosen) {
+    std::map<int, std::vector<std::size_t>> rowsOfCandidate;
+    for (std::size_t k = 0; k < level.size(); ++k) {
+      for (int u : block.adjacency[k]) rowsOfCandidate[u].push_back(k);
+    }
+    std::vector<char> placed(level.size(), 0);
+    std::vector<StateSet> sets;
+    for (std::size_t first = 0; first < level.size(); ++first) {
+      if (placed[first] || block.adjacency[first].empty()) continue;
+      std::vector<std::size_t> rows{first};
+      std::set<int> candidates;
+      placed[first] = 1;
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        for (int u : block.adjacency[rows[i]]) {
+          if (!candidates.insert(u).second) continue;
+          for (std::size_t k : rowsOfCandidate[u]) {
+            if (!placed[k]) {
+              placed[k] = 1;
+              rows.push_back(k);
+            }
+          }
+        }
+      }
+      std::sort(rows.begin(), rows.end());
+      StateSet set;
+      for (std::size_t k : rows) set.constraints.push_back(level[k]);
+      set.candidates.assign(candidates.begin(), candidates.end());
+      if (!needsDynamicSelection(set)) continue;
+      for (std::size_t j = 0; j < set.candidates.size(); ++j) {
+        if (chosen.equationOfUnknown[static_cast<std::size_t>(set.candidates[j])] == match::kUnmatched) set.selection.push_back(static_cast<int>(j));
+      }
+      sets.push_back(std::move(set));
+    }
+    return sets;
+  }
+
+  // A choice exists (more candidates than equations), the user left it to the tool (stateSelect
+  // default or avoid: never, prefer and always are honoured by the static choice), and the
+  // Jacobian is not constant, so the static choice may turn singular.
+  bool needsDynamicSelection(const StateSet& set) {
+    if (set.candidates.size() <= set.constraints.size()) return false;
+    for (int u : set.candidates) {
+      const int select = stateSelectOf(u);
+      if (select != static_cast<int>(dae::StateSelect::Default) && select != static_cast<int>(dae::StateSelect::Avoid)) return false;
+    }
+    bool varies = false;
+    for (int e : set.constraints) {
+      const SystemEquation& eq = r_.equations[static_cast<std::size_t>(e)];
+      for (int u : set.candidates) {
+        const VariableNode& n = r_.nodes[static_cast<std::size_t>(u)];
+        try {
+          varies = varies || !dae_.graph.isParametric(dae_.graph.partial(eq.residual, n.variable, n.order));
+        } catch (const symbolic::DifferentiationError&) {
+          return false;  // the runtime could not evaluate the Jacobian either
+        }
+      }
+    }
+    return varies;
+  }
+
+  // Step 5 for set number `number` (1-based, for names).
+  void addStateSetEquations(StateSet& set, std::size_t number) {
+    auto& g = dae_.graph;
+    const std::string prefix = "$stateSet" + std::to_string(number);
+    const std::size_t n = set.candidates.size();
+    const std::size_t count = n - set.constraints.size();
+    const Span span = source(set.constraints[0]).span;
+    std::vector<int> integrals;
+    std::string names;
+    for (int u : set.candidates) {
+      integrals.push_back(r_.nodes[static_cast<std::size_t>(u)].integral);
+      names += (names.empty() ? "" : ", ") + nodeName(integrals.back());
+    }
+    set.firstSelection = static_cast<std::uint32_t>(dae_.parameters.size());
+    for (std::size_t i = 0; i < count; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        const bool selected = set.selection[i] == static_cast<int>(j);
+        dae_.parameters.push_back({prefix + ".A[" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "]", g.constant(selected ? 1 : 0), false, false, span});
+      }
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      auto selected = [&](auto&& term) {
+        NodeId sum = g.constant(0);
+        for (std::size_t j = 0; j < n; ++j) sum = g.add(sum, g.mul(g.parameter(set.firstSelection + static_cast<std::uint32_t>(i * n + j)), term(j)));
+        return sum;
+      };
+      NodeId start = selected([&](std::size_t j) {
+        const VariableNode& x = r_.nodes[static_cast<std::size_t>(integrals[j])];
+        const NodeId value = dae_.variables[x.variable].start;
+        return x.order == 0 && value != dae::kNoNode ? value : g.constant(0);
+      });
+      const auto s = static_cast<std::uint32_t>(dae_.variables.size());
+      dae::Variable state;
+      state.name = prefix + ".x[" + std::to_string(i + 1) + "]";
+      state.start = start;
+      state.description = "dynamic state selection: state " + std::to_string(i + 1) + " of " + std::to_string(count) + " among " + names;
+      state.span = span;
+      dae_.variables.push_back(std::move(state));
+      aliases_.representative.push_back(s);
+      aliases_.negated.push_back(false);
+      aliases_.value.push_back(dae::kNoNode);
+      aliases_.definedBy.push_back(-1);
+      r_.nodeOfVariable.push_back(-1);
+      set.states.push_back(s);
+      const int stateNode = ensureNode(s, 0);
+      ensureNode(s, 1);
+      r_.isDummy.resize(r_.nodes.size(), 0);
+      r_.isState.resize(r_.nodes.size(), 0);
+      r_.isState[static_cast<std::size_t>(stateNode)] = 1;
+      const NodeId positions = g.sub(g.variable(s, 0), selected([&](std::size_t j) {
+        const VariableNode& x = r_.nodes[static_cast<std::size_t>(integrals[j])];
+        return g.variable(x.variable, x.order);
+      }));
+      const NodeId derivatives = g.sub(g.variable(s, 1), selected([&](std::size_t j) {
+        const VariableNode& x = r_.nodes[static_cast<std::size_t>(set.candidates[j])];
+        return g.variable(x.variable, x.order);
+      }));
+      const std::string row = prefix + ".A[" + std::to_string(i + 1) + ",:]";
+      const std::string name = dae_.variables[s].name;
+      addSelectionEquation(set, positions, span, name + " = " + row + " * {" + names + "}");
+      addSelectionEquation(set, derivatives, span, "der(" + name + ") = " + row + " * der({" + names + "})");
+    }
+    // The coefficients of the candidates in the constraints, and in the equations they are
+    // derivatives of, may vanish: the solver iterates on them rather than dividing.
+    for (int e : set.constraints) {
+      for (int k = e; k >= 0; k = r_.equations[static_cast<std::size_t>(k)].derivativeOf) r_.equations[static_cast<std::size_t>(k)].inStateSet = true;
+    }
+  }
+
+  void addSelectionEquation(StateSet& set, NodeId residual, const Span& span, const std::string& text) {
+    dae::Equation equation;
+    equation.residual = residual;
+    equation.span = span;
+    equation.text = text;
+    dae_.equations.push_back(std::move(equation));
+    aliases_.removedEquation.push_back(false);
+    aliases_.originalResidual.push_back(residual);
+    SystemEquation eq;
+    eq.residual = residual;
+    eq.source = static_cast<int>(dae_.equations.size() - 1);
+    eq.inStateSet = true;
+    set.equations.push_back(addEquation(std::move(eq)));
   }
 
   void warnUnmetStateSelect() {
@@ -419,7 +579,7 @@ class Reducer {
   }
 
   dae::Dae& dae_;
-  const alias::AliasResult& aliases_;
+  alias::AliasResult& aliases_;
   IndexReduction& r_;
   DiagnosticSink& sink_;
   match::BipartiteGraph graph_;
@@ -430,7 +590,7 @@ class Reducer {
 
 }  // namespace
 
-bool reduceIndex(dae::Dae& dae, const alias::AliasResult& aliases, IndexReduction& result, DiagnosticSink& sink) {
+bool reduceIndex(dae::Dae& dae, alias::AliasResult& aliases, IndexReduction& result, DiagnosticSink& sink) {
   return Reducer(dae, aliases, result, sink).run();
 }
 

@@ -31,6 +31,26 @@ struct SystemEquation {
   int derivative = -1;    // its own time derivative, if Pantelides needed it
   int differentiations = 0;
   std::vector<int> incidence;  // variable nodes whose partial derivative is not identically zero
+  // A constraint or selection equation of a dynamic state set: never solved explicitly for one
+  // unknown, since the coefficient of a candidate may vanish during the simulation.
+  bool inStateSet = false;
+};
+
+// A dynamic state set (Mattsson and Soederlind 1993, section 4.3, in the formulation of
+// OpenModelica's state sets): where the Jacobian of one level of differentiated equations with
+// respect to their candidate derivatives depends on the variables, no fixed choice of dummy
+// derivatives stays valid for the whole simulation (the Cartesian pendulum passing the vertical).
+// Then every candidate der(x) becomes a dummy, and new states s = A * x are integrated instead,
+// with der(s) = A * der(x). The selection matrix A (parameters, one 1 per row) picks the states
+// among the x; the runtime chooses it by pivoting that Jacobian and switches when the choice
+// becomes ill-conditioned.
+struct StateSet {
+  std::vector<int> constraints;  // system equations of the level (m of them)
+  std::vector<int> candidates;   // their candidate derivative nodes der(x) (n of them)
+  std::vector<std::uint32_t> states;  // DAE variables s, n - m of them
+  std::uint32_t firstSelection = 0;   // DAE parameter of A[1, 1]; A is (n - m) x n, row-major
+  std::vector<int> selection;  // per state: the candidate index selected before the simulation
+  std::vector<int> equations;  // system equations s = A * x, then der(s) = A * der(x)
 };
 
 struct IndexReduction {
@@ -39,6 +59,7 @@ struct IndexReduction {
   std::vector<SystemEquation> equations;
   std::vector<char> isState;  // per node: integrated by the solver (its derivative is the unknown)
   std::vector<char> isDummy;  // per node: a derivative made algebraic by the dummy-derivative method
+  std::vector<StateSet> stateSets;
   int index = 0;              // structural differential index
   int differentiatedEquations = 0;
 
@@ -48,7 +69,8 @@ struct IndexReduction {
 
 // Runs both algorithms on the equations alias elimination kept. Reports structurally singular
 // systems (equations and variables named with their source lines) and stateSelect preferences
-// that cannot be met; returns false on error.
-bool reduceIndex(dae::Dae& dae, const alias::AliasResult& aliases, IndexReduction& result, DiagnosticSink& sink);
+// that cannot be met; returns false on error. Dynamic state sets add their variables, selection
+// parameters and equations to the DAE (and to `aliases`, as kept variables and equations).
+bool reduceIndex(dae::Dae& dae, alias::AliasResult& aliases, IndexReduction& result, DiagnosticSink& sink);
 
 }  // namespace vmt::index_reduce

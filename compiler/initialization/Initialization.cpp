@@ -13,24 +13,6 @@ using dae::NodeId;
 using symbolic::Node;
 using symbolic::Op;
 
-// Whether `id` is known before simulation: no variables and no time (a node shared by several
-// paths is looked at once).
-bool knownBeforeSimulation(const symbolic::ExpressionGraph& g, NodeId id) {
-  bool known = true;
-  g.variables(id, [&](std::uint32_t, std::uint32_t) { known = false; });
-  std::vector<NodeId> stack{id};
-  std::set<NodeId> seen;
-  while (known && !stack.empty()) {
-    const NodeId top = stack.back();
-    stack.pop_back();
-    if (!seen.insert(top).second) continue;
-    const Node& n = g.node(top);
-    if (n.op == Op::Time) known = false;
-    stack.insert(stack.end(), n.args.begin(), n.args.end());
-  }
-  return known;
-}
-
 class Analysis {
  public:
   Analysis(dae::Dae& dae, const alias::AliasResult& aliases, const index_reduce::IndexReduction& reduced, Initialization& result,
@@ -77,7 +59,7 @@ class Analysis {
     const bool difference = n.op == Op::Sub;
     const Node& lhs = difference ? d_.graph.node(n.args[0]) : n;
     const NodeId value = difference ? n.args[1] : d_.graph.constant(0);
-    const bool constant = knownBeforeSimulation(d_.graph, value);
+    const bool constant = d_.graph.isParametric(value);
     const int u = lhs.op == Op::Variable ? r_.node(lhs.index, lhs.order) : -1;
     if (constant && u >= 0 && r_.isState[static_cast<std::size_t>(u)]) {
       c.state = u;
@@ -154,7 +136,7 @@ class Analysis {
       NodeId start = node.order == 0 && var.start != dae::kNoNode ? var.start : d_.graph.constant(0);
       InitialCondition c{InitialCondition::Kind::StateStart, d_.graph.sub(d_.graph.variable(node.variable, node.order), start), var.span,
                          d_.variableName(node.variable, node.order) + " = " + d_.toString(start) + " (start value)"};
-      if (knownBeforeSimulation(d_.graph, start)) {
+      if (d_.graph.isParametric(start)) {
         c.state = static_cast<int>(u);
         c.value = start;
       }

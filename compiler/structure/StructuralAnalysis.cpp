@@ -30,6 +30,20 @@ std::string equationLabel(const StructuralAnalysis& a, int e) {
   return label;
 }
 
+// "k of {x, y, ...}" per dynamic state set: the states are chosen among those at run time.
+std::string stateSetList(const StructuralAnalysis& a, const index_reduce::StateSet& set) {
+  std::string names;
+  for (int u : set.candidates) names += (names.empty() ? "" : ", ") + nodeName(a, a.reduced.nodes[static_cast<std::size_t>(u)].integral);
+  return std::to_string(set.states.size()) + " of {" + names + "}";
+}
+
+std::string stateSetSummary(const StructuralAnalysis& a) {
+  if (a.reduced.stateSets.empty()) return "";
+  std::string text = "  dynamic state sets: " + std::to_string(a.reduced.stateSets.size()) + ":";
+  for (std::size_t k = 0; k < a.reduced.stateSets.size(); ++k) text += (k ? "; " : " ") + stateSetList(a, a.reduced.stateSets[k]);
+  return text + " (chosen at run time)\n";
+}
+
 }  // namespace
 
 std::optional<StructuralAnalysis> analyze(const flat::FlatModel& model, DiagnosticSink& sink, const std::string& lastPass) {
@@ -86,6 +100,7 @@ void printSummary(std::ostream& out, const StructuralAnalysis& a) {
       << "  index:            " << structuralIndex << " (" << a.reduced.differentiatedEquations << " equations differentiated)\n"
       << "  states:           " << states.size() << ": " << list(states) << '\n'
       << "  dummy derivatives: " << dummies.size() << ": " << list(dummies) << '\n'
+      << stateSetSummary(a)
       << "  blocks:           " << a.blt.blocks.size() << " (" << a.blt.explicitCount << " explicit assignments)\n"
       << "  implicit system:  " << a.blt.implicitSize << " equations, " << a.blt.algebraicLoops << " algebraic loops (largest "
       << a.blt.largestLoop << ")";
@@ -141,6 +156,13 @@ void dump(std::ostream& out, const StructuralAnalysis& a, const std::string& pas
     }
     for (std::size_t u = 0; u < a.reduced.nodes.size(); ++u) {
       if (a.reduced.isDummy[u]) out << "  dummy derivative " << nodeName(a, static_cast<int>(u)) << '\n';
+    }
+    for (std::size_t k = 0; k < a.reduced.stateSets.size(); ++k) {
+      const auto& set = a.reduced.stateSets[k];
+      out << "  dynamic state set " << k + 1 << ": " << stateSetList(a, set) << ", pivoting the Jacobian of ";
+      for (std::size_t i = 0; i < set.constraints.size(); ++i) out << (i ? ", " : "") << equationLabel(a, set.constraints[i]);
+      out << '\n';
+      for (int e : set.equations) out << "    " << d.equations[static_cast<std::size_t>(a.reduced.equations[static_cast<std::size_t>(e)].source)].text << '\n';
     }
     return;
   }

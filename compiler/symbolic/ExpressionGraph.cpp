@@ -576,6 +576,22 @@ void ExpressionGraph::variables(NodeId id, const std::function<void(std::uint32_
   for (NodeId v : found) f(nodes_[v].index, nodes_[v].order);
 }
 
+bool ExpressionGraph::isParametric(NodeId id) const {
+  if (visitedStamp_.size() < nodes_.size()) visitedStamp_.resize(nodes_.size(), 0);
+  const std::uint32_t stamp = nextStamp(variablesStamp_, visitedStamp_);
+  std::vector<NodeId> stack{id};
+  while (!stack.empty()) {
+    const NodeId top = stack.back();
+    stack.pop_back();
+    if (visitedStamp_[top] == stamp) continue;
+    visitedStamp_[top] = stamp;
+    const Node& n = nodes_[top];
+    if (n.op == Op::Variable || n.op == Op::Time) return false;
+    for (NodeId a : n.args) stack.push_back(a);
+  }
+  return true;
+}
+
 std::string ExpressionGraph::toString(NodeId id, const std::function<std::string(std::uint32_t, std::uint32_t)>& variableName,
                                       const std::function<std::string(std::uint32_t)>& parameterName) const {
   const Node& n = nodes_[id];

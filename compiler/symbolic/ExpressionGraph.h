@@ -128,6 +128,10 @@ class ExpressionGraph {
   NodeId substitute(NodeId id, const std::function<NodeId(std::uint32_t, std::uint32_t)>& replacement, bool insidePre = true);
   static constexpr NodeId kKeepVariable = static_cast<NodeId>(-1);
 
+  // Whether `id` depends on neither variables (not even through pre()) nor time: a value known
+  // before the simulation starts, from parameters and constants.
+  bool isParametric(NodeId id) const;
+
   // Calls f(index, order) once per variable occurrence kind in `id` (each distinct pair once).
   void variables(NodeId id, const std::function<void(std::uint32_t, std::uint32_t)>& f) const;
 

@@ -6,6 +6,7 @@
 # so find_package is used rather than hand-written find_library calls.
 find_package(SUNDIALS 6 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(vmtrt STATIC
   IdaSession.cpp
@@ -14,6 +15,7 @@ add_library(vmtrt STATIC
   JacobianCheck.cpp
   NameTable.cpp
   Simulator.cpp
+  StateSelection.cpp
   OutputSelection.cpp
   MatWriter.cpp
   CsvWriter.cpp
@@ -25,6 +27,6 @@ target_include_directories(vmtrt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # SUNDIALS stays out of the public headers, so every dependency is private.
 target_link_libraries(vmtrt PRIVATE
   SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolklu SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-  SUNDIALS::sunmatrixsparse CLI11::CLI11)
+  SUNDIALS::sunmatrixsparse CLI11::CLI11 Eigen3::Eigen)
 
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../bench/runtime ${CMAKE_BINARY_DIR}/bench/runtime)

@@ -136,6 +136,7 @@ void printStatistics(const Model& model, const SimulationResult& result, const s
   std::printf("  Jacobian evaluations       %ld\n", s.jacobianEvaluations);
   std::printf("  error test failures        %ld\n", s.errorTestFailures);
   std::printf("  events                     %ld\n", s.events);
+  if (model.stateSetCount() > 0) std::printf("  state set switches         %ld\n", s.stateSetSwitches);
   std::printf("  nonlinear conv. failures   %ld\n", s.nonlinearConvergenceFailures);
   std::printf("  linear solver              %s\n", s.linearSolver.c_str());
   std::printf("  wall time                  %.3g s (initialization %.3g, integration %.3g, output %.3g)\n",

@@ -25,6 +25,18 @@ struct OutputInfo {
   bool negated;             // with aliasOf: this = -that
 };
 
+// A dynamic state set (see compiler/index_reduce StateSet): states s = A x, der(s) = A der(x),
+// with the selection matrix A in the parameters; the runtime picks A so that the constraints'
+// Jacobian with respect to the der(x) not selected is well-conditioned.
+struct StateSetInfo {
+  std::size_t candidates;          // n: the x
+  std::size_t constraints;         // m: the equations whose Jacobian is pivoted
+  std::size_t firstSelection;      // parameter index of A[0][0]; A is (n - m) x n, row-major
+  const std::size_t* stateSlots;   // n - m: the y (and yp) index of each s
+  const char* const* candidateNames;  // n: the names of the x
+  const int* candidateOrders;      // n: the derivative order of each x (0: a declared variable)
+};
+
 struct ParameterInfo {
   const char* name;
   const char* description;
@@ -171,6 +183,16 @@ class Model {
   // Ends an event once the solver has consistent values again: conditions with sample() or
   // initial() go back to false, so that the next sample instant rises again.
   virtual void finishEvent(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/) const {}
+
+  // ---- Dynamic state selection ---------------------------------------------------------------
+  virtual std::size_t stateSetCount() const { return 0; }
+  virtual const StateSetInfo* stateSets() const { return nullptr; }
+  // jacobian (constraints x candidates, row-major): d constraint / d der(x) at (t, y, yp).
+  virtual void stateSetJacobian(std::size_t /*set*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
+                                const double* /*p*/, double* /*jacobian*/) const {}
+  // The candidates x and their derivatives der(x) at (t, y, yp).
+  virtual void stateSetCandidates(std::size_t /*set*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
+                                  const double* /*p*/, double* /*x*/, double* /*dx*/) const {}
 
   // ---- Assertions (MLS 8.3.7), checked at every output point and after every solver step -----
   virtual std::size_t assertionCount() const { return 0; }

@@ -4,6 +4,7 @@
 #include "solver/IdaSession.h"
 #include "solver/DifferenceJacobian.h"
 #include "solver/InitialSystem.h"
+#include "solver/StateSelection.h"
 
 #include <ida/ida.h>
 #include <ida/ida_ls.h>
@@ -102,13 +103,13 @@ int analyticJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vec
 
 class SimulationRun {
  public:
-  SimulationRun(const Model& model, const std::vector<double>& p, const SimulationOptions& options,
+  SimulationRun(const Model& model, std::vector<double>& p, const SimulationOptions& options,
                 ResultWriter& writer)
       : model_(model), p_(p), options_(options), writer_(writer), session_(model.size()),
         outputs_(model.outputCount()), roots_(model.zeroCrossingCount()), trends_(roots_.size()),
         crossingsAt_(roots_.size()), crossingsAhead_(roots_.size()),
         assertionHolds_(std::make_unique<bool[]>(model.assertionCount() + 1)),
-        assertionWarned_(model.assertionCount(), false) {
+        assertionWarned_(model.assertionCount(), false), stateSelection_(model) {
     data_.model = &model;
     data_.p = p.data();
     data_.ida = session_.ida();
@@ -148,8 +149,12 @@ class SimulationRun {
   void emit(double time, N_Vector y, N_Vector yp, SimulationStatistics& statistics);
   std::string unknownName(std::size_t i, double time, const double* y, const double* yp);
 
+  // Dynamic state selection after a step or an event: on a switch, the solver restarts from the
+  // same point with the new states.
+  bool selectStates(double time);
+
   const Model& model_;
-  const std::vector<double>& p_;
+  std::vector<double>& p_;  // the selection matrices of dynamic state sets change during the run
   const SimulationOptions& options_;
   ResultWriter& writer_;
   IdaSession session_;
@@ -166,6 +171,7 @@ class SimulationRun {
   bool terminated_ = false;  // terminate() ended the run, with this message:
   std::string terminateMessage_;
   Clock::time_point lastFlush_ = Clock::now();
+  StateSelection stateSelection_;
 };
 
 void SimulationRun::setUp(SimulationStatistics& statistics) {
@@ -179,6 +185,8 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
   double* y = N_VGetArrayPointer(session_.y);
   double* yp = N_VGetArrayPointer(session_.yp);
   model_.startValues(p_.data(), y, yp);
+  // States chosen for the start values; their own start values follow from the selection.
+  if (!stateSelection_.empty() && stateSelection_.update(options_.startTime, y, yp, p_.data())) model_.startValues(p_.data(), y, yp);
   model_.differentialIds(N_VGetArrayPointer(session_.id));
 
   session_.check(IDAInit(ida, residualCallback, options_.startTime, session_.y, session_.yp), "IDAInit");
@@ -241,17 +249,22 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
 // IDACalcIC takes its Newton step size from tout1 (h = 0.001 (tout1 - t0)), and a first output
 // point far away gives a step that fails on stiff models (Robertson with tout1 = 4e6). So a
 // failure is retried from the start values with tout1 a thousand times closer, three times.
+// Then once with full Newton steps: the line search rejects the first step when a start far from
+// consistent makes a quadratic term jump (tests/e2e/PendulumSwing.mo, started at 5 m/s: the
+// centripetal term of the differentiated constraint goes from 0 to 50 in one step).
 void SimulationRun::calculateConsistentValues() {
   void* ida = session_.ida();
-  double reach = outputTime(1) - options_.startTime;
-  for (int attempt = 0;; ++attempt, reach *= 1e-3) {
-    const int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options_.startTime + reach);
-    if (flag >= 0 || attempt == 3) {
-      session_.check(flag, "IDACalcIC");
-      break;
-    }
-    session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
+  const double first = outputTime(1) - options_.startTime;
+  int flag = 0;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    if (attempt > 0) session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
+    const bool fullSteps = attempt == 4;
+    session_.check(IDASetLineSearchOffIC(ida, fullSteps ? SUNTRUE : SUNFALSE), "IDASetLineSearchOffIC");
+    flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options_.startTime + (fullSteps ? first : first * std::pow(1e-3, attempt)));
+    if (flag >= 0) break;
   }
+  session_.check(IDASetLineSearchOffIC(ida, SUNFALSE), "IDASetLineSearchOffIC");
+  session_.check(flag, "IDACalcIC");
   session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
 }
 
@@ -291,7 +304,17 @@ void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std
     session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
   }
   checkRedundantStarts();
+  selectStates(options_.startTime);
   initialEvent(statistics);
+}
+
+bool SimulationRun::selectStates(double time) {
+  if (stateSelection_.empty() ||
+      !stateSelection_.update(time, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp), p_.data()))
+    return false;
+  collect(segments_);
+  session_.check(IDAReInit(session_.ida(), time, session_.y, session_.yp), "IDAReInit");
+  return true;
 }
 
 // The initial event: when-equations with initial() or a sample() due at the start time.
@@ -413,6 +436,7 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
       if (timeEvent) event = model_.nextTimeEvent(time, false, p_.data());
       session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
     }
+    if (selectStates(time)) session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
     if (onStep) onStep(time, steps);
     if (stop != nullptr && stop->load() && next <= lastOutput_) return SimulationStatus::Interrupted;
   }
@@ -586,6 +610,7 @@ void SimulationRun::collect(SimulationStatistics& statistics) const {
   statistics.errorTestFailures = segments_.errorTestFailures + errorTests;
   statistics.nonlinearConvergenceFailures = segments_.nonlinearConvergenceFailures + convergence;
   statistics.residualEvaluations = data_.residualEvaluations;
+  statistics.stateSetSwitches = stateSelection_.switches();
 }
 
 }  // namespace

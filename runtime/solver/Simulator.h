@@ -62,6 +62,7 @@ struct SimulationStatistics {
   long nonlinearConvergenceFailures = 0;
   long outputPoints = 0;
   long events = 0;                   // events handled: the initial one, time (sample) and state events
+  long stateSetSwitches = 0;         // dynamic state selection: new selections, the first included
   double initializationSeconds = 0;  // wall time: set-up, sparsity probing, IDACalcIC
   double integrationSeconds = 0;     // wall time in IDASolve
   double outputSeconds = 0;          // wall time: interpolation (IDAGetDky), Model::outputs, writer

@@ -77,20 +77,35 @@ def gear(vmtc, tmp):
     return len(rows)
 
 
-def pendulum(vmtc, tmp):
+def swinging_pendulum(vmtc, model, theta0, omega0, tmp):
     # Reference: an independent solve of the angle form theta'' = -(g/L) sin(theta) with scipy
-    # (theta from the downward vertical; released at theta = pi/2 at rest), x = L sin theta,
-    # y = -L cos theta. Run at rtol 1e-8, compared to 1e-6.
+    # (theta from the downward vertical), x = L sin theta, y = -L cos theta. Runs at rtol 1e-8 to
+    # t = 10 s (about 5 periods, passing x = 0 and y = 0, where dynamic state selection must
+    # switch): 1e-6 up to t = 0.4, then 1e-4 (the global error of 5 periods at rtol 1e-8; measured
+    # 1.0e-6 on the released pendulum, 1.5e-5 on the fast swing).
     from scipy.integrate import solve_ivp
     L, g = 1.0, 9.81
-    rows = simulate(vmtc, "Pendulum", os.path.join(tmp, "pendulum.csv"))
+    rows = simulate(vmtc, model, os.path.join(tmp, model + ".csv"))
     times = [r["time"] for r in rows]
-    reference = solve_ivp(lambda t, s: [s[1], -g / L * math.sin(s[0])], (0, times[-1]), [math.pi / 2, 0],
-                          t_eval=times, rtol=1e-11, atol=1e-12)
+    if times[-1] != 10:
+        sys.exit(f"the run ended at t = {times[-1]}")
+    reference = solve_ivp(lambda t, s: [s[1], -g / L * math.sin(s[0])], (0, times[-1]), [theta0, omega0],
+                          t_eval=times, rtol=1e-12, atol=1e-12, method="DOP853")
     for r, theta in zip(rows, reference.y[0]):
-        check(f"x({r['time']})", r["x"], L * math.sin(theta), 1e-6)
-        check(f"y({r['time']})", r["y"], -L * math.cos(theta), 1e-6)
+        tolerance = 1e-6 if r["time"] <= 0.4 else 1e-4
+        check(f"x({r['time']})", r["x"], L * math.sin(theta), tolerance)
+        check(f"y({r['time']})", r["y"], -L * math.cos(theta), tolerance)
     return len(rows)
+
+
+def pendulum(vmtc, tmp):
+    # Released at rest from the horizontal: theta = pi/2.
+    return swinging_pendulum(vmtc, "Pendulum", math.pi / 2, 0, tmp)
+
+
+def pendulum_swing(vmtc, tmp):
+    # Started at the bottom with vx = 5 m/s: theta = 0, omega = vx / L.
+    return swinging_pendulum(vmtc, "PendulumSwing", 0, 5, tmp)
 
 
 def robertson(vmtc, tmp):
@@ -374,7 +389,7 @@ def discrete_counters(vmtc, tmp):
     return 2
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,

@@ -32,10 +32,11 @@ end Pendulum;
 //   balanced:         yes
 //   aliases removed:  0
 //   index:            3 (4 equations differentiated)
-//   states:           2: y, vy
-//   dummy derivatives: 4: der(x), der(vx), der(der(x)), der(der(y))
-//   blocks:           5 (3 explicit assignments)
-//   implicit system:  6 equations, 1 algebraic loops (largest 5), torn to 2 iteration variables
+//   states:           2: $stateSet1.x[1], $stateSet2.x[1]
+//   dummy derivatives: 6: der(x), der(y), der(vx), der(vy), der(der(x)), der(der(y))
+//   dynamic state sets: 2: 1 of {vx, vy, der(x), der(y)}; 1 of {x, y} (chosen at run time)
+//   blocks:           5 (0 explicit assignments)
+//   implicit system:  13 equations, 3 algebraic loops (largest 5), torn to 11 iteration variables
 //   initialization:   2 conditions (0 given, 2 states at their start values), start values of the states
 // exit: 0
 // endResult
