@@ -108,6 +108,33 @@ def pendulum_swing(vmtc, tmp):
     return swinging_pendulum(vmtc, "PendulumSwing", 0, 5, tmp)
 
 
+def slider_crank(vmtc, tmp):
+    # Reference: the crank's equation of motion in its one coordinate (Lagrange, massless rod,
+    # slider mass m): xs(phi) = r cos phi + sqrt(l^2 - r^2 sin^2 phi), and
+    # (J + m xs'^2) phi'' + m xs' xs'' phi'^2 = T, with xs' and xs'' differentiated by hand, solved
+    # by scipy. The DAE has the rod forces and the loop closure instead (index 3, states chosen at
+    # run time). rtol 1e-8 for 2 s (the crank reaches 135 rad): phi to 2e-5 relative (measured
+    # 4.4e-6), xs to 2e-4 (measured 3.9e-5).
+    from scipy.integrate import solve_ivp
+    r, l, m, J, T = 0.1, 0.3, 1, 0.01, 1
+
+    def motion(t, s):
+        phi, w = s
+        S, C = math.sin(phi), math.cos(phi)
+        D = math.sqrt(l * l - r * r * S * S)
+        d1 = -r * S - r * r * S * C / D
+        d2 = -r * C - r * r * (C * C - S * S) / D - r ** 4 * S * S * C * C / D ** 3
+        return [w, (T - m * d1 * d2 * w * w) / (J + m * d1 * d1)]
+
+    rows = simulate(vmtc, "SliderCrank", os.path.join(tmp, "slider_crank.csv"))
+    times = [r_["time"] for r_ in rows]
+    reference = solve_ivp(motion, (0, times[-1]), [0.1, 0], t_eval=times, rtol=1e-12, atol=1e-12, method="DOP853")
+    for row, phi in zip(rows, reference.y[0]):
+        check(f"phi({row['time']})", row["phi"], phi, 2e-5 * max(1.0, abs(phi)))
+        check(f"xs({row['time']})", row["xs"], r * math.cos(phi) + math.sqrt(l * l - (r * math.sin(phi)) ** 2), 2e-4)
+    return len(rows)
+
+
 def robertson(vmtc, tmp):
     # Reference: SUNDIALS examples/ida/serial/idaRoberts_dns.out (y at t = 0.4, 4, 40, 400), printed
     # there to 5 significant digits; compared to 0.2 % (the example runs at rtol 1e-4).
@@ -389,7 +416,7 @@ def discrete_counters(vmtc, tmp):
     return 2
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,

@@ -15,7 +15,8 @@ equation
   r * sin(phi) - l * sin(beta) = 0;
   J * der(w) = T - r * (Fy * cos(phi) - Fx * sin(phi));
   m * der(vs) = Fx;
-  Fy * cos(beta) = Fx * sin(beta);
+  // a massless rod carries force along itself, (Fx, Fy) parallel to (cos(beta), -sin(beta))
+  Fy * cos(beta) = -Fx * sin(beta);
 end SliderCrank;
 
 // Result:
