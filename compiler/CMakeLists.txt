@@ -19,6 +19,7 @@ add_library(vmtfrontend STATIC
   flat/Printer.cpp
   flat/Check.cpp
   flat/Shapes.cpp
+  differentiate/FunctionDerivatives.cpp
   symbolic/ExpressionGraph.cpp
   dae/Lower.cpp
   alias/Alias.cpp

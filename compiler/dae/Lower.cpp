@@ -57,6 +57,7 @@ class Lowerer {
     enumLiterals_["AssertionLevel.warning"] = 2;
     // Derivative annotations let index reduction and the Jacobian differentiate through calls.
     for (const flat::Function& f : model.functions) {
+      if (!f.noDerivative.empty()) dae.graph.setNoDerivativeReason(dae.graph.userFunction(f.name), f.noDerivative);
       if (f.derivative.empty()) continue;
       std::vector<bool> differentiated;
       for (const flat::Variable& input : f.inputs) differentiated.push_back(input.typeName == "Real");

@@ -16,6 +16,7 @@
 
 #include "flat/Check.h"
 #include "flat/Printer.h"
+#include "differentiate/FunctionDerivatives.h"
 #include "flatten/Flatten.h"
 #include "instantiate/Instantiate.h"
 #include "codegen/CodeGen.h"
@@ -34,8 +35,10 @@ struct Options {
 };
 
 // Runs the front end; returns the flat model, or nullopt when errors were reported.
+// With `functionDerivatives`, the derivatives of function bodies are added (for the passes after
+// the flat model; `vmtc flatten` shows the model as written).
 std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::SourceManager& sources, vmt::DiagnosticSink& sink,
-                                             vmt::flat::ModelCounts& counts) {
+                                             vmt::flat::ModelCounts& counts, bool functionDerivatives = true) {
   vmt::load::Loader loader(sources, sink, vmt::load::Loader::defaultSearchPath(options.libraryDirectories));
   for (const std::string& file : options.files) loader.loadFile(file);
   if (sink.hasErrors()) return std::nullopt;
@@ -46,6 +49,7 @@ std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::Source
   if (sink.hasErrors()) return std::nullopt;
   counts = vmt::flat::checkModel(model, sink);
   if (sink.hasErrors()) return std::nullopt;
+  if (functionDerivatives) vmt::differentiate::addFunctionDerivatives(model);
   return model;
 }
 
@@ -102,7 +106,7 @@ int runDump(const Options& options, const std::string& what) {
   vmt::SourceManager sources;
   vmt::DiagnosticSink sink;
   vmt::flat::ModelCounts counts;
-  auto model = frontEnd(options, sources, sink, counts);
+  auto model = frontEnd(options, sources, sink, counts, what != "flat");
   if (!model) return report(sink, sources, 1);
   if (what == "flat") {
     vmt::flat::printModel(std::cout, *model);

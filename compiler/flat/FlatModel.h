@@ -61,6 +61,8 @@ struct Function {
   // then the derivatives of the Real inputs, and returns the derivative of the output; empty when
   // absent (or given with order / noDerivative / zeroDerivative, which are not used).
   std::string derivative;
+  // Without a derivative: why the body cannot be differentiated (compiler/differentiate).
+  std::string noDerivative;
   bool pure = true;
   std::string description;
   Span span;

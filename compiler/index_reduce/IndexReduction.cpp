@@ -312,7 +312,7 @@ class Reducer {
             derived.residual = dae_.graph.timeDerivative(base.residual);
           } catch (const symbolic::DifferentiationError& err) {
             sink_.error("S002", source(l).span, "index reduction must differentiate this equation, but " + err.message,
-                        "give function '" + err.function + "' a derivative annotation (annotation(derivative = fder), MLS 12.7.1); vmtc does not differentiate function bodies");
+                        "give function '" + err.function + "' a derivative annotation (annotation(derivative = fder), MLS 12.7.1)");
             return false;
           }
           int id = addEquation(std::move(derived));

@@ -352,8 +352,12 @@ NodeId ExpressionGraph::callDerivative(const Node& n, const std::function<NodeId
     }
     return call(derivative.function, std::move(args));
   }
-  throw DifferentiationError{functionName(n.index), "no derivative is known for function '" + functionName(n.index) + "'"};
+  std::string message = "no derivative is known for function '" + functionName(n.index) + "'";
+  if (auto it = noDerivativeReasons_.find(n.index); it != noDerivativeReasons_.end()) message += ", and its body cannot be differentiated: " + it->second;
+  throw DifferentiationError{functionName(n.index), message};
 }
+
+void ExpressionGraph::setNoDerivativeReason(std::uint32_t function, std::string reason) { noDerivativeReasons_[function] = std::move(reason); }
 
 NodeId ExpressionGraph::timeDerivative(NodeId id) {
   if (id < timeDerivatives_.size() && timeDerivatives_[id] != kNone) return timeDerivatives_[id];

@@ -108,6 +108,8 @@ class ExpressionGraph {
   // A derivative annotation (MLS 12.7.1): d f(x) = derivative(x, dx for each input with
   // differentiated[i] set, i.e. the Real ones).
   void setDerivative(std::uint32_t function, std::uint32_t derivative, std::vector<bool> differentiated);
+  // For a function without a derivative: why (a DifferentiationError through it says so).
+  void setNoDerivativeReason(std::uint32_t function, std::string reason);
   const std::string& functionName(std::uint32_t function) const;
 
   // d/dt of an expression; variables of order k become order k+1, parameters and constants 0.
@@ -211,6 +213,7 @@ class ExpressionGraph {
     std::vector<bool> differentiated;
   };
   std::unordered_map<std::uint32_t, Derivative> derivatives_;
+  std::unordered_map<std::uint32_t, std::string> noDerivativeReasons_;
   std::unordered_map<std::string, std::uint32_t> userFunctionIds_;
 };
 

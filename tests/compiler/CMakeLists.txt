@@ -4,6 +4,7 @@ add_executable(compiler_tests
   symbolic_test.cpp
   matching_test.cpp
   parser_test.cpp
+  differentiate_test.cpp
 )
 target_link_libraries(compiler_tests PRIVATE vmtfrontend GTest::gtest_main)
 gtest_discover_tests(compiler_tests)

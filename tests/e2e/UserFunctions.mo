@@ -1,7 +1,8 @@
 // Modelica functions in a simulated model: a for-loop with a protected accumulator and a default
 // input, a while-loop with if/else and Integer arithmetic, and two external "C" functions from the
 // C library (one linked through its Library annotation, one with Integer arguments). halve(z)
-// depends on a state and has no derivative: the model gets no analytic Jacobian.
+// depends on a state: vmtc differentiates its body for the Jacobian; cExp(-q) depends on a state
+// too and, external, has no derivative: the model falls back to the difference Jacobian.
 model UserFunctions
   function taylorExp "exp(x) by its Taylor series to n terms"
     input Real x;
@@ -64,12 +65,14 @@ model UserFunctions
 
   Real x(start = 0, fixed = true) "x = 1 - exp(-t)";
   Real z(start = 1, fixed = true) "z = exp(-t/2)";
+  Real q(start = 0, fixed = true) "q = log(1 + t)";
   Real y "taylorExp(-time)";
   Integer collatz "stepsToOne(27)";
   Integer rangeLength "realRangeLength()";
 equation
   der(x) = cExp(-time) * cAbs(-2) / 2;
   der(z) = -halve(z);
+  der(q) = cExp(-q);
   y = taylorExp(-time);
   collatz = stepsToOne(27);
   rangeLength = realRangeLength();

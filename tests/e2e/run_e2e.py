@@ -135,6 +135,24 @@ def slider_crank(vmtc, tmp):
     return len(rows)
 
 
+def function_bodies(vmtc, tmp):
+    # Reference: s = (1 + a t)^3 + sin(2t)/4, so v = 3a (1 + a t)^2 + cos(2t)/2 and
+    # f = m s'' = m (6 a^2 (1 + a t) - sin(2t)); z' = -z^3 from z(0) = 1 gives z = 1/sqrt(1 + 2t).
+    # The generated code must have its analytic Jacobian (through the derivative of cube).
+    m, a = 2, 0.5
+    source = subprocess.run([vmtc, "--dump=cpp", os.path.join(HERE, "FunctionBodies.mo"), "-m", "FunctionBodies"],
+                            capture_output=True, text=True, timeout=120).stdout
+    if "No analytic Jacobian" in source or "int jacobian(" not in source:
+        sys.exit("FunctionBodies has no analytic Jacobian")
+    rows = simulate(vmtc, "FunctionBodies", os.path.join(tmp, "function_bodies.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"v({t})", r["v"], 3 * a * (1 + a * t) ** 2 + math.cos(2 * t) / 2, 1e-9)
+        check(f"f({t})", r["f"], m * (6 * a * a * (1 + a * t) - math.sin(2 * t)), 1e-9)
+        check(f"z({t})", r["z"], 1 / math.sqrt(1 + 2 * t), 1e-7)
+    return len(rows)
+
+
 def robertson(vmtc, tmp):
     # Reference: SUNDIALS examples/ida/serial/idaRoberts_dns.out (y at t = 0.4, 4, 40, 400), printed
     # there to 5 significant digits; compared to 0.2 % (the example runs at rtol 1e-4).
@@ -319,7 +337,7 @@ def jacobians(vmtc, tmp):
             model = name[:-3]
             command = [vmtc, "simulate", os.path.join(directory, name), "-m", model, "--check-jacobian"]
             run = subprocess.run(command, capture_output=True, text=True, timeout=600)
-            # Models calling user functions have no analytic Jacobian (no derivatives of functions yet).
+            # A model calling an external function of a state has no analytic Jacobian.
             expected = "no analytic Jacobian" if model in NO_JACOBIAN else "Jacobian check passed"
             if run.returncode != 0 or expected not in run.stdout:
                 sys.exit(f"{model}: {run.stdout}{run.stderr}")
@@ -347,7 +365,7 @@ def dense_matrix(vmtc, tmp):
 
 def user_functions(vmtc, tmp):
     # Reference: x' = exp(-t) |-2| / 2 with x(0) = 0 gives x = 1 - exp(-t); z' = -z/2, z(0) = 1
-    # gives z = exp(-t/2); y is the Taylor sum
+    # gives z = exp(-t/2); q' = exp(-q), q(0) = 0 gives q = log(1 + t); y is the Taylor sum
     # of exp(-t) to 20 terms, summed here independently; the Collatz iteration from 27 takes 111
     # steps (OEIS A006577, a(27) = 111).
     rows = simulate(vmtc, "UserFunctions", os.path.join(tmp, "functions.csv"))
@@ -355,6 +373,7 @@ def user_functions(vmtc, tmp):
         t = r["time"]
         check(f"x({t})", r["x"], 1 - math.exp(-t), 1e-7)
         check(f"z({t})", r["z"], math.exp(-t / 2), 1e-7)
+        check(f"q({t})", r["q"], math.log(1 + t), 1e-7)
         check(f"y({t})", r["y"], sum((-t) ** i / math.factorial(i) for i in range(21)), 1e-12)
         check(f"collatz({t})", r["collatz"], 111, 0)
         check(f"rangeLength({t})", r["rangeLength"], 4, 0)  # 0:0.1:0.3 = {0, 0.1, 0.2, 0.3} (MLS 10.4.2.1)
@@ -416,7 +435,7 @@ def discrete_counters(vmtc, tmp):
     return 2
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "function_bodies": function_bodies, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
