@@ -1,6 +1,8 @@
 #include "blt/Blt.h"
 
 #include <algorithm>
+#include <queue>
+#include <set>
 
 #include "match/Matching.h"
 
@@ -123,57 +125,98 @@ dae::NodeId solveFor(symbolic::ExpressionGraph& g, dae::NodeId residual, const i
 // A loop without any inner assignment stays as it is. Equations of dynamic state sets are never
 // solved for one unknown (see index_reduce::StateSet): they stay residuals.
 void tear(Block& block, const IndexReduction& reduced, const match::BipartiteGraph& graph, symbolic::ExpressionGraph& g) {
+  // Work lists keep it near-linear in the loop's size (a rigid chain of 10^5 masses is one loop):
+  // per equation the count of its unknowns not yet known, per unknown the count of the unused
+  // equations that contain it; the equations with one open unknown wait in `ready`, the tear
+  // candidates in a heap by that count (entries go stale as counts fall, and are skipped).
   std::vector<int> unknowns = block.unknowns;
   std::sort(unknowns.begin(), unknowns.end());
-  auto inLoop = [&](int u) { return std::binary_search(unknowns.begin(), unknowns.end(), u); };
-  std::vector<int> known;  // sorted
-  auto isKnown = [&](int u) { return std::binary_search(known.begin(), known.end(), u); };
-  auto learn = [&](int u) { known.insert(std::upper_bound(known.begin(), known.end(), u), u); };
-  std::vector<char> used(block.equations.size(), 0);
+  auto local = [&](int u) {
+    auto it = std::lower_bound(unknowns.begin(), unknowns.end(), u);
+    return it != unknowns.end() && *it == u ? static_cast<int>(it - unknowns.begin()) : -1;
+  };
+  const std::size_t equationCount = block.equations.size();
+  std::vector<std::vector<int>> unknownsOf(equationCount), equationsOf(unknowns.size());
+  for (std::size_t k = 0; k < equationCount; ++k) {
+    for (int u : graph.adjacency[static_cast<std::size_t>(block.equations[k])]) {
+      if (int j = local(u); j >= 0) {
+        unknownsOf[k].push_back(j);
+        equationsOf[static_cast<std::size_t>(j)].push_back(static_cast<int>(k));
+      }
+    }
+  }
+  std::vector<int> open(equationCount), remaining(unknowns.size());
+  std::vector<char> used(equationCount, 0), unsolvable(equationCount, 0), known(unknowns.size(), 0);
+  std::set<int> ready;
+  for (std::size_t k = 0; k < equationCount; ++k) {
+    open[k] = static_cast<int>(unknownsOf[k].size());
+    if (open[k] == 1) ready.insert(static_cast<int>(k));
+    unsolvable[k] = reduced.equations[static_cast<std::size_t>(block.equations[k])].inStateSet;
+  }
+  // Position of each unknown in block.unknowns: ties go to the earlier one.
+  std::vector<int> position(unknowns.size());
+  for (std::size_t i = 0; i < block.unknowns.size(); ++i) position[static_cast<std::size_t>(local(block.unknowns[i]))] = static_cast<int>(i);
+  std::priority_queue<std::pair<int, int>> candidates;  // (remaining count, -position)
+  for (std::size_t j = 0; j < unknowns.size(); ++j) {
+    remaining[j] = static_cast<int>(equationsOf[j].size());
+    candidates.push({remaining[j], -position[j]});
+  }
+  std::vector<int> unknownAt(block.unknowns.size());
+  for (std::size_t j = 0; j < unknowns.size(); ++j) unknownAt[static_cast<std::size_t>(position[j])] = static_cast<int>(j);
+  std::size_t knownCount = 0;
+  auto learn = [&](int j) {
+    known[static_cast<std::size_t>(j)] = 1;
+    ++knownCount;
+    for (int k : equationsOf[static_cast<std::size_t>(j)]) {
+      if (--open[static_cast<std::size_t>(k)] == 1 && !used[static_cast<std::size_t>(k)]) ready.insert(k);
+    }
+  };
   std::vector<int> tears;
   std::vector<InnerAssignment> inner;
-  while (known.size() < unknowns.size()) {
-    bool progress = false;
-    for (std::size_t k = 0; k < block.equations.size(); ++k) {
-      if (used[k]) continue;
-      const int e = block.equations[k];
-      int open = -1, count = 0;
-      for (int u : graph.adjacency[static_cast<std::size_t>(e)]) {
-        if (inLoop(u) && !isKnown(u)) {
-          open = u;
-          ++count;
-        }
+  while (knownCount < unknowns.size()) {
+    // Step 1.
+    while (!ready.empty()) {
+      const int k = *ready.begin();
+      ready.erase(ready.begin());
+      if (used[static_cast<std::size_t>(k)] || unsolvable[static_cast<std::size_t>(k)] || open[static_cast<std::size_t>(k)] != 1) continue;
+      int openUnknown = -1;
+      for (int j : unknownsOf[static_cast<std::size_t>(k)]) {
+        if (!known[static_cast<std::size_t>(j)]) openUnknown = j;
       }
-      if (count != 1 || reduced.equations[static_cast<std::size_t>(e)].inStateSet) continue;
-      const dae::NodeId solution = solveFor(g, reduced.equations[static_cast<std::size_t>(e)].residual, reduced.nodes[static_cast<std::size_t>(open)]);
-      if (solution == dae::kNoNode) continue;
-      inner.push_back({e, open, solution});
-      learn(open);
-      used[k] = 1;
-      progress = true;
+      const int e = block.equations[static_cast<std::size_t>(k)];
+      const int u = unknowns[static_cast<std::size_t>(openUnknown)];
+      const dae::NodeId solution = solveFor(g, reduced.equations[static_cast<std::size_t>(e)].residual, reduced.nodes[static_cast<std::size_t>(u)]);
+      if (solution == dae::kNoNode) {
+        unsolvable[static_cast<std::size_t>(k)] = 1;
+        continue;
+      }
+      inner.push_back({e, u, solution});
+      used[static_cast<std::size_t>(k)] = 1;
+      for (int j : unknownsOf[static_cast<std::size_t>(k)]) {
+        --remaining[static_cast<std::size_t>(j)];
+        if (!known[static_cast<std::size_t>(j)]) candidates.push({remaining[static_cast<std::size_t>(j)], -position[static_cast<std::size_t>(j)]});
+      }
+      learn(openUnknown);
     }
-    if (progress) continue;
-    int best = -1, bestCount = -1;
-    for (int u : block.unknowns) {
-      if (isKnown(u)) continue;
-      int count = 0;
-      for (std::size_t k = 0; k < block.equations.size(); ++k) {
-        if (used[k]) continue;
-        const auto& row = graph.adjacency[static_cast<std::size_t>(block.equations[k])];
-        count += static_cast<int>(std::count(row.begin(), row.end(), u));
-      }
-      if (count > bestCount) {
-        best = u;
-        bestCount = count;
+    if (knownCount == unknowns.size()) break;
+    // Step 2.
+    int best = -1;
+    while (!candidates.empty()) {
+      const auto [count, negativePosition] = candidates.top();
+      candidates.pop();
+      const int j = unknownAt[static_cast<std::size_t>(-negativePosition)];
+      if (!known[static_cast<std::size_t>(j)] && remaining[static_cast<std::size_t>(j)] == count) {
+        best = j;
+        break;
       }
     }
-    tears.push_back(best);
+    tears.push_back(unknowns[static_cast<std::size_t>(best)]);
     learn(best);
   }
   if (inner.empty()) return;
   block.tearUnknowns = std::move(tears);
   block.inner = std::move(inner);
-  for (std::size_t k = 0; k < block.equations.size(); ++k) {
+  for (std::size_t k = 0; k < equationCount; ++k) {
     if (!used[k]) block.residualEquations.push_back(block.equations[k]);
   }
 }

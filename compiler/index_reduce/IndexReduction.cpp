@@ -416,33 +416,43 @@ class Reducer {
   // dynamic selection. `block` has the level's equations as rows over candidate nodes;
   // `chosen` is step 2's matching, whose unmatched candidates become the initial states.
   std::vector<StateSet> dynamicParts(const std::vector<int>& level, const match::BipartiteGraph& block, const match::Matching& chosen) {
-    std::map<int, std::vector<std::size_t>> rowsOfCandidate;
+    // The rows of each candidate, as one flat list (a level of a rigid chain has 10^5 rows).
+    std::vector<std::size_t> firstRow(r_.nodes.size() + 1, 0), rowList;
     for (std::size_t k = 0; k < level.size(); ++k) {
-      for (int u : block.adjacency[k]) rowsOfCandidate[u].push_back(k);
+      for (int u : block.adjacency[k]) ++firstRow[static_cast<std::size_t>(u) + 1];
     }
-    std::vector<char> placed(level.size(), 0);
+    for (std::size_t u = 0; u < r_.nodes.size(); ++u) firstRow[u + 1] += firstRow[u];
+    rowList.resize(firstRow.back());
+    std::vector<std::size_t> fill(firstRow.begin(), firstRow.end() - 1);
+    for (std::size_t k = 0; k < level.size(); ++k) {
+      for (int u : block.adjacency[k]) rowList[fill[static_cast<std::size_t>(u)]++] = k;
+    }
+    std::vector<char> placed(level.size(), 0), seen(r_.nodes.size(), 0);
     std::vector<StateSet> sets;
     for (std::size_t first = 0; first < level.size(); ++first) {
       if (placed[first] || block.adjacency[first].empty()) continue;
       std::vector<std::size_t> rows{first};
-      std::set<int> candidates;
+      std::vector<int> candidates;
       placed[first] = 1;
       for (std::size_t i = 0; i < rows.size(); ++i) {
         for (int u : block.adjacency[rows[i]]) {
-          if (!candidates.insert(u).second) continue;
-          for (std::size_t k : rowsOfCandidate[u]) {
-            if (!placed[k]) {
-              placed[k] = 1;
-              rows.push_back(k);
+          if (seen[static_cast<std::size_t>(u)]) continue;
+          seen[static_cast<std::size_t>(u)] = 1;
+          candidates.push_back(u);
+          for (std::size_t r = firstRow[static_cast<std::size_t>(u)]; r < firstRow[static_cast<std::size_t>(u) + 1]; ++r) {
+            if (!placed[rowList[r]]) {
+              placed[rowList[r]] = 1;
+              rows.push_back(rowList[r]);
             }
           }
         }
       }
       std::sort(rows.begin(), rows.end());
+      std::sort(candidates.begin(), candidates.end());
       StateSet set;
       for (std::size_t k : rows) set.constraints.push_back(level[k]);
-      set.candidates.assign(candidates.begin(), candidates.end());
-      if (!needsDynamicSelection(set)) continue;
+      set.candidates = std::move(candidates);
+      if (!needsDynamicSelection(set, block, rows)) continue;
       for (std::size_t j = 0; j < set.candidates.size(); ++j) {
         if (chosen.equationOfUnknown[static_cast<std::size_t>(set.candidates[j])] == match::kUnmatched) set.selection.push_back(static_cast<int>(j));
       }
@@ -454,25 +464,25 @@ class Reducer {
   // A choice exists (more candidates than equations), the user left it to the tool (stateSelect
   // default or avoid: never, prefer and always are honoured by the static choice), and the
   // Jacobian is not constant, so the static choice may turn singular.
-  bool needsDynamicSelection(const StateSet& set) {
+  // `rows`: the set's rows of `block` (the candidates each constraint contains).
+  bool needsDynamicSelection(const StateSet& set, const match::BipartiteGraph& block, const std::vector<std::size_t>& rows) {
     if (set.candidates.size() <= set.constraints.size()) return false;
     for (int u : set.candidates) {
       const int select = stateSelectOf(u);
       if (select != static_cast<int>(dae::StateSelect::Default) && select != static_cast<int>(dae::StateSelect::Avoid)) return false;
     }
-    bool varies = false;
-    for (int e : set.constraints) {
-      const SystemEquation& eq = r_.equations[static_cast<std::size_t>(e)];
-      for (int u : set.candidates) {
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const SystemEquation& eq = r_.equations[static_cast<std::size_t>(set.constraints[k])];
+      for (int u : block.adjacency[rows[k]]) {
         const VariableNode& n = r_.nodes[static_cast<std::size_t>(u)];
         try {
-          varies = varies || !dae_.graph.isParametric(dae_.graph.partial(eq.residual, n.variable, n.order));
+          if (!dae_.graph.isParametric(dae_.graph.partial(eq.residual, n.variable, n.order))) return true;
         } catch (const symbolic::DifferentiationError&) {
           return false;  // the runtime could not evaluate the Jacobian either
         }
       }
     }
-    return varies;
+    return false;
   }
 
   // Step 5 for set number `number` (1-based, for names).
