@@ -23,7 +23,8 @@ endif()
 # End-to-end tests: vmtc simulate against analytic or independent references (tests/e2e).
 foreach(case rlc cascade gear pendulum robertson sampled_pi fast_axis_move bouncing_ball robertson_roots events failing_assert
              initial_steady_state contradictory_starts jacobians dense_matrix user_functions
-             function_derivatives torn_loop nominal discrete_counters)
+             function_derivatives torn_loop nominal discrete_counters external_objects
+             machining_slot)
   add_test(NAME e2e/${case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_e2e.py $<TARGET_FILE:vmtc> ${case})
   set_tests_properties(e2e/${case} PROPERTIES ENVIRONMENT "VMT_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
 endforeach()
@@ -34,3 +35,8 @@ foreach(case oscillators transmissions continuous_blocks discrete_pi scurve pres
   add_test(NAME library/${case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_library.py $<TARGET_FILE:vmtc> ${case})
   set_tests_properties(library/${case} PROPERTIES ENVIRONMENT "VMT_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
 endforeach()
+
+# The external C library of tests/e2e/ExternalCounter.mo; vmtc finds it in the build's library
+# directory like libvmtmachining.
+add_library(vmt_test_counter STATIC e2e/ExternalCounter.cpp)
+target_include_directories(vmt_test_counter PRIVATE ${PROJECT_SOURCE_DIR}/runtime)

@@ -73,15 +73,16 @@ class Generator {
     out << "class GeneratedModel final : public vmt::runtime::Model {\n public:\n";
     out << "  const char* name() const override { return " << quoted(model_.name) << "; }\n";
     experiment(out);
-    out << "  std::size_t parameterCount() const override { return " << d_.parameters.size() << "; }\n"
+    out << "  std::size_t parameterCount() const override { return " << numericParameters() << "; }\n"
         << "  const ParameterInfo* parameterInfo() const override {\n";
-    if (d_.parameters.empty()) {
+    if (numericParameters() == 0) {
       out << "    return nullptr;\n  }\n";
     } else {
       out << "    static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));\n"
           << "    return table.parameters();\n  }\n";
     }
     parameters(out);
+    externalObjects(out);
     out << "  std::size_t size() const override { return " << slots_ << "; }\n";
     // The algebraic unknowns leave IDA's error test after index reduction (the dummy derivatives)
     // and without states (IDA's error estimate needs a differential unknown).
@@ -126,6 +127,7 @@ class Generator {
     out << "  mutable double d_[" << std::max<std::size_t>(1, discretes_.size()) << "] = {};\n";
     out << "  mutable double z_[" << std::max<std::size_t>(1, crossings_.size()) << "] = {};\n";
     out << "  mutable double c_[" << std::max<std::size_t>(1, conditionCount_) << "] = {};\n";
+    if (!d_.externalObjects.empty()) out << "  mutable void* objects_[" << d_.externalObjects.size() << "] = {};\n";
     out << "};\n\nconst GeneratedModel kModel;\n\n}  // namespace\n\n"
         << "int main(int argc, char** argv) { return vmt::runtime::runModel(kModel, argc, argv); }\n";
   }
@@ -234,12 +236,83 @@ class Generator {
     }
     if (n.index >= symbolic::BuiltinCount) {
       try {
-        return functions_.call(d_.graph.functionName(n.index), c);
+        const std::string& name = d_.graph.functionName(n.index);
+        checkArguments(functions_.function(name), n);
+        return functions_.call(name, c);
       } catch (const UnsupportedFunction& u) {
         throw Unsupported{u.message};
       }
     }
     throw Unsupported{"'" + d_.graph.functionName(n.index) + "()' (events and clocks are not generated yet)"};
+  }
+
+  // In equations a String exists only as a constructor argument, and an external object only as
+  // itself: each argument must match the kind of its input.
+  void checkArguments(const flat::Function& f, const Node& n) const {
+    for (std::size_t i = 0; i < n.args.size() && i < f.inputs.size(); ++i) {
+      const flat::Variable& input = f.inputs[i];
+      if (input.typeName == "String")
+        throw Unsupported{"the String input '" + input.name + "' of function '" + f.name +
+                          "' in an equation (Strings are supported as arguments of external object constructors only)"};
+      const Node& argument = d_.graph.node(n.args[i]);
+      const bool object = argument.op == Op::Parameter && d_.parameters[argument.index].externalObject >= 0;
+      if (object != functions_.isExternalObject(input))
+        throw Unsupported{"argument " + std::to_string(i + 1) + " of '" + f.name + "' for its " + input.typeName + " input '" + input.name +
+                          "' (an external object input takes an external object, and only it does)"};
+    }
+  }
+
+  // Parameters are numbered numeric ones first, then the external objects (Lower.cpp).
+  std::size_t numericParameters() const { return d_.parameters.size() - d_.externalObjects.size(); }
+
+  // The constructors, once before the run in declaration order, and the destructors, last first
+  // (Model.h). A constructor's numeric arguments are expressions of the parameters (flatten
+  // rejects others, T022).
+  void externalObjects(std::ostream& out) {
+    if (d_.externalObjects.empty()) return;
+    out << "  std::size_t externalObjectCount() const override { return " << d_.externalObjects.size() << "; }\n"
+        << "  void constructExternalObjects(const double* p) const override {\n    (void)p;\n";
+    for (std::size_t k = 0; k < d_.externalObjects.size(); ++k) {
+      const dae::ExternalObject& object = d_.externalObjects[k];
+      where_ = object.span;
+      std::vector<std::string> arguments;
+      for (const auto& argument : object.arguments) {
+        if (argument.isString) {
+          arguments.push_back(quoted(argument.text));
+          continue;
+        }
+        usesLaterObject(argument.value, k, object.name);
+        arguments.push_back(inlineExpression(argument.value));
+      }
+      try {
+        out << "    objects_[" << k << "] = " << functions_.call(object.type + ".constructor", arguments) << ";  // " << object.name << "\n";
+      } catch (const UnsupportedFunction& u) {
+        throw Unsupported{u.message};
+      }
+    }
+    out << "  }\n  void destructExternalObjects() const override {\n";
+    for (std::size_t k = d_.externalObjects.size(); k-- > 0;) {
+      const dae::ExternalObject& object = d_.externalObjects[k];
+      where_ = object.span;
+      std::string call;
+      try {
+        call = functions_.call(object.type + ".destructor", {"object"});
+      } catch (const UnsupportedFunction& u) {
+        throw Unsupported{u.message};
+      }
+      out << "    if (void* object = objects_[" << k << "]) {  // " << object.name << "\n      objects_[" << k
+          << "] = nullptr;\n      " << call << ";\n    }\n";
+    }
+    out << "  }\n";
+  }
+
+  // Objects are constructed in declaration order: an argument may use the objects before it only.
+  void usesLaterObject(NodeId id, std::size_t object, const std::string& name) const {
+    const Node& n = d_.graph.node(id);
+    if (n.op == Op::Parameter && d_.parameters[n.index].externalObject >= static_cast<int>(object))
+      throw Unsupported{"the constructor of '" + name + "' uses the external object '" + d_.parameters[n.index].name +
+                        "', which is declared after it (objects are constructed in declaration order)"};
+    for (NodeId c : n.args) usesLaterObject(c, object, name);
   }
 
   // pre(v) of a discrete v: the value before the event, d_[k], in every context.
@@ -268,7 +341,9 @@ class Generator {
     switch (n.op) {
       case Op::Constant: return literal(n.value);
       case Op::Variable: return variableToken(n.index, n.order);
-      case Op::Parameter: return "p[" + std::to_string(n.index) + "]";
+      case Op::Parameter:
+        if (const int object = d_.parameters[n.index].externalObject; object >= 0) return "objects_[" + std::to_string(object) + "]";
+        return "p[" + std::to_string(n.index) + "]";
       case Op::Time: return "t";
       default: return "";
     }
@@ -296,7 +371,8 @@ class Generator {
     for (const auto& v : model_.variables) {
       if (!v.dimensions.empty() && v.dimensions.size() <= 4) arrays.emplace(v.name, &v);
     }
-    for (std::size_t i = 0; i < d_.parameters.size();) {
+    const std::size_t count = numericParameters();
+    for (std::size_t i = 0; i < count;) {
       const std::string& name = d_.parameters[i].name;
       const std::size_t bracket = name.rfind('[');
       auto array = bracket == std::string::npos ? arrays.end() : arrays.find(name.substr(0, bracket));
@@ -304,7 +380,7 @@ class Generator {
       if (array != arrays.end()) {
         const auto& dims = array->second->dimensions;
         std::vector<long long> index(dims.size(), 1);
-        for (std::size_t k = i; k < d_.parameters.size(); ++k) {
+        for (std::size_t k = i; k < count; ++k) {
           std::string expected = array->first + "[";
           for (std::size_t j = 0; j < index.size(); ++j) expected += (j ? "," : "") + std::to_string(index[j]);
           if (d_.parameters[k].name != expected + "]") break;
@@ -331,7 +407,7 @@ class Generator {
   }
 
   void tables(std::ostream& out) const {
-    if (!d_.parameters.empty()) {
+    if (numericParameters() > 0) {
       out << "const vmt::runtime::NameBlock kParameterNames[] = {\n";
       parameterNames(out);
       out << "};\n\n";
@@ -415,6 +491,9 @@ class Generator {
           stack.pop_back();
           if (!seen.insert(id).second) continue;
           const Node& n = d_.graph.node(id);
+          if (n.op == Op::Parameter && d_.parameters[n.index].externalObject >= 0)
+            throw Unsupported{"parameter '" + d_.parameters[i].name + "' depends on the external object '" + d_.parameters[n.index].name +
+                              "' (parameters are computed before the external objects are constructed)"};
           if (n.op == Op::Parameter) visit(n.index);
           if (n.op == Op::Variable) throw Unsupported{"parameter '" + d_.parameters[i].name + "' depends on a variable"};
           for (NodeId c : n.args) stack.push_back(c);
@@ -423,12 +502,12 @@ class Generator {
       state[i] = 2;
       order.push_back(static_cast<int>(i));
     };
-    for (std::size_t i = 0; i < d_.parameters.size(); ++i) {
+    for (std::size_t i = 0; i < numericParameters(); ++i) {
       where_ = d_.parameters[i].span;
       visit(i);
     }
     out << "  void parameters(double* p, const bool* overridden) const override {\n";
-    if (d_.parameters.empty()) out << "    (void)p;\n    (void)overridden;\n";
+    if (numericParameters() == 0) out << "    (void)p;\n    (void)overridden;\n";
     RowWriter rows;
     for (int i : order) {
       const auto& parameter = d_.parameters[static_cast<std::size_t>(i)];

@@ -38,6 +38,21 @@ struct FunctionWriter::Scope {
 
 FunctionWriter::FunctionWriter(const flat::FlatModel& model) {
   for (const auto& f : model.functions) functions_.emplace(f.name, &f);
+  for (const auto& object : model.externalObjects) {
+    objectTypes_.insert(object.name);
+    for (const flat::Function* f : {&object.constructor, &object.destructor}) {
+      objectFunctions_.push_back(*f);
+      objectFunctions_.back().name = object.name + "." + f->name;
+      functions_.emplace(objectFunctions_.back().name, &objectFunctions_.back());
+    }
+  }
+}
+
+// The C++ type of a function's variable in the generated functions.
+std::string FunctionWriter::cppType(const flat::Variable& v) const {
+  if (isExternalObject(v)) return "void*";
+  if (v.typeName == "String") return "const char*";
+  return "double";
 }
 
 const flat::Function& FunctionWriter::function(const std::string& name) const {
@@ -91,17 +106,18 @@ void FunctionWriter::wrapper(const flat::Function& f, std::size_t arity) {
     const auto& input = f.inputs[i];
     const std::string name = "v_" + input.name;
     if (i < arity) {
-      parameters += std::string(parameters.empty() ? "" : ", ") + "double " + name;
+      parameters += std::string(parameters.empty() ? "" : ", ") + cppType(input) + " " + name;
     } else {
       if (!input.binding) throw UnsupportedFunction{"a call of '" + f.name + "' without a value for its input '" + input.name + "'"};
-      body += "  const double " + name + " = " + expression(*input.binding, scope) + ";\n";
+      body += "  const " + cppType(input) + " " + name + " = " + expression(*input.binding, scope) + ";\n";
     }
     scope.names[input.name] = name;
     arguments += std::string(arguments.empty() ? "" : ", ") + name;
   }
   const std::string callee = identifier(f.name) + "_w" + std::to_string(arity);
-  declarations_.push_back("double " + callee + "(" + parameters + ");");
-  definitions_.push_back("double " + callee + "(" + parameters + ") {\n" + body + "  return " + identifier(f.name) + "(" + arguments +
+  const std::string result = f.outputs.empty() ? "void" : cppType(f.outputs[0]);
+  declarations_.push_back(result + " " + callee + "(" + parameters + ");");
+  definitions_.push_back(result + " " + callee + "(" + parameters + ") {\n" + body + "  return " + identifier(f.name) + "(" + arguments +
                          ");\n}\n");
 }
 
@@ -110,14 +126,14 @@ std::string FunctionWriter::inputParameters(const flat::Function& f, Scope& scop
   std::string parameters;
   for (const auto& input : f.inputs) {
     if (!scalar(input)) throw UnsupportedFunction{"the array input '" + input.name + "' of function '" + f.name + "'"};
-    parameters += std::string(parameters.empty() ? "" : ", ") + "double v_" + input.name;
+    parameters += std::string(parameters.empty() ? "" : ", ") + cppType(input) + " v_" + input.name;
     scope.names[input.name] = "v_" + input.name;
   }
   return parameters;
 }
 
 void FunctionWriter::define(const flat::Function& f) {
-  if (f.outputs.size() != 1 || !scalar(f.outputs[0]))
+  if (f.outputs.size() != 1 || !scalar(f.outputs[0]) || cppType(f.outputs[0]) != "double")
     throw UnsupportedFunction{"the function '" + f.name + "' (only functions with one scalar output are generated)"};
   Scope scope{&f, {}};
   const std::string parameters = inputParameters(f, scope);
@@ -159,10 +175,14 @@ void FunctionWriter::defineExternal(const flat::Function& f) {
   const std::string parameters = inputParameters(f, scope);
   for (const auto* list : {&f.inputs, &f.outputs}) {
     for (const auto& v : *list) {
-      if (v.typeName != "Real" && !integral(v))
-        throw UnsupportedFunction{"the " + v.typeName + " argument '" + v.name + "' of external function '" + f.name + "' (only Real, Integer, Boolean)"};
+      if (v.typeName != "Real" && !integral(v) && v.typeName != "String" && !isExternalObject(v))
+        throw UnsupportedFunction{"the " + v.typeName + " argument '" + v.name + "' of external function '" + f.name +
+                                  "' (only Real, Integer, Boolean, String and external objects)"};
     }
   }
+  // The C types: Integer and Boolean as int, the others as in the generated functions.
+  auto cType = [&](const flat::Variable& v) { return integral(v) ? std::string("int") : cppType(v); };
+  auto cArgument = [&](const flat::Variable& v) { return integral(v) ? "static_cast<int>(v_" + v.name + ")" : "v_" + v.name; };
   // The C call: the declared one, or the default (the function's last name, inputs in order).
   std::string cName = e.functionName;
   std::vector<std::string> cArguments, cTypes;
@@ -171,26 +191,31 @@ void FunctionWriter::defineExternal(const flat::Function& f) {
       if (argument->kind != ExprKind::Ref || argument->path.size() != 1 || !scope.names.count(argument->path[0].name))
         throw UnsupportedFunction{"the external call of '" + f.name + "' (arguments must be inputs)"};
       auto input = std::find_if(f.inputs.begin(), f.inputs.end(), [&](const flat::Variable& v) { return v.name == argument->path[0].name; });
-      cArguments.push_back(integral(*input) ? "static_cast<int>(v_" + input->name + ")" : "v_" + input->name);
-      cTypes.push_back(integral(*input) ? "int" : "double");
+      cArguments.push_back(cArgument(*input));
+      cTypes.push_back(cType(*input));
     }
   } else {
     cName = f.name.substr(f.name.rfind('.') + 1);
     for (const auto& input : f.inputs) {
-      cArguments.push_back(integral(input) ? "static_cast<int>(v_" + input.name + ")" : "v_" + input.name);
-      cTypes.push_back(integral(input) ? "int" : "double");
+      cArguments.push_back(cArgument(input));
+      cTypes.push_back(cType(input));
     }
   }
-  if (f.outputs.empty()) throw UnsupportedFunction{"the external function '" + f.name + "' without an output"};
-  const std::string resultType = integral(f.outputs[0]) ? "int" : "double";
+  // Only a destructor returns nothing (MLS 12.9.7); other functions are called for their value.
+  const bool destructor = f.name.size() > 11 && f.name.compare(f.name.size() - 11, 11, ".destructor") == 0;
+  if (f.outputs.empty() && !destructor) throw UnsupportedFunction{"the external function '" + f.name + "' without an output"};
+  const std::string resultType = f.outputs.empty() ? "void" : cType(f.outputs[0]);
   std::string types;
   for (const auto& t : cTypes) types += (types.empty() ? "" : ", ") + t;
   declarations_.push_back("extern \"C\" " + resultType + " " + cName + "(" + types + ");");
   std::string arguments;
   for (const auto& a : cArguments) arguments += (arguments.empty() ? "" : ", ") + a;
-  const std::string signature = "double " + identifier(f.name) + "(" + parameters + ")";
+  const std::string result = f.outputs.empty() ? "void" : cppType(f.outputs[0]);
+  const std::string signature = result + " " + identifier(f.name) + "(" + parameters + ")";
   declarations_.push_back(signature + ";  // " + f.name + " (external \"C\" " + cName + ")");
-  definitions_.push_back(signature + " {\n  return static_cast<double>(" + cName + "(" + arguments + "));\n}\n");
+  const std::string cCall = cName + "(" + arguments + ")";
+  definitions_.push_back(signature + " {\n  " +
+                         (f.outputs.empty() ? cCall : "return " + (result == "double" ? "static_cast<double>(" + cCall + ")" : cCall)) + ";\n}\n");
   libraries(e.annotation);
   libraries(f.annotation);
 }

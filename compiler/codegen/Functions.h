@@ -7,9 +7,13 @@
 // arguments than inputs gets the input's default binding, computed from the earlier inputs by a
 // wrapper per arity. `external "C"` functions are declared with C linkage and called directly
 // (Real as double, Integer and Boolean as int); their Library annotations become link flags.
+// External objects (MLS 12.9.7) are `void*` handles: inputs of that type take the handle, the
+// constructor `T.constructor` returns one and the destructor `T.destructor` returns nothing; a
+// String input (only constructors are given Strings, by the model's code) is a `const char*`.
 // Anything else is UnsupportedFunction, naming the function.
 #pragma once
 
+#include <deque>
 #include <map>
 #include <set>
 #include <string>
@@ -37,9 +41,14 @@ class FunctionWriter {
   // -l and -L flags from the Library / LibraryDirectory annotations of external functions.
   const std::vector<std::string>& linkFlags() const { return linkFlags_; }
 
+  // The function `name` (also "T.constructor" / "T.destructor" of an external object class T).
+  const flat::Function& function(const std::string& name) const;
+  // Whether `v` (a function's input or output) holds an external object.
+  bool isExternalObject(const flat::Variable& v) const { return objectTypes_.count(v.typeName) != 0; }
+
  private:
   struct Scope;
-  const flat::Function& function(const std::string& name) const;
+  std::string cppType(const flat::Variable& v) const;
   std::string identifier(const std::string& name) const;
   std::string inputParameters(const flat::Function& f, Scope& scope) const;
   void define(const flat::Function& f);
@@ -50,6 +59,8 @@ class FunctionWriter {
   void libraries(const ast::ModificationPtr& annotation);
 
   std::map<std::string, const flat::Function*> functions_;
+  std::deque<flat::Function> objectFunctions_;  // constructors and destructors under their full names
+  std::set<std::string> objectTypes_;
   std::set<std::string> defined_;                        // function names generated (or being generated)
   std::set<std::pair<std::string, std::size_t>> wrappers_;  // (function, arity) wrappers generated
   std::vector<std::string> declarations_, definitions_;

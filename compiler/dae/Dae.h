@@ -39,6 +39,25 @@ struct Parameter {
   NodeId binding = kNoNode;
   bool constant = false;
   bool input = false;  // a top-level input: known, but changes with time
+  int externalObject = -1;  // an index into Dae::externalObjects: a handle, not a number
+  Span span;
+};
+
+// A parameter or constant of an ExternalObject class (MLS 12.9.7), made once before the run by its
+// constructor and freed by its destructor at the end. In expressions it is its Parameter (known,
+// derivative 0); external objects are numbered after every numeric parameter.
+struct ExternalObject {
+  std::string name;         // the flat name
+  std::string type;         // the ExternalObject class; its functions are type + ".constructor" / ".destructor"
+  std::uint32_t parameter = 0;
+  // The constructor call's arguments, in input order: a String (a literal, or a String parameter
+  // bound to one), or a numeric expression of parameters (other external objects included).
+  struct Argument {
+    bool isString = false;
+    std::string text;
+    NodeId value = kNoNode;
+  };
+  std::vector<Argument> arguments;
   Span span;
 };
 
@@ -84,6 +103,7 @@ struct Dae {
   symbolic::ExpressionGraph graph;
   std::vector<Variable> variables;
   std::vector<Parameter> parameters;
+  std::vector<ExternalObject> externalObjects;
   std::vector<Equation> equations;
   std::vector<Equation> initialEquations;
   std::vector<WhenClause> whenClauses;

@@ -48,6 +48,7 @@ class Lowerer {
  public:
   Lowerer(const flat::FlatModel& model, Dae& dae) : model_(model), dae_(dae), shapes_(model) {
     for (std::size_t i = 0; i < model.variables.size(); ++i) flatVariables_[model.variables[i].name] = i;
+    for (const flat::ExternalObjectType& object : model.externalObjects) objectTypes_.emplace(object.name, &object);
     for (const flat::EnumerationType& e : model.enumerations) {
       for (std::size_t k = 0; k < e.literals.size(); ++k) enumLiterals_[e.name + "." + e.literals[k].name] = static_cast<long long>(k + 1);
     }
@@ -70,8 +71,10 @@ class Lowerer {
     for (const flat::Variable& v : model_.variables) attributes(v, true);
     for (const flat::Variable& v : model_.variables) attributes(v, false);
     for (const flat::Variable& v : model_.variables) {
-      bool unknown = v.variability != ast::Variability::Parameter && v.variability != ast::Variability::Constant &&
-                     v.causality != ast::Causality::Input;
+      if (isExternalObject(v)) externalObject(v);
+    }
+    for (const flat::Variable& v : model_.variables) {
+      bool unknown = !scalarsOf(v).parameter;
       if (!v.binding || !unknown) continue;
       const std::string text = v.name + " = " + flat::toString(v.binding);
       std::uint32_t scalar = scalarsOf(v).first;
@@ -98,20 +101,30 @@ class Lowerer {
     return scalars_[static_cast<std::size_t>(&v - model_.variables.data())];
   }
 
+  bool isExternalObject(const flat::Variable& v) const { return objectTypes_.count(v.typeName) != 0; }
+
+  // External objects are known before simulation whatever their prefix, and are numbered after the
+  // numeric parameters, so that those keep the indices 0 .. n-1 of the runtime's parameter vector.
   void declare() {
     auto isParameter = [](const flat::Variable& v) {
       return v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant;
     };
     std::size_t parameterCount = 0, variableCount = 0;
     for (const flat::Variable& v : model_.variables) {
-      bool known = isParameter(v) || v.causality == ast::Causality::Input;
+      bool known = isParameter(v) || v.causality == ast::Causality::Input || isExternalObject(v);
       std::size_t& count = known ? parameterCount : variableCount;
-      scalars_.push_back({known, static_cast<std::uint32_t>(count)});
-      count += static_cast<std::size_t>(flat::product(v.dimensions));
+      scalars_.push_back({known, static_cast<std::uint32_t>(isExternalObject(v) ? 0 : count)});
+      if (!isExternalObject(v)) count += static_cast<std::size_t>(flat::product(v.dimensions));
+    }
+    for (const flat::Variable& v : model_.variables) {
+      if (!isExternalObject(v)) continue;
+      if (!v.dimensions.empty()) throw LowerError{v.span, "not supported: arrays of external objects ('" + v.name + "')"};
+      scalars_[static_cast<std::size_t>(&v - model_.variables.data())].first = static_cast<std::uint32_t>(parameterCount++);
     }
     dae_.parameters.reserve(parameterCount);
     dae_.variables.reserve(variableCount);
     for (const flat::Variable& v : model_.variables) {
+      if (isExternalObject(v)) continue;
       bool known = scalarsOf(v).parameter;
       bool isInput = known && !isParameter(v);
       forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
@@ -133,6 +146,58 @@ class Lowerer {
         }
       });
     }
+    for (const flat::Variable& v : model_.variables) {
+      if (!isExternalObject(v)) continue;
+      Parameter p;
+      p.name = v.name;
+      p.constant = v.variability == ast::Variability::Constant;
+      p.externalObject = static_cast<int>(dae_.externalObjects.size());
+      p.span = v.span;
+      dae_.parameters.push_back(std::move(p));
+      dae_.externalObjects.push_back({v.name, v.typeName, scalarsOf(v).first, {}, v.span});
+    }
+  }
+
+  // The binding of an external object: a call of its class, i.e. of its constructor (MLS 12.9.7).
+  void externalObject(const flat::Variable& v) {
+    ExternalObject& object = dae_.externalObjects[static_cast<std::size_t>(dae_.parameters[scalarsOf(v).first].externalObject)];
+    const Expr* call = v.binding.get();
+    if (!call || call->kind != ExprKind::Call || flat::toString(call->path) != v.typeName || !call->namedArgs.empty())
+      throw LowerError{call ? call->span : v.span, "not supported: the external object '" + v.name + "' needs a binding '" + v.typeName +
+                       "(...)' with positional arguments (a call of its constructor)"};
+    const flat::Function& constructor = objectTypes_.at(v.typeName)->constructor;
+    for (std::size_t i = 0; i < call->children.size(); ++i) {
+      const Expr& argument = *call->children[i];
+      ExternalObject::Argument lowered;
+      if (i < constructor.inputs.size() && constructor.inputs[i].typeName == "String") {
+        auto text = stringValue(argument);
+        if (!text)
+          throw LowerError{argument.span, "not supported: the String argument '" + flat::toString(argument) +
+                           "' of an external object constructor (only a String literal, or a String parameter bound to one)"};
+        lowered.isString = true;
+        lowered.text = *text;
+      } else if (shapeOf(argument).empty()) {
+        lowered.value = at(argument, {});
+      } else {
+        throw LowerError{argument.span, "not supported: the array argument '" + flat::toString(argument) + "' of an external object constructor"};
+      }
+      object.arguments.push_back(std::move(lowered));
+    }
+  }
+
+  // The text of a String literal, or of a String parameter or constant bound to one (through other
+  // String parameters); nullopt for any other expression. A String value is only ever a
+  // constructor argument here, fixed when the model is compiled.
+  std::optional<std::string> stringValue(const Expr& e, int depth = 0) {
+    if (e.kind == ExprKind::String) return e.text;
+    if (e.kind != ExprKind::Ref || e.path.size() != 1 || !e.path[0].subscripts.empty() || depth > 100) return std::nullopt;
+    auto found = flatVariables_.find(e.path[0].name);
+    if (found == flatVariables_.end()) return std::nullopt;
+    const flat::Variable& v = model_.variables[found->second];
+    if (v.typeName != "String" || !v.binding || !v.dimensions.empty() || v.variability == ast::Variability::Continuous ||
+        v.variability == ast::Variability::Discrete)
+      return std::nullopt;
+    return stringValue(*v.binding, depth + 1);
   }
 
   // Bindings of parameters and attributes of variables, element by element.
@@ -149,7 +214,7 @@ class Lowerer {
 
   void attributes(const flat::Variable& v, bool parameters) {
     const Scalars& scalars = scalarsOf(v);
-    if (scalars.parameter != parameters) return;
+    if (scalars.parameter != parameters || isExternalObject(v)) return;
     std::uint32_t scalar = scalars.first;
     forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
       auto elementOf = [&](const flat::Attribute& a) { return a.each ? at(*a.value, {}) : at(*a.value, index); };
@@ -624,6 +689,7 @@ class Lowerer {
   std::unordered_map<const Expr*, std::optional<Shape>> shapeMemo_;
   std::unordered_map<const ast::Equation*, std::string> equationTexts_;
   std::unordered_map<std::string, long long> enumLiterals_;
+  std::map<std::string, const flat::ExternalObjectType*> objectTypes_;  // the ExternalObject classes by name
   std::vector<std::pair<std::string, long long>> iterators_;
 };
 

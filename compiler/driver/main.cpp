@@ -134,6 +134,33 @@ std::string shellQuote(const std::string& s) {
   return out + "'";
 }
 
+std::string fileStamp(const std::filesystem::path& file) {
+  std::error_code ignored;
+  return std::to_string(std::filesystem::file_size(file, ignored)) + ":" +
+         std::to_string(std::filesystem::last_write_time(file, ignored).time_since_epoch().count());
+}
+
+// The files that -lNAME flags name (libNAME.so or libNAME.a, as the linker looks for them) in the
+// -L directories and the build's library directory.
+std::vector<std::filesystem::path> linkedLibraries(const std::vector<std::string>& flags) {
+  std::vector<std::filesystem::path> directories, found;
+  for (const std::string& flag : flags)
+    if (flag.rfind("-L", 0) == 0) directories.emplace_back(flag.substr(2));
+  directories.emplace_back(VMT_BUILD_LIBRARY_DIR);
+  for (const std::string& flag : flags) {
+    if (flag.rfind("-l", 0) != 0) continue;
+    for (const auto& directory : directories) {
+      const auto shared = directory / ("lib" + flag.substr(2) + ".so"), archive = directory / ("lib" + flag.substr(2) + ".a");
+      std::error_code ignored;
+      if (std::filesystem::exists(shared, ignored)) found.push_back(shared);
+      else if (std::filesystem::exists(archive, ignored)) found.push_back(archive);
+      else continue;
+      break;
+    }
+  }
+  return found;
+}
+
 // Front end, structural analysis, code generation and the C++ compiler; the executable is cached
 // by the hash of its source and compile command, so a re-run with other parameters does not
 // recompile. Returns the executable's path, or "" after printing errors.
@@ -157,14 +184,15 @@ std::string buildModel(const Options& options) {
   std::string compile = std::string(VMT_CXX) + " -std=c++20 -O2 -I" + shellQuote(VMT_RUNTIME_INCLUDE_DIR);
   std::string libraries;
   for (const std::string& flag : generated->linkFlags) libraries += " " + shellQuote(flag);
+  // The build's own library directory comes last, so that a LibraryDirectory annotation wins.
+  if (!generated->linkFlags.empty()) libraries += " " + shellQuote(std::string("-L") + VMT_BUILD_LIBRARY_DIR);
   std::string link = libraries + " " + std::string(VMT_RUNTIME_LINK);
   std::ostringstream hash;
-  // The runtime library's size and time stamp are in the key too: a rebuilt runtime relinks.
-  std::string runtime = VMT_RUNTIME_LIBRARY;
-  std::error_code ignored;
-  std::string runtimeStamp = std::to_string(std::filesystem::file_size(runtime, ignored)) + ":" +
-                             std::to_string(std::filesystem::last_write_time(runtime, ignored).time_since_epoch().count());
-  hash << std::hex << std::setw(16) << std::setfill('0') << std::hash<std::string>{}(source + compile + link + runtimeStamp);
+  // The size and time stamp of the runtime and of every library linked are in the key too: a
+  // rebuilt library relinks.
+  std::string stamps = fileStamp(VMT_RUNTIME_LIBRARY);
+  for (const std::filesystem::path& library : linkedLibraries(generated->linkFlags)) stamps += " " + fileStamp(library);
+  hash << std::hex << std::setw(16) << std::setfill('0') << std::hash<std::string>{}(source + compile + link + stamps);
   std::filesystem::path dir = cacheDirectory() / hash.str();
   std::filesystem::path exe = dir / "model";
   if (std::filesystem::exists(exe)) return exe.string();

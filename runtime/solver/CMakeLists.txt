@@ -19,6 +19,7 @@ add_library(vmtrt STATIC
   CsvWriter.cpp
   ProgressBar.cpp
   CommandLine.cpp
+  ExternalError.cpp
 )
 # Generated code includes "solver/Model.h".
 target_include_directories(vmtrt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

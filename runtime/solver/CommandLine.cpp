@@ -52,6 +52,28 @@ class InterruptHandler {
   void (*previousTerminate_)(int);
 };
 
+// Destroys the model's external objects once when the run ends, however it ends (normally,
+// failed, interrupted, or by an exception); a destructor's error is reported and the others still run.
+class ExternalObjectScope {
+ public:
+  explicit ExternalObjectScope(const Model& model) : model_(model) {}
+  ~ExternalObjectScope() {
+    for (;;) {
+      try {
+        model_.destructExternalObjects();
+        return;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: error: destroying an external object: %s\n", model_.name(), e.what());
+      }
+    }
+  }
+  ExternalObjectScope(const ExternalObjectScope&) = delete;
+  ExternalObjectScope& operator=(const ExternalObjectScope&) = delete;
+
+ private:
+  const Model& model_;
+};
+
 // Thrown for a bad command line (exit code 2).
 struct UsageError {
   std::string message;
@@ -187,6 +209,8 @@ int runModel(const Model& model, int argc, char** argv) {
     std::string invalid;
     if (!options.IsValid(&invalid)) throw UsageError{invalid};
     std::vector<double> p = parameterValues(model, assignments);
+    const ExternalObjectScope externalObjects(model);
+    model.constructExternalObjects(p.data());
     if (checkOnly) {
       const JacobianCheckResult check = checkJacobian(model, p.data(), options.startTime);
       std::printf("%s: Jacobian check %s: %s\n", program.c_str(), check.passed ? "passed" : "FAILED", check.report.c_str());

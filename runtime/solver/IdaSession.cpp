@@ -1,6 +1,8 @@
 // See IdaSession.h.
 #include "solver/IdaSession.h"
 
+#include "solver/ExternalError.h"
+
 #include <ida/ida_ls.h>
 
 #include <cmath>
@@ -58,6 +60,7 @@ IdaSession::~IdaSession() {
 
 void IdaSession::check(int flag, const char* call) const {
   if (flag >= 0) return;
+  rethrowHeldCallbackError();  // a callback's failure is an external function's error, not IDA's
   char* flagName = IDAGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
   std::string message = std::string(call) + " failed: " + flagName;
   std::free(flagName);

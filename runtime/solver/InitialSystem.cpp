@@ -1,6 +1,8 @@
 // See InitialSystem.h.
 #include "solver/InitialSystem.h"
 
+#include "solver/ExternalError.h"
+
 #include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -14,8 +16,11 @@
 namespace vmt::runtime {
 namespace {
 
-int systemCallback(N_Vector z, N_Vector g, void* user) {
+// Called from KINSOL's C code: an external function's error is held and rethrown after KINSol.
+int systemCallback(N_Vector z, N_Vector g, void* user) try {
   return static_cast<InitialSystem*>(user)->evaluate(N_VGetArrayPointer(z), N_VGetArrayPointer(g));
+} catch (...) {
+  return holdCallbackError();
 }
 
 // KINSOL's objects, freed in reverse order of creation whatever happens.
@@ -89,6 +94,7 @@ std::string InitialSystem::solve(double* y, double* yp, long* residualEvaluation
   if (flag >= 0) flag = KINSetErrHandlerFn(k.kinsol, [](int, const char*, const char*, char*, void*) {}, nullptr);
   if (flag < 0) return report("KINSOL set-up failed (flag " + std::to_string(flag) + ")");
   flag = KINSol(k.kinsol, k.z, KIN_LINESEARCH, k.scale, k.scale);
+  rethrowHeldCallbackError();
   *residualEvaluations += evaluations_;
   std::vector<double> g(n);
   const bool evaluable = evaluate(z, g.data()) == 0;

@@ -178,6 +178,17 @@ class Model {
   // holds[i]: whether the condition of assertion i is true at (t, y, yp).
   virtual void checkAssertions(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
                                bool* /*holds*/) const {}
+
+  // ---- External objects (MLS 12.9.7) -----------------------------------------------------------
+  // Handles made by the constructors of ExternalObject classes, held in the model like its discrete
+  // variables. constructExternalObjects(p) calls every constructor once, in declaration order,
+  // after the parameters are known; destructExternalObjects() calls the destructor of every
+  // object constructed and not yet destroyed, last first, forgetting each handle before its call,
+  // so a second call (after a destructor threw) goes on with the others and destroys none twice.
+  // runModel calls both around the run, whatever its outcome.
+  virtual std::size_t externalObjectCount() const { return 0; }
+  virtual void constructExternalObjects(const double* /*p*/) const {}
+  virtual void destructExternalObjects() const {}
 };
 
 }  // namespace vmt::runtime

@@ -2,6 +2,7 @@
 #include "solver/Simulator.h"
 
 #include "solver/IdaSession.h"
+#include "solver/ExternalError.h"
 #include "solver/DifferenceJacobian.h"
 #include "solver/InitialSystem.h"
 
@@ -52,28 +53,36 @@ struct CallbackData {
   void* ida = nullptr;
 };
 
-int residualCallback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
+// The callbacks are called from IDA's C code: an exception (an external function's error) is held
+// and reported as a fatal failure, and IdaSession::check rethrows it (ExternalError.h).
+int residualCallback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) try {
   auto* data = static_cast<CallbackData*>(user);
   ++data->residualEvaluations;
   return data->model->residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, N_VGetArrayPointer(r));
+} catch (...) {
+  return holdCallbackError();
 }
 
-int rootCallback(double t, N_Vector y, N_Vector yp, double* g, void* user) {
+int rootCallback(double t, N_Vector y, N_Vector yp, double* g, void* user) try {
   auto* data = static_cast<CallbackData*>(user);
   data->model->zeroCrossings(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, g);
   return 0;
+} catch (...) {
+  return holdCallbackError();
 }
 
 int jacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J, void* user,
-                     N_Vector scratch1, N_Vector scratch2, N_Vector scratch3) {
+                     N_Vector scratch1, N_Vector scratch2, N_Vector scratch3) try {
   auto* data = static_cast<CallbackData*>(user);
   return data->jacobian->evaluate(t, cj, y, yp, r, J, data->ida, scratch1, scratch2, scratch3);
+} catch (...) {
+  return holdCallbackError();
 }
 
 // The model's own Jacobian (generated from the symbolic core), copied into IDA's dense or CSC
 // matrix.
 int analyticJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J, void* user, N_Vector,
-                             N_Vector, N_Vector) {
+                             N_Vector, N_Vector) try {
   auto* data = static_cast<CallbackData*>(user);
   const Model& model = *data->model;
   const int flag = model.jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, cj, data->jacobianValues.data());
@@ -98,6 +107,8 @@ int analyticJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vec
     values[k] = data->jacobianValues[k];
   }
   return 0;
+} catch (...) {
+  return holdCallbackError();
 }
 
 class SimulationRun {
@@ -634,6 +645,13 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
     run.collect(statistics);
     statistics.initializationSeconds = secondsSince(start);
     return result;
+  } catch (const ExternalFunctionError& e) {
+    result.status = SimulationStatus::Failed;
+    result.message = "external function error at initialization (t = " + format("%.10g", result.time) + "): " + e.what();
+    writer.flush();
+    run.collect(statistics);
+    statistics.initializationSeconds = secondsSince(start);
+    return result;
   }
   statistics.initializationSeconds = secondsSince(start);
   run.collect(statistics);
@@ -651,6 +669,9 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
   } catch (const SolverError& e) {
     result.status = SimulationStatus::Failed;
     result.message = run.integrationReport(result.time, e.what());
+  } catch (const ExternalFunctionError& e) {
+    result.status = SimulationStatus::Failed;
+    result.message = "external function error at t = " + format("%.10g", result.time) + ": " + e.what();
   }
   writer.flush();
   run.collect(statistics);

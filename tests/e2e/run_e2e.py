@@ -262,7 +262,7 @@ def contradictory_starts(vmtc, tmp):
     return 1
 
 
-NO_JACOBIAN = {"UserFunctions"}
+NO_JACOBIAN = {"UserFunctions", "ExternalCounter"}
 
 
 def jacobians(vmtc, tmp):
@@ -276,7 +276,8 @@ def jacobians(vmtc, tmp):
                 continue
             model = name[:-3]
             command = [vmtc, "simulate", os.path.join(directory, name), "-m", model, "--check-jacobian"]
-            run = subprocess.run(command, capture_output=True, text=True, timeout=600)
+            # In tmp: external objects may write files (ExternalCounter's log).
+            run = subprocess.run(command, capture_output=True, text=True, timeout=600, cwd=tmp)
             # Models calling user functions have no analytic Jacobian (no derivatives of functions yet).
             expected = "no analytic Jacobian" if model in NO_JACOBIAN else "Jacobian check passed"
             if run.returncode != 0 or expected not in run.stdout:
@@ -374,13 +375,79 @@ def discrete_counters(vmtc, tmp):
     return 2
 
 
+def external_objects(vmtc, tmp):
+    # Reference: der(x) = -k x through an external function of an external object
+    # (ExternalCounter.cpp), x = exp(-k t) with k = 2; the constructor and the destructor each run
+    # exactly once (their log), also when the run ends in an assert failure or in an external
+    # function's error (vmt_external_error), which exit with code 1 and keep the points reached.
+    exe = os.path.join(tmp, "ExternalCounter")
+    build = subprocess.run([vmtc, "build", os.path.join(HERE, "ExternalCounter.mo"), "-m", "ExternalCounter", "-o", exe],
+                           capture_output=True, text=True, timeout=600)
+    if build.returncode != 0:
+        sys.exit(f"build failed:\n{build.stdout}{build.stderr}")
+    log = os.path.join(tmp, "ExternalCounter.log")
+    count = 0
+    for label, options, code, message, last in [
+            ("completed", [], 0, "", 1.0),
+            ("assert", ["-p", "assertAt=0.5"], 1, "assertion failed at t = 0.5", 0.5),
+            ("external error", ["-p", "failAt=0.5"], 1, "vmt_test_counter_rate: failure requested", 0.5)]:
+        if os.path.exists(log):
+            os.remove(log)
+        result = os.path.join(tmp, "counter.csv")
+        run = subprocess.run([exe, "-r", result, "--quiet", "--interval", "0.05", *options], capture_output=True, text=True,
+                             timeout=600, cwd=tmp)
+        if run.returncode != code or message not in run.stderr:
+            sys.exit(f"{label}: expected exit code {code} and '{message}', got {run.returncode}:\n{run.stderr}")
+        with open(log) as f:
+            if f.read() != "constructed\ndestructed\n":
+                sys.exit(f"{label}: the constructor and destructor did not run exactly once each")
+        with open(result) as f:
+            rows = [dict(zip(rows[0], map(float, r))) for rows in [list(csv.reader(f))] for r in rows[1:]]
+        if not rows or rows[-1]["time"] < last - 0.05 - 1e-9:
+            sys.exit(f"{label}: the result file ends at {rows[-1]['time'] if rows else None}, expected about {last}")
+        for r in rows:
+            check(f"{label}: x({r['time']})", r["x"], math.exp(-2 * r["time"]), 1e-5)
+        count += len(rows)
+    return count
+
+
+def machining_slot(vmtc, tmp):
+    # Reference: the mean cutting forces per revolution of the linear edge-force model, Altintas,
+    # Manufacturing Automation, 2nd ed., eq. (2.27), with the full axial depth a engaged between
+    # the entry and exit angles phi_st, phi_ex (immersion measured from the feed frame's +y):
+    #   Fx = (N a c / (8 pi)) [Ktc cos 2phi - Krc (2phi - sin 2phi)] + (N a / (2 pi)) [-Kte sin phi + Kre cos phi]
+    #   Fy = (N a c / (8 pi)) [Ktc (2phi - sin 2phi) + Krc cos 2phi] - (N a / (2 pi)) [Kte cos phi + Kre sin phi]
+    #   Fz = (N a / (2 pi)) [-Kac c cos phi + Kae phi],   each [.] taken from phi_st to phi_ex;
+    # independent of the helix angle over whole revolutions. A slot is phi_st = 0, phi_ex = pi:
+    #   Fx = -N a c Krc / 4 - N a Kre / pi,  Fy = N a c Ktc / 4 + N a Kte / pi,  Fz = N a c Kac / pi + N a Kae / 2.
+    # Feed along world +x and tool axis +z make the feed frame the world frame. Al7075-T6
+    # coefficients as in VMT.Machining.MillingForce (CJME 34 (2021), doi 10.1186/s10033-021-00536-9, Table 5).
+    N, a, n, feed = 3, 2.0, 100.0, 15.0  # flutes, mm, rev/s, mm/s
+    c = feed / (N * n)  # mm per tooth
+    Ktc, Krc, Kac, Kte, Kre, Kae = 767.01, 168.8, 222.0, 27.7, 26.6, 0.7
+    reference = {"x": -N * a * c * Krc / 4 - N * a * Kre / math.pi,
+                 "y": N * a * c * Ktc / 4 + N * a * Kte / math.pi,
+                 "z": N * a * c * Kac / math.pi + N * a * Kae / 2}
+    rows = simulate(vmtc, "MachiningSlot", os.path.join(tmp, "slot.csv"))
+    at = {round(r["time"], 6): r for r in rows}
+    # Over 30 whole revolutions in the established slot (the tip is 1.5 .. 6 mm into the block).
+    start, stop = at[0.5], at[0.8]
+    for axis, expected in reference.items():
+        mean = (stop["I" + axis] - start["I" + axis]) / 0.3
+        print(f"mean F{axis}: {mean:.3f} N, reference {expected:.3f} N")
+        check(f"mean F{axis}", mean, expected, 0.03 * abs(expected) + 0.5)
+    # Before the cutter's edge reaches the block (x = -5 mm at t = 1/15 s) there is no force.
+    check("Fx before the cut", at[0.05]["mill.Fx"], 0.0, 0.0)
+    return len(rows)
+
+
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
          "user_functions": user_functions, "function_derivatives": function_derivatives,
          "torn_loop": torn_loop, "nominal": nominal,
-         "discrete_counters": discrete_counters}
+         "discrete_counters": discrete_counters, "external_objects": external_objects, "machining_slot": machining_slot}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]

@@ -7,8 +7,10 @@ add_executable(machining_tests
   CuttingProcessTest.cpp
   GCodeReaderTest.cpp
   StlMeshFileTest.cpp
+  MachiningCApiTest.cpp
 )
-target_link_libraries(machining_tests PRIVATE vmtmachining GTest::gtest_main)
+# libvmtrt provides vmt_external_error, through which the C API reports bad arguments.
+target_link_libraries(machining_tests PRIVATE vmtmachining vmtrt GTest::gtest_main)
 target_compile_definitions(machining_tests PRIVATE
   VMT_MACHINING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(machining_tests)
