@@ -8,9 +8,11 @@ independent solve (scipy's solve_ivp on a different formulation). Usage:
 import csv
 import math
 import os
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -378,8 +380,8 @@ def discrete_counters(vmtc, tmp):
 def external_objects(vmtc, tmp):
     # Reference: der(x) = -k x through an external function of an external object
     # (ExternalCounter.cpp), x = exp(-k t) with k = 2; the constructor and the destructor each run
-    # exactly once (their log), also when the run ends in an assert failure or in an external
-    # function's error (vmt_external_error), which exit with code 1 and keep the points reached.
+    # exactly once (their log), also when the run ends in an assert failure, in an external
+    # function's error (vmt_external_error) or by SIGINT, which exit with code 1 and keep the points reached.
     exe = os.path.join(tmp, "ExternalCounter")
     build = subprocess.run([vmtc, "build", os.path.join(HERE, "ExternalCounter.mo"), "-m", "ExternalCounter", "-o", exe],
                            capture_output=True, text=True, timeout=600)
@@ -408,6 +410,19 @@ def external_objects(vmtc, tmp):
         for r in rows:
             check(f"{label}: x({r['time']})", r["x"], math.exp(-2 * r["time"]), 1e-5)
         count += len(rows)
+    # SIGINT during a run that would take hours (small steps to a far stop time): interrupted,
+    # exit code 1, and the destructor still runs once.
+    os.remove(log)
+    run = subprocess.Popen([exe, "-r", os.path.join(tmp, "counter.csv"), "--quiet", "--stop-time", "1e6", "--max-step", "1e-4"],
+                           stderr=subprocess.PIPE, text=True, cwd=tmp)
+    time.sleep(0.5)
+    run.send_signal(signal.SIGINT)
+    _, stderr = run.communicate(timeout=60)
+    if run.returncode != 1 or "interrupted at t = " not in stderr:
+        sys.exit(f"SIGINT: expected exit code 1 and 'interrupted', got {run.returncode}:\n{stderr}")
+    with open(log) as f:
+        if f.read() != "constructed\ndestructed\n":
+            sys.exit("SIGINT: the constructor and destructor did not run exactly once each")
     return count
 
 
