@@ -59,8 +59,10 @@ IdaSession::~IdaSession() {
 }
 
 void IdaSession::check(int flag, const char* call) const {
+  // An external function's error ends the run even when IDA recovered from it (IDACalcIC is
+  // retried), and is the reason of IDA's failure when it did not.
+  rethrowHeldCallbackError();
   if (flag >= 0) return;
-  rethrowHeldCallbackError();  // a callback's failure is an external function's error, not IDA's
   char* flagName = IDAGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
   std::string message = std::string(call) + " failed: " + flagName;
   std::free(flagName);

@@ -34,7 +34,8 @@ class IdaSession {
   IdaSession(const IdaSession&) = delete;
   IdaSession& operator=(const IdaSession&) = delete;
 
-  // Throws SolverError when flag < 0 (IDA's convention for errors; > 0 are warnings).
+  // Throws SolverError when flag < 0 (IDA's convention for errors; > 0 are warnings); first
+  // rethrows an exception a callback held (ExternalError.h).
   void check(int flag, const char* call) const;
 
   SUNContext context() const { return context_; }

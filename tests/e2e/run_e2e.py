@@ -389,17 +389,18 @@ def external_objects(vmtc, tmp):
         sys.exit(f"build failed:\n{build.stdout}{build.stderr}")
     log = os.path.join(tmp, "ExternalCounter.log")
     count = 0
-    for label, options, code, message, last in [
-            ("completed", [], 0, "", 1.0),
-            ("assert", ["-p", "assertAt=0.5"], 1, "assertion failed at t = 0.5", 0.5),
-            ("external error", ["-p", "failAt=0.5"], 1, "vmt_test_counter_rate: failure requested", 0.5)]:
+    for label, options, code, messages, last in [
+            ("completed", [], 0, [], 1.0),
+            ("assert", ["-p", "assertAt=0.5"], 1, ["assertion failed at t = 0.5: assert failure requested"], 0.5),
+            ("external error", ["-p", "failAt=0.5"], 1,
+             ["ExternalCounter: error: external function error at t = ", ": vmt_test_counter_rate: failure requested"], 0.5)]:
         if os.path.exists(log):
             os.remove(log)
         result = os.path.join(tmp, "counter.csv")
         run = subprocess.run([exe, "-r", result, "--quiet", "--interval", "0.05", *options], capture_output=True, text=True,
                              timeout=600, cwd=tmp)
-        if run.returncode != code or message not in run.stderr:
-            sys.exit(f"{label}: expected exit code {code} and '{message}', got {run.returncode}:\n{run.stderr}")
+        if run.returncode != code or any(m not in run.stderr for m in messages):
+            sys.exit(f"{label}: expected exit code {code} and {messages}, got {run.returncode}:\n{run.stderr}")
         with open(log) as f:
             if f.read() != "constructed\ndestructed\n":
                 sys.exit(f"{label}: the constructor and destructor did not run exactly once each")
@@ -453,6 +454,12 @@ def machining_slot(vmtc, tmp):
         check(f"mean F{axis}", mean, expected, 0.03 * abs(expected) + 0.5)
     # Before the cutter's edge reaches the block (x = -5 mm at t = 1/15 s) there is no force.
     check("Fx before the cut", at[0.05]["mill.Fx"], 0.0, 0.0)
+    # A bad constructor argument ends the run before it starts, with the C API's message.
+    run = subprocess.run([vmtc, "simulate", os.path.join(HERE, "MachiningSlot.mo"), "-m", "MachiningSlot", "--quiet",
+                          "-r", os.path.join(tmp, "bad.csv"), "-p", "mill.toolShape=7"], capture_output=True, text=True, timeout=600)
+    expected = "MachiningSlot: error: vmt_machining_process_create: tool shape 7 is not 1 (flat), 2 (bull-nose) or 3 (ball)"
+    if run.returncode != 1 or expected not in run.stderr:
+        sys.exit(f"bad tool shape: expected exit code 1 and '{expected}', got {run.returncode}:\n{run.stderr}")
     return len(rows)
 
 

@@ -1,8 +1,11 @@
 // runModel end to end, as a generated program's main: CSV results, -p overrides (including a
 // dependent parameter following its override), the diagnostics and exit codes of bad command
-// lines, and a failing model that exits 1 keeping its results up to the failure.
+// lines, a failing model that exits 1 keeping its results up to the failure, and external objects:
+// constructed once, destroyed once last first whatever the outcome, and vmt_external_error from
+// the residual (called by IDA) ending the run with its message.
 #include "TestModels.h"
 #include "solver/CommandLine.h"
+#include "solver/ExternalError.h"
 
 #include <gtest/gtest.h>
 
@@ -128,6 +131,90 @@ TEST(RunModel, FailingModelExitsOneKeepingResults) {
   ASSERT_GE(csv.rows.size(), 45u);
   EXPECT_LE(csv.rows.back()[0], 0.5);
   EXPECT_NEAR(csv.rows.back()[1], std::exp(-csv.rows.back()[0]), 1e-5);
+}
+
+// x' = -x with two external objects written as generated code would: the constructors and
+// destructors append to `events`; the residual fails through vmt_external_error from the time
+// p[0] on (0: never), and the destructor of object `failingDestructor` raises an error.
+class ObjectsModel final : public Model {
+ public:
+  explicit ObjectsModel(std::string& events, int failingDestructor = -1) : events_(events), failingDestructor_(failingDestructor) {}
+  const char* name() const override { return "Objects"; }
+  Experiment experiment() const override { return {0, 1, 0.01, 1e-8}; }
+  std::size_t parameterCount() const override { return 1; }
+  const ParameterInfo* parameterInfo() const override {
+    static const ParameterInfo info[] = {{"failAt", "", "s"}};
+    return info;
+  }
+  void parameters(double* p, const bool* overridden) const override {
+    if (!overridden[0]) p[0] = 0;
+  }
+  std::size_t size() const override { return 1; }
+  void differentialIds(double* id) const override { id[0] = 1; }
+  void startValues(const double*, double* y, double* yp) const override { y[0] = 1, yp[0] = -1; }
+  int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
+    if (objects_[0] == nullptr || objects_[1] == nullptr) vmt_external_error("residual before construction");
+    if (p[0] > 0 && t >= p[0]) vmt_external_error("the rate table ends here");
+    r[0] = yp[0] + y[0];
+    return 0;
+  }
+  const char* equationSource(std::size_t) const override { return "Objects.mo:3"; }
+  std::size_t outputCount() const override { return 1; }
+  const OutputInfo* outputInfo() const override {
+    static const OutputInfo info[] = {{"x", "", "", -1, false}};
+    return info;
+  }
+  void outputs(double, const double* y, const double*, const double*, double* out) const override { out[0] = y[0]; }
+  std::size_t externalObjectCount() const override { return 2; }
+  void constructExternalObjects(const double*) const override {
+    for (int k = 0; k < 2; ++k) {
+      objects_[k] = &objects_[k];
+      events_ += "c" + std::to_string(k) + " ";
+    }
+  }
+  void destructExternalObjects() const override {
+    for (int k = 2; k-- > 0;) {
+      if (objects_[k] == nullptr) continue;
+      objects_[k] = nullptr;
+      events_ += "d" + std::to_string(k) + " ";
+      if (k == failingDestructor_) vmt_external_error("cannot close the table");
+    }
+  }
+
+ private:
+  std::string& events_;
+  int failingDestructor_;
+  mutable void* objects_[2] = {};
+};
+
+TEST(RunModel, ExternalObjectsAreConstructedOnceAndDestroyedLastFirst) {
+  std::string events;
+  const Outcome r = run(ObjectsModel(events), {"-r", tempPath("objects.csv"), "--quiet"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(events, "c0 c1 d1 d0 ");
+}
+
+TEST(RunModel, ExternalErrorInTheResidualEndsTheRunKeepingResults) {
+  std::string events;
+  const std::string path = tempPath("objects_error.csv");
+  const Outcome r = run(ObjectsModel(events), {"-r", path, "--quiet", "-p", "failAt=0.5"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("Objects: error: external function error at t = 0."), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(": the rate table ends here"), std::string::npos) << r.err;
+  EXPECT_EQ(events, "c0 c1 d1 d0 ");
+  const Csv csv = readCsv(path);
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_GE(csv.rows.back()[0], 0.4);
+  EXPECT_LE(csv.rows.back()[0], 0.5);
+  EXPECT_NEAR(csv.rows.back()[1], std::exp(-csv.rows.back()[0]), 1e-6);
+}
+
+TEST(RunModel, DestructorErrorIsReportedAndTheOtherDestructorsRun) {
+  std::string events;
+  const Outcome r = run(ObjectsModel(events, 1), {"-r", tempPath("objects_destructor.csv"), "--quiet"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("Objects: error: destroying an external object: cannot close the table"), std::string::npos) << r.err;
+  EXPECT_EQ(events, "c0 c1 d1 d0 ");
 }
 
 }  // namespace
