@@ -25,6 +25,8 @@ struct Unsupported {
   std::string message;
 };
 
+constexpr const char* kStringsOnlyInConstructors = " (Strings are supported as arguments of external object constructors only)";
+
 std::string literal(double v) {
   if (v != v) return "std::numeric_limits<double>::quiet_NaN()";
   std::string text = flat::formatReal(v);
@@ -133,6 +135,10 @@ class Generator {
   }
 
   void layout() {
+    for (const dae::Variable& v : d_.variables) {
+      where_ = v.span;
+      if (v.isString) throw Unsupported{"the String variable '" + v.name + "'" + kStringsOnlyInConstructors};
+    }
     ySlot_.assign(r_.nodes.size(), -1);
     ypSlot_.assign(r_.nodes.size(), -1);
     for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
@@ -252,8 +258,7 @@ class Generator {
     for (std::size_t i = 0; i < n.args.size() && i < f.inputs.size(); ++i) {
       const flat::Variable& input = f.inputs[i];
       if (input.typeName == "String")
-        throw Unsupported{"the String input '" + input.name + "' of function '" + f.name +
-                          "' in an equation (Strings are supported as arguments of external object constructors only)"};
+        throw Unsupported{"the String input '" + input.name + "' of function '" + f.name + "' in an equation" + kStringsOnlyInConstructors};
       const Node& argument = d_.graph.node(n.args[i]);
       const bool object = argument.op == Op::Parameter && d_.parameters[argument.index].externalObject >= 0;
       if (object != functions_.isExternalObject(input))
@@ -343,6 +348,8 @@ class Generator {
       case Op::Variable: return variableToken(n.index, n.order);
       case Op::Parameter:
         if (const int object = d_.parameters[n.index].externalObject; object >= 0) return "objects_[" + std::to_string(object) + "]";
+        if (d_.parameters[n.index].isString)
+          throw Unsupported{"the String parameter '" + d_.parameters[n.index].name + "' in an expression" + kStringsOnlyInConstructors};
         return "p[" + std::to_string(n.index) + "]";
       case Op::Time: return "t";
       default: return "";
@@ -511,6 +518,7 @@ class Generator {
     RowWriter rows;
     for (int i : order) {
       const auto& parameter = d_.parameters[static_cast<std::size_t>(i)];
+      if (parameter.isString) continue;  // its value went to the constructors that use it
       std::string value = parameter.binding == dae::kNoNode ? "0.0" : inlineExpression(parameter.binding);
       rows.add({{"if (!overridden[" + std::to_string(i) + "]) p[" + std::to_string(i) + "] = " + value + ";"}, parameter.name});
     }

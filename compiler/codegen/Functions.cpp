@@ -45,6 +45,7 @@ FunctionWriter::FunctionWriter(const flat::FlatModel& model) {
       objectFunctions_.back().name = object.name + "." + f->name;
       functions_.emplace(objectFunctions_.back().name, &objectFunctions_.back());
     }
+    destructors_.insert(object.name + "." + object.destructor.name);
   }
 }
 
@@ -202,8 +203,7 @@ void FunctionWriter::defineExternal(const flat::Function& f) {
     }
   }
   // Only a destructor returns nothing (MLS 12.9.7); other functions are called for their value.
-  const bool destructor = f.name.size() > 11 && f.name.compare(f.name.size() - 11, 11, ".destructor") == 0;
-  if (f.outputs.empty() && !destructor) throw UnsupportedFunction{"the external function '" + f.name + "' without an output"};
+  if (f.outputs.empty() && !destructors_.count(f.name)) throw UnsupportedFunction{"the external function '" + f.name + "' without an output"};
   const std::string resultType = f.outputs.empty() ? "void" : cType(f.outputs[0]);
   std::string types;
   for (const auto& t : cTypes) types += (types.empty() ? "" : ", ") + t;

@@ -60,7 +60,8 @@ class FunctionWriter {
 
   std::map<std::string, const flat::Function*> functions_;
   std::deque<flat::Function> objectFunctions_;  // constructors and destructors under their full names
-  std::set<std::string> objectTypes_;
+  std::set<std::string> objectTypes_;  // the ExternalObject classes
+  std::set<std::string> destructors_;  // their destructors, the only functions without an output
   std::set<std::string> defined_;                        // function names generated (or being generated)
   std::set<std::pair<std::string, std::size_t>> wrappers_;  // (function, arity) wrappers generated
   std::vector<std::string> declarations_, definitions_;

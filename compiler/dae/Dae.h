@@ -25,6 +25,7 @@ enum class StateSelect { Never, Avoid, Default, Prefer, Always };
 struct Variable {
   std::string name;       // scalar flat name: a.b[2].x[3]
   bool discrete = false;  // Integer/Boolean/enumeration, or assigned only in when-equations
+  bool isString = false;  // a String: structure only (its values are 0 in the graph)
   NodeId start = kNoNode;
   bool fixed = false;
   NodeId nominal = kNoNode;
@@ -40,6 +41,7 @@ struct Parameter {
   bool constant = false;
   bool input = false;  // a top-level input: known, but changes with time
   int externalObject = -1;  // an index into Dae::externalObjects: a handle, not a number
+  bool isString = false;    // a String: its value is known only as a constructor argument
   Span span;
 };
 

@@ -134,12 +134,14 @@ class Lowerer {
           p.name = name;
           p.constant = v.variability == ast::Variability::Constant;
           p.input = isInput;
+          p.isString = v.typeName == "String";
           p.span = v.span;
           dae_.parameters.push_back(std::move(p));
         } else {
           Variable d;
           d.name = name;
           d.discrete = v.typeName != "Real" || v.variability == ast::Variability::Discrete;
+          d.isString = v.typeName == "String";
           d.description = v.description;
           d.span = v.span;
           dae_.variables.push_back(std::move(d));

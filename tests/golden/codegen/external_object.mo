@@ -102,7 +102,6 @@ end ExternalObjectUse;
 //     return table.parameters();
 //   }
 //   void parameters(double* p, const bool* overridden) const override {
-//     if (!overridden[0]) p[0] = 0.0;  // file
 //     if (!overridden[1]) p[1] = 2.0;  // gain
 //   }
 //   std::size_t externalObjectCount() const override { return 2; }
