@@ -413,10 +413,15 @@ def external_objects(vmtc, tmp):
         count += len(rows)
     # SIGINT during a run that would take hours (small steps to a far stop time): interrupted,
     # exit code 1, and the destructor still runs once.
+    # The signal is sent once the result file holds data: its rows reach the file only from the
+    # step loop (a full stdio buffer or the writer's flush), where SIGINT is a stop request.
     os.remove(log)
-    run = subprocess.Popen([exe, "-r", os.path.join(tmp, "counter.csv"), "--quiet", "--stop-time", "1e6", "--max-step", "1e-4"],
+    result = os.path.join(tmp, "interrupted.csv")
+    run = subprocess.Popen([exe, "-r", result, "--quiet", "--stop-time", "1e6", "--max-step", "1e-4", "--interval", "0.01"],
                            stderr=subprocess.PIPE, text=True, cwd=tmp)
-    time.sleep(0.5)
+    deadline = time.monotonic() + 60
+    while (not os.path.exists(result) or os.path.getsize(result) == 0) and time.monotonic() < deadline:
+        time.sleep(0.05)
     run.send_signal(signal.SIGINT)
     _, stderr = run.communicate(timeout=60)
     if run.returncode != 1 or "interrupted at t = " not in stderr:
