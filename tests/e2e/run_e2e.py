@@ -441,6 +441,9 @@ def machining_slot(vmtc, tmp):
     #   Fz = (N a / (2 pi)) [-Kac c cos phi + Kae phi],   each [.] taken from phi_st to phi_ex;
     # independent of the helix angle over whole revolutions. A slot is phi_st = 0, phi_ex = pi:
     #   Fx = -N a c Krc / 4 - N a Kre / pi,  Fy = N a c Ktc / 4 + N a Kte / pi,  Fz = N a c Kac / pi + N a Kae / 2.
+    # The spindle torque is (D/2) times the tangential force (Altintas sect. 2.3), whose mean over a
+    # revolution is (N a / (2 pi)) integral of (Ktc c sin phi + Kte) over the engaged arc:
+    #   T = (D/2) (N a / (2 pi)) (2 Ktc c + pi Kte) for a slot.
     # Feed along world +x and tool axis +z make the feed frame the world frame. Al7075-T6
     # coefficients as in VMT.Machining.MillingForce (CJME 34 (2021), doi 10.1186/s10033-021-00536-9, Table 5).
     N, a, n, feed = 3, 2.0, 100.0, 15.0  # flutes, mm, rev/s, mm/s
@@ -449,14 +452,16 @@ def machining_slot(vmtc, tmp):
     reference = {"x": -N * a * c * Krc / 4 - N * a * Kre / math.pi,
                  "y": N * a * c * Ktc / 4 + N * a * Kte / math.pi,
                  "z": N * a * c * Kac / math.pi + N * a * Kae / 2}
+    D = 10.0  # mm
+    reference["torque"] = D / 2 * 1e-3 * N * a / (2 * math.pi) * (2 * Ktc * c + math.pi * Kte)  # N m
     rows = simulate(vmtc, "MachiningSlot", os.path.join(tmp, "slot.csv"))
     at = {round(r["time"], 6): r for r in rows}
     # Over 30 whole revolutions in the established slot (the tip is 1.5 .. 6 mm into the block).
     start, stop = at[0.5], at[0.8]
     for axis, expected in reference.items():
         mean = (stop["I" + axis] - start["I" + axis]) / 0.3
-        print(f"mean F{axis}: {mean:.3f} N, reference {expected:.3f} N")
-        check(f"mean F{axis}", mean, expected, 0.03 * abs(expected) + 0.5)
+        print(f"mean {axis}: {mean:.4f}, reference {expected:.4f}")
+        check(f"mean {axis}", mean, expected, 0.03 * abs(expected))
     # Before the cutter's edge reaches the block (x = -5 mm at t = 1/15 s) there is no force.
     check("Fx before the cut", at[0.05]["mill.Fx"], 0.0, 0.0)
     # A bad constructor argument ends the run before it starts, with the C API's message.
