@@ -17,17 +17,17 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def run_model(vmtc, model, result, *options):
+def run_model(vmtc, model, result, *options, cwd=None):
     command = [vmtc, "simulate", os.path.join(HERE, model + ".mo"), "-m", model, "-r", result, "--quiet", *options]
-    run = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    run = subprocess.run(command, capture_output=True, text=True, timeout=600, cwd=cwd)
     with open(result) as f:
         rows = list(csv.reader(f))
     names = rows[0]
     return run, [dict(zip(names, map(float, r))) for r in rows[1:]]
 
 
-def simulate(vmtc, model, result, *options):
-    run, rows = run_model(vmtc, model, result, *options)
+def simulate(vmtc, model, result, *options, cwd=None):
+    run, rows = run_model(vmtc, model, result, *options, cwd=cwd)
     if run.returncode != 0:
         sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
     return rows
@@ -454,7 +454,7 @@ def machining_slot(vmtc, tmp):
                  "z": N * a * c * Kac / math.pi + N * a * Kae / 2}
     D = 10.0  # mm
     reference["torque"] = D / 2 * 1e-3 * N * a / (2 * math.pi) * (2 * Ktc * c + math.pi * Kte)  # N m
-    rows = simulate(vmtc, "MachiningSlot", os.path.join(tmp, "slot.csv"))
+    rows = simulate(vmtc, "MachiningSlot", os.path.join(tmp, "slot.csv"), cwd=tmp)
     at = {round(r["time"], 6): r for r in rows}
     # Over 30 whole revolutions in the established slot (the tip is 1.5 .. 6 mm into the block).
     start, stop = at[0.5], at[0.8]
@@ -464,6 +464,22 @@ def machining_slot(vmtc, tmp):
         check(f"mean {axis}", mean, expected, 0.03 * abs(expected))
     # Before the cutter's edge reaches the block (x = -5 mm at t = 1/15 s) there is no force.
     check("Fx before the cut", at[0.05]["mill.Fx"], 0.0, 0.0)
+    # The destructor wrote the machined block (stlFile): its volume, by the divergence theorem over
+    # the triangles, is the block minus the slot swept up to x = 6 mm at t = 0.8 s, 2 mm deep: the
+    # rectangle 0..6 mm x 10 mm plus the half disc of radius 5 mm in front (the start disc lies
+    # outside the block), within the dexel staircase of the curved wall (h = 0.1 mm).
+    import struct
+    with open(os.path.join(tmp, "MachiningSlot.stl"), "rb") as f:
+        data = f.read()
+    triangles = struct.unpack_from("<I", data, 80)[0]
+    volume = 0.0
+    for k in range(triangles):
+        v = struct.unpack_from("<9f", data, 84 + 50 * k + 12)
+        a, b, c = v[0:3], v[3:6], v[6:9]
+        volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6
+    expected = 20 * 20 * 5 - 2 * (6 * 10 + math.pi * 5 ** 2 / 2)
+    print(f"machined volume: {volume:.2f} mm^3, reference {expected:.2f} mm^3")
+    check("machined volume", volume, expected, 0.01 * (2000 - expected))
     # A bad constructor argument ends the run before it starts, with the C API's message.
     run = subprocess.run([vmtc, "simulate", os.path.join(HERE, "MachiningSlot.mo"), "-m", "MachiningSlot", "--quiet",
                           "-r", os.path.join(tmp, "bad.csv"), "-p", "mill.toolShape=7"], capture_output=True, text=True, timeout=600)
