@@ -1,6 +1,8 @@
 // See IdaSession.h.
 #include "solver/IdaSession.h"
 
+#include "solver/ExternalError.h"
+
 #include <ida/ida_ls.h>
 
 #include <cmath>
@@ -57,6 +59,9 @@ IdaSession::~IdaSession() {
 }
 
 void IdaSession::check(int flag, const char* call) const {
+  // An external function's error ends the run even when IDA recovered from it (IDACalcIC is
+  // retried), and is the reason of IDA's failure when it did not.
+  rethrowHeldCallbackError();
   if (flag >= 0) return;
   char* flagName = IDAGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
   std::string message = std::string(call) + " failed: " + flagName;
