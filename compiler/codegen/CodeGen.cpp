@@ -51,7 +51,15 @@ std::string quoted(const std::string& s) {
 class Generator {
  public:
   Generator(const flat::FlatModel& model, structure::StructuralAnalysis& a, const std::function<std::string(const Span&)>& location)
-      : model_(model), a_(a), d_(a.dae), g_(a.dae.graph), r_(a.reduced), location_(location), functions_(model) {}
+      : model_(model), a_(a), d_(a.dae), g_(a.dae.graph), r_(a.reduced), location_(location), functions_(model) {
+    // p[] holds the numeric parameters in DAE order; external objects (which lowering numbers
+    // after them) and the selections of dynamic state sets (which index reduction adds after
+    // those) are not in the same places in both.
+    for (const dae::Parameter& parameter : d_.parameters) {
+      parameterSlot_.push_back(parameter.externalObject >= 0 ? -1 : static_cast<int>(numeric_.size()));
+      if (parameter.externalObject < 0) numeric_.push_back(static_cast<std::uint32_t>(parameterSlot_.size() - 1));
+    }
+  }
 
   GeneratedCode run() {
     layout();
@@ -269,7 +277,8 @@ class Generator {
   }
 
   // Parameters are numbered numeric ones first, then the external objects (Lower.cpp).
-  std::size_t numericParameters() const { return d_.parameters.size() - d_.externalObjects.size(); }
+  std::size_t numericParameters() const { return numeric_.size(); }
+  std::string parameterToken(std::uint32_t index) const { return "p[" + std::to_string(parameterSlot_[index]) + "]"; }
 
   // The constructors, once before the run in declaration order, and the destructors, last first
   // (Model.h). A constructor's numeric arguments are expressions of the parameters (flatten
@@ -351,7 +360,7 @@ class Generator {
         if (const int object = d_.parameters[n.index].externalObject; object >= 0) return "objects_[" + std::to_string(object) + "]";
         if (d_.parameters[n.index].isString)
           throw Unsupported{"the String parameter '" + d_.parameters[n.index].name + "' in an expression" + kStringsOnlyInConstructors};
-        return "p[" + std::to_string(n.index) + "]";
+        return parameterToken(n.index);
       case Op::Time: return "t";
       default: return "";
     }
@@ -381,7 +390,7 @@ class Generator {
     }
     const std::size_t count = numericParameters();
     for (std::size_t i = 0; i < count;) {
-      const std::string& name = d_.parameters[i].name;
+      const std::string& name = d_.parameters[numeric_[i]].name;
       const std::size_t bracket = name.rfind('[');
       auto array = bracket == std::string::npos ? arrays.end() : arrays.find(name.substr(0, bracket));
       std::size_t elements = 0;
@@ -391,7 +400,7 @@ class Generator {
         for (std::size_t k = i; k < count; ++k) {
           std::string expected = array->first + "[";
           for (std::size_t j = 0; j < index.size(); ++j) expected += (j ? "," : "") + std::to_string(index[j]);
-          if (d_.parameters[k].name != expected + "]") break;
+          if (d_.parameters[numeric_[k]].name != expected + "]") break;
           ++elements;
           std::size_t j = index.size();
           while (j > 0 && index[j - 1] == dims[j - 1]) index[--j] = 1;
@@ -510,7 +519,7 @@ class Generator {
       state[i] = 2;
       order.push_back(static_cast<int>(i));
     };
-    for (std::size_t i = 0; i < numericParameters(); ++i) {
+    for (std::uint32_t i : numeric_) {
       where_ = d_.parameters[i].span;
       visit(i);
     }
@@ -521,7 +530,8 @@ class Generator {
       const auto& parameter = d_.parameters[static_cast<std::size_t>(i)];
       if (parameter.isString) continue;  // its value went to the constructors that use it
       std::string value = parameter.binding == dae::kNoNode ? "0.0" : inlineExpression(parameter.binding);
-      rows.add({{"if (!overridden[" + std::to_string(i) + "]) p[" + std::to_string(i) + "] = " + value + ";"}, parameter.name});
+      const std::string slot = std::to_string(parameterSlot_[static_cast<std::size_t>(i)]);
+      rows.add({{"if (!overridden[" + slot + "]) p[" + slot + "] = " + value + ";"}, parameter.name});
     }
     rows.write(out, "    ");
     out << "  }\n";
@@ -1096,7 +1106,7 @@ class Generator {
         << "  const vmt::runtime::StateSetInfo* stateSets() const override {\n" << tables
         << "    static const vmt::runtime::StateSetInfo kSets[] = {\n";
     for (std::size_t k = 0; k < sets.size(); ++k) {
-      out << "      {" << sets[k].candidates.size() << ", " << sets[k].constraints.size() << ", " << sets[k].firstSelection << ", kSlots" << k
+      out << "      {" << sets[k].candidates.size() << ", " << sets[k].constraints.size() << ", " << parameterSlot_[sets[k].firstSelection] << ", kSlots" << k
           << ", kNames" << k << ", kOrders" << k << "},\n";
     }
     out << "    };\n    return kSets;\n  }\n";
@@ -1149,6 +1159,8 @@ class Generator {
   const std::function<std::string(const Span&)>& location_;
   mutable FunctionWriter functions_;  // the user functions the generated code calls
   std::vector<int> ySlot_, ypSlot_;
+  std::vector<int> parameterSlot_;      // per DAE parameter: its index in p[], or -1 for an external object
+  std::vector<std::uint32_t> numeric_;  // the DAE parameters in p[], in order
   struct Local {
     int node;
     NodeId solution;

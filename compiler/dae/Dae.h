@@ -47,7 +47,8 @@ struct Parameter {
 
 // A parameter or constant of an ExternalObject class (MLS 12.9.7), made once before the run by its
 // constructor and freed by its destructor at the end. In expressions it is its Parameter (known,
-// derivative 0); external objects are numbered after every numeric parameter.
+// derivative 0); external objects are numbered after the numeric parameters of the model (the
+// selections of dynamic state sets, added by index reduction, come after them).
 struct ExternalObject {
   std::string name;         // the flat name
   std::string type;         // the ExternalObject class; its functions are type + ".constructor" / ".destructor"

@@ -502,7 +502,11 @@ class Reducer {
     for (std::size_t i = 0; i < count; ++i) {
       for (std::size_t j = 0; j < n; ++j) {
         const bool selected = set.selection[i] == static_cast<int>(j);
-        dae_.parameters.push_back({prefix + ".A[" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "]", g.constant(selected ? 1 : 0), false, false, span});
+        dae::Parameter selection;
+        selection.name = prefix + ".A[" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "]";
+        selection.binding = g.constant(selected ? 1 : 0);
+        selection.span = span;
+        dae_.parameters.push_back(std::move(selection));
       }
     }
     for (std::size_t i = 0; i < count; ++i) {
