@@ -181,7 +181,7 @@ end ExternalObjectUse;
 //     r[0] = t16;  // der(x) = -ExternalObjectUse.lookup(t, x)
 //     return 0;
 //   }
-//   // No analytic Jacobian: no derivative is known for function 'ExternalObjectUse.lookup'.
+//   // No analytic Jacobian: no derivative is known for function 'ExternalObjectUse.lookup', and its body cannot be differentiated: it is an external function.
 //   const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }
 //   std::size_t outputCount() const override { return 2; }
 //   const OutputInfo* outputInfo() const override { return kOutputs; }
