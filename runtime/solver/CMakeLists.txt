@@ -9,6 +9,7 @@ find_package(CLI11 REQUIRED)
 
 add_library(vmtrt STATIC
   IdaSession.cpp
+  SerialVectorOperations.cpp
   DifferenceJacobian.cpp
   InitialSystem.cpp
   JacobianCheck.cpp

@@ -6,8 +6,8 @@
 // destructor (the RAII shape of sundials::Context), so an exception anywhere in the simulator
 // leaks nothing. checkIda() is the single place where a SUNDIALS return flag becomes an error:
 // it names the call, IDA's flag name and the last message IDA reported, which IdaSession captures
-// instead of letting SUNDIALS print it to stderr. The vectors get faster weighted RMS norms than
-// the packaged ones (IdaSession.cpp), which IDA's internal clones inherit.
+// instead of letting SUNDIALS print it to stderr. The vectors get faster operations than the
+// packaged ones (SerialVectorOperations.h), which IDA's internal clones inherit.
 #pragma once
 
 #include <ida/ida.h>
