@@ -231,7 +231,13 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
     // KLU needs at least one entry per column to factor: a Jacobian without entries is singular anyway.
     SUNMatrix matrix = SUNSparseMatrix(size, size, static_cast<sunindextype>(std::max<std::size_t>(1, nonZeros)), CSC_MAT,
                                        session_.context());
-    session_.attachLinearSolver(matrix, SUNLinSol_KLU(session_.y, matrix, session_.context()));
+    SUNLinearSolver klu = SUNLinSol_KLU(session_.y, matrix, session_.context());
+    // Without the block triangular form: IDA solves with the factors several times per
+    // factorization, and KLU's solve with BTF runs block by block, dividing by each pivot on the
+    // critical path. A chain-like Jacobian (the cascade) is N singleton blocks: its solve took
+    // 2.3 times as long with BTF (perf samples in klu_l_solve, docs/runtime.md).
+    if (klu != nullptr) SUNLinSol_KLUGetCommon(klu)->btf = 0;
+    session_.attachLinearSolver(matrix, klu);
     statistics.linearSolver = "KLU (" + std::to_string(nonZeros) + " nonzeros, " + jacobianKind + ")";
   }
   session_.check(IDASetJacFn(ida, analytic ? analyticJacobianCallback : jacobianCallback), "IDASetJacFn");
