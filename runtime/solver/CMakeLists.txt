@@ -10,6 +10,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(vmtrt STATIC
   IdaSession.cpp
+  SerialVectorOperations.cpp
   DifferenceJacobian.cpp
   InitialSystem.cpp
   JacobianCheck.cpp
