@@ -1,6 +1,7 @@
 #include "codegen/Functions.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "codegen/Builtins.h"
 #include "flat/Printer.h"
@@ -36,7 +37,7 @@ struct FunctionWriter::Scope {
   std::map<std::string, std::string> names;
 };
 
-FunctionWriter::FunctionWriter(const flat::FlatModel& model) {
+FunctionWriter::FunctionWriter(const flat::FlatModel& model) : packageDirectories_(model.packageDirectories) {
   for (const auto& f : model.functions) functions_.emplace(f.name, &f);
   for (const auto& object : model.externalObjects) {
     objectTypes_.insert(object.name);
@@ -216,13 +217,38 @@ void FunctionWriter::defineExternal(const flat::Function& f) {
   const std::string cCall = cName + "(" + arguments + ")";
   definitions_.push_back(signature + " {\n  " +
                          (f.outputs.empty() ? cCall : "return " + (result == "double" ? "static_cast<double>(" + cCall + ")" : cCall)) + ";\n}\n");
-  libraries(e.annotation);
-  libraries(f.annotation);
+  libraries(f, e.annotation);
+  libraries(f, f.annotation);
 }
 
-// annotation(Library = "m" | {"a", "b"}, LibraryDirectory = "file:///dir")
-void FunctionWriter::libraries(const ast::ModificationPtr& annotation) {
+// The directory a file:// or modelica:// URI names (MLS 13.5): modelica://A.B.C/d/e is
+// directory d/e of package A.B.C, i.e. A's root directory followed by B/C/d/e.
+std::string FunctionWriter::directoryOfUri(const std::string& uri) const {
+  if (uri.rfind("file://", 0) == 0) return uri.substr(7);
+  const std::string scheme = "modelica://";
+  if (uri.rfind(scheme, 0) != 0) throw UnsupportedFunction{"LibraryDirectory \"" + uri + "\" (file:// and modelica:// URIs only)"};
+  const std::string rest = uri.substr(scheme.size());
+  const std::string authority = rest.substr(0, rest.find('/'));
+  const std::string path = rest.size() > authority.size() ? rest.substr(authority.size()) : "";
+  const std::string top = authority.substr(0, authority.find('.'));
+  auto root = packageDirectories_.find(top);
+  if (root == packageDirectories_.end())
+    throw UnsupportedFunction{"LibraryDirectory \"" + uri + "\": the package '" + top + "' is not loaded"};
+  std::string directory = root->second;
+  for (std::size_t dot = authority.find('.'); dot != std::string::npos;) {
+    const std::size_t next = authority.find('.', dot + 1);
+    directory += "/" + authority.substr(dot + 1, next == std::string::npos ? std::string::npos : next - dot - 1);
+    dot = next;
+  }
+  return directory + path;
+}
+
+// annotation(Library = "m" | {"a", "b"}, LibraryDirectory = "file:///dir" | "modelica://P/dir").
+// Without a LibraryDirectory, MLS 12.9.4's default modelica://TOP/Resources/Library (TOP: the
+// function's top-level package), with the platform subdirectory linux64 first when it exists.
+void FunctionWriter::libraries(const flat::Function& f, const ast::ModificationPtr& annotation) {
   if (!annotation) return;
+  bool hasLibrary = false, hasDirectory = false;
   for (const auto& argument : annotation->arguments) {
     if (!argument.modification || !argument.modification->binding) continue;
     const Expr& value = *argument.modification->binding;
@@ -232,15 +258,28 @@ void FunctionWriter::libraries(const ast::ModificationPtr& annotation) {
     for (const auto& c : value.children)
       if (value.kind == ExprKind::Array && c->kind == ExprKind::String) texts.push_back(c->text);
     for (const auto& text : texts) {
-      std::string flag;
-      if (name == "Library") flag = "-l" + text;
-      if (name == "LibraryDirectory") {
-        if (text.rfind("file://", 0) != 0) throw UnsupportedFunction{"LibraryDirectory \"" + text + "\" (only file:// directories)"};
-        flag = "-L" + text.substr(7);
+      if (name == "Library") {
+        hasLibrary = true;
+        addLinkFlag("-l" + text);
       }
-      if (!flag.empty() && std::find(linkFlags_.begin(), linkFlags_.end(), flag) == linkFlags_.end()) linkFlags_.push_back(flag);
+      if (name == "LibraryDirectory") {
+        hasDirectory = true;
+        addLinkFlag("-L" + directoryOfUri(text));
+      }
     }
   }
+  if (!hasLibrary || hasDirectory) return;
+  const std::string top = f.name.substr(0, f.name.find('.'));
+  if (!packageDirectories_.count(top)) return;
+  const std::string directory = directoryOfUri("modelica://" + top + "/Resources/Library");
+  for (const std::string& candidate : {directory + "/linux64", directory}) {
+    std::error_code error;
+    if (std::filesystem::is_directory(candidate, error)) addLinkFlag("-L" + candidate);
+  }
+}
+
+void FunctionWriter::addLinkFlag(const std::string& flag) {
+  if (std::find(linkFlags_.begin(), linkFlags_.end(), flag) == linkFlags_.end()) linkFlags_.push_back(flag);
 }
 
 std::string FunctionWriter::expression(const Expr& e, const Scope& scope) {

@@ -56,7 +56,9 @@ class FunctionWriter {
   void wrapper(const flat::Function& f, std::size_t arity);
   std::string expression(const ast::Expr& e, const Scope& scope);
   void statements(const std::vector<ast::Statement>& list, const Scope& scope, const std::string& indent, std::string& out);
-  void libraries(const ast::ModificationPtr& annotation);
+  void libraries(const flat::Function& f, const ast::ModificationPtr& annotation);
+  std::string directoryOfUri(const std::string& uri) const;
+  void addLinkFlag(const std::string& flag);
 
   std::map<std::string, const flat::Function*> functions_;
   std::deque<flat::Function> objectFunctions_;  // constructors and destructors under their full names
@@ -66,6 +68,7 @@ class FunctionWriter {
   std::set<std::pair<std::string, std::size_t>> wrappers_;  // (function, arity) wrappers generated
   std::vector<std::string> declarations_, definitions_;
   std::vector<std::string> linkFlags_;
+  const std::map<std::string, std::string>& packageDirectories_;
 };
 
 }  // namespace vmt::codegen

@@ -47,6 +47,13 @@ std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::Source
   if (!top || sink.hasErrors()) return std::nullopt;
   vmt::flat::FlatModel model = vmt::flatten::flatten(instantiator, *top, options.model);
   if (sink.hasErrors()) return std::nullopt;
+  for (const std::string& name : loader.topLevelNames()) {
+    const vmt::ast::ClassDef* cls = loader.findTopLevel(name);
+    if (!cls || !cls->span.valid()) continue;
+    const std::filesystem::path file = sources.file(cls->span.file).path;
+    // Name/package.mo or Name.mo: either way the directory that holds it is the package's root.
+    model.packageDirectories[name] = file.parent_path().string();
+  }
   counts = vmt::flat::checkModel(model, sink);
   if (sink.hasErrors()) return std::nullopt;
   if (functionDerivatives) vmt::differentiate::addFunctionDerivatives(model);

@@ -7,6 +7,7 @@
 // Equations reuse the AST node types with every name resolved, and keep their source spans.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -77,6 +78,9 @@ struct ExternalObjectType {
 
 struct FlatModel {
   std::string name;
+  // Per top-level class loaded: the directory that modelica://Name/ refers to (MLS 13.5), its
+  // package directory or the directory of its file. Filled by the driver from the loader.
+  std::map<std::string, std::string> packageDirectories;
   std::string description;
   std::vector<EnumerationType> enumerations;
   std::vector<ExternalObjectType> externalObjects;

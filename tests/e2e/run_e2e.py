@@ -155,6 +155,36 @@ def function_bodies(vmtc, tmp):
     return len(rows)
 
 
+def linked_library(vmtc, tmp):
+    # External C libraries found through the package's Resources (MLS 12.9.4): the default
+    # modelica://LinkedMath/Resources/Library/linux64 and an explicit modelica:// LibraryDirectory.
+    # The libraries are built here from Resources/Source into a copy of the package. Reference:
+    # y = cbrt(t + 1), and x' = -2x from x(0) = 1 gives x = exp(-2t).
+    import shutil
+    package = os.path.join(tmp, "LinkedMath")
+    shutil.copytree(os.path.join(HERE, "LinkedMath"), package)
+    for source, directory in (("linkedmath", "Library/linux64"), ("linkedmathextra", "Extra")):
+        target = os.path.join(package, "Resources", directory)
+        os.makedirs(target)
+        objectFile = os.path.join(tmp, source + ".o")
+        subprocess.run(["cc", "-c", "-O2", "-fPIC", os.path.join(package, "Resources", "Source", source + ".c"), "-o", objectFile], check=True)
+        subprocess.run(["ar", "rcs", os.path.join(target, "lib" + source + ".a"), objectFile], check=True)
+    result = os.path.join(tmp, "linked.csv")
+    run = subprocess.run([vmtc, "simulate", os.path.join(package, "package.mo"), "-m", "LinkedMath.Use", "-r", result, "--quiet"],
+                         capture_output=True, text=True, timeout=600)
+    if run.returncode != 0:
+        sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
+    with open(result) as f:
+        rows = list(csv.reader(f))
+    names = rows[0]
+    rows = [dict(zip(names, map(float, r))) for r in rows[1:]]
+    for r in rows:
+        t = r["time"]
+        check(f"y({t})", r["y"], (t + 1) ** (1 / 3), 1e-12)
+        check(f"x({t})", r["x"], math.exp(-2 * t), 1e-7)
+    return len(rows)
+
+
 def robertson(vmtc, tmp):
     # Reference: SUNDIALS examples/ida/serial/idaRoberts_dns.out (y at t = 0.4, 4, 40, 400), printed
     # there to 5 significant digits; compared to 0.2 % (the example runs at rtol 1e-4).
@@ -550,7 +580,7 @@ def machining_slot(vmtc, tmp):
     return len(rows)
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "function_bodies": function_bodies, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "function_bodies": function_bodies, "linked_library": linked_library, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,

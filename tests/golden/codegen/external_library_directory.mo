@@ -1,10 +1,10 @@
 // vmtc: --dump=cpp -m ExternalLibraryDirectory
-// LibraryDirectory URIs other than file:// are not resolved yet.
+// A modelica:// LibraryDirectory naming a package that is not loaded cannot be resolved (MLS 13.5).
 model ExternalLibraryDirectory
   function cosine
     input Real u;
     output Real y;
-  external "C" y = cos(u) annotation(Library = "m", LibraryDirectory = "modelica://ExternalLibraryDirectory/Resources/Library");
+  external "C" y = cos(u) annotation(Library = "m", LibraryDirectory = "modelica://Missing/Resources/Library");
   end cosine;
   Real x(start = 0, fixed = true);
 equation
@@ -12,7 +12,7 @@ equation
 end ExternalLibraryDirectory;
 
 // Result:
-// codegen/external_library_directory.mo:11:3: error[U002]: not supported by code generation yet: LibraryDirectory "modelica://ExternalLibraryDirectory/Resources/Library" (only file:// directories)
+// codegen/external_library_directory.mo:11:3: error[U002]: not supported by code generation yet: LibraryDirectory "modelica://Missing/Resources/Library": the package 'Missing' is not loaded
 //  11 |   der(x) = cosine(time);
 //     |   ^~~~~~~~~~~~~~~~~~~~~
 // help: the model flattens and passes structural analysis (vmtc check); simulation of this feature comes later
