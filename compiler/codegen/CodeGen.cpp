@@ -1081,6 +1081,8 @@ class Generator {
   }
 
 
+  static constexpr double kDummyPreference = 10;
+
   // Dynamic state sets: their tables, the constraints' Jacobian with respect to the candidate
   // derivatives (partial derivatives of the residuals, the explicit unknowns read from w), and
   // the candidates' values.
@@ -1093,21 +1095,24 @@ class Generator {
       tables += "    static constexpr std::size_t kSlots" + std::to_string(k) + "[] = {";
       for (std::size_t i = 0; i < set.states.size(); ++i)
         tables += (i ? ", " : "") + std::to_string(ySlot_[static_cast<std::size_t>(r_.node(set.states[i], 0))]);
-      std::string names, orders;
+      std::string names, weights;
       for (std::size_t j = 0; j < set.candidates.size(); ++j) {
         const auto& x = r_.nodes[static_cast<std::size_t>(r_.nodes[static_cast<std::size_t>(set.candidates[j])].integral)];
         names += (j ? ", " : "") + quoted(d_.variableName(x.variable, x.order));
-        orders += (j ? ", " : "") + std::to_string(x.order);
+        // The static choice's preferences (index_reduce): derivatives and stateSelect = avoid
+        // rather dummies, each by a factor of 10 in the pivoting.
+        const bool avoid = d_.variables[x.variable].stateSelect == dae::StateSelect::Avoid;
+        weights += (j ? ", " : "") + literal((x.order > 0 ? kDummyPreference : 1.0) * (avoid ? kDummyPreference : 1.0));
       }
-      tables += "};\n    static const char* const kNames" + std::to_string(k) + "[] = {" + names + "};\n    static constexpr int kOrders" +
-                std::to_string(k) + "[] = {" + orders + "};\n";
+      tables += "};\n    static const char* const kNames" + std::to_string(k) + "[] = {" + names + "};\n    static constexpr double kWeights" +
+                std::to_string(k) + "[] = {" + weights + "};\n";
     }
     out << "  std::size_t stateSetCount() const override { return " << sets.size() << "; }\n"
         << "  const vmt::runtime::StateSetInfo* stateSets() const override {\n" << tables
         << "    static const vmt::runtime::StateSetInfo kSets[] = {\n";
     for (std::size_t k = 0; k < sets.size(); ++k) {
       out << "      {" << sets[k].candidates.size() << ", " << sets[k].constraints.size() << ", " << parameterSlot_[sets[k].firstSelection] << ", kSlots" << k
-          << ", kNames" << k << ", kOrders" << k << "},\n";
+          << ", kNames" << k << ", kWeights" << k << "},\n";
     }
     out << "    };\n    return kSets;\n  }\n";
     auto method = [&](const std::string& signature, auto&& assignmentsOf) {

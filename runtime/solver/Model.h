@@ -34,7 +34,9 @@ struct StateSetInfo {
   std::size_t firstSelection;      // parameter index of A[0][0]; A is (n - m) x n, row-major
   const std::size_t* stateSlots;   // n - m: the y (and yp) index of each s
   const char* const* candidateNames;  // n: the names of the x
-  const int* candidateOrders;      // n: the derivative order of each x (0: a declared variable)
+  // n: how much more each der(x) should be a dummy than a state, from the compiler: 1 for a
+  // declared variable, more for derivatives (der(x) beside v in der(x) = v) and stateSelect = avoid.
+  const double* candidateWeights;
 };
 
 struct ParameterInfo {

@@ -25,12 +25,12 @@ double dummyDeterminant(const Matrix& jacobian, const std::vector<std::size_t>& 
 
 }  // namespace
 
-std::vector<std::size_t> chooseStates(const double* values, const int* orders, std::size_t constraints, std::size_t candidates,
+std::vector<std::size_t> chooseStates(const double* values, const double* weights, std::size_t constraints, std::size_t candidates,
                                       const std::vector<std::size_t>& current) {
   Matrix jacobian = Eigen::Map<const Matrix>(values, static_cast<Eigen::Index>(constraints), static_cast<Eigen::Index>(candidates));
   if (!jacobian.allFinite()) return current;
   for (std::size_t j = 0; j < candidates; ++j) {
-    if (orders[j] > 0) jacobian.col(static_cast<Eigen::Index>(j)) *= StateSelection::kDerivativeWeight;
+    jacobian.col(static_cast<Eigen::Index>(j)) *= weights[j];
   }
   const Eigen::FullPivLU<Matrix> lu(jacobian);
   if (lu.rank() < static_cast<Eigen::Index>(constraints)) return current;  // singular: no better choice to make
@@ -74,7 +74,7 @@ bool StateSelection::update(double t, double* y, double* yp, double* p) {
     }
     std::sort(selected.begin(), selected.end());
     model_.stateSetJacobian(k, t, y, yp, p, jacobian_.data());
-    std::vector<std::size_t> chosen = chooseStates(jacobian_.data(), set.candidateOrders, set.constraints, set.candidates, selected);
+    std::vector<std::size_t> chosen = chooseStates(jacobian_.data(), set.candidateWeights, set.constraints, set.candidates, selected);
     if (chosen == selected && selected.size() == states) continue;
     model_.stateSetCandidates(k, t, y, yp, p, values_.data(), derivatives_.data());
     for (std::size_t i = 0; i < states; ++i) {

@@ -6,10 +6,10 @@
 // is well-conditioned. The steps, after every solver step and once before the start:
 //   1. evaluate J at the current point;
 //   2. pivot it (LU with complete pivoting): its m pivot columns are the best dummy derivatives,
-//      the other n - m candidates the best states. The columns of candidates that are
-//      derivatives themselves (der(x) beside v in der(x) = v) count kDerivativeWeight times
-//      more, so that, as in the compiler's static choice, the declared variables stay states
-//      (their start values are the user's) unless that is much worse;
+//      the other n - m candidates the best states. Each column counts as much as its candidate's
+//      weight (StateSetInfo::candidateWeights), so that, as in the compiler's static choice,
+//      declared variables stay states (their start values are the user's) and stateSelect =
+//      avoid is honoured unless that is much worse;
 //   3. keep the current selection unless |det J[:, current dummies]| has fallen below
 //      kSwitchRatio times |det J[:, best dummies]| (the hysteresis that stops chattering);
 //   4. on a switch, write the new A into the parameters and set s = A x, der(s) = A der(x) from
@@ -39,7 +39,6 @@ class StateSelection {
   // over 10 s (32 switches either way): r = 0.1 gives a largest error in x of 1.5e-4, 0.3 3.0e-5,
   // 0.5 1.5e-5, 0.9 3.9e-5 (more restarts).
   static constexpr double kSwitchRatio = 0.5;
-  static constexpr double kDerivativeWeight = 10;
 
  private:
   const Model& model_;
@@ -48,10 +47,10 @@ class StateSelection {
   long switches_ = 0;
 };
 
-// Steps 2-3 for one set, exposed for tests: given J (m x n, row-major), the candidates' derivative
-// orders and the currently selected columns, the columns to select (the current ones when they
+// Steps 2-3 for one set, exposed for tests: given J (m x n, row-major), the candidates' weights
+// and the currently selected columns, the columns to select (the current ones when they
 // are good enough or J is singular).
-std::vector<std::size_t> chooseStates(const double* jacobian, const int* orders, std::size_t constraints, std::size_t candidates,
+std::vector<std::size_t> chooseStates(const double* jacobian, const double* weights, std::size_t constraints, std::size_t candidates,
                                       const std::vector<std::size_t>& current);
 
 }  // namespace vmt::runtime
