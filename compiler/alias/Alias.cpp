@@ -207,11 +207,13 @@ AliasResult eliminateAliases(dae::Dae& dae, DiagnosticSink& sink) {
       dae::Variable& d = dae.variables[v];
       if (d.fixed && d.start != kNoNode) {
         NodeId start = negated ? g.neg(d.start) : d.start;
-        if (fixedStart && fixedValue != start) {
-          const Node &x = g.node(fixedValue), &y = g.node(start);
+        // Start values are parameters x.start bound to the attributes (dae/Lower): compare those.
+        const NodeId value = dae.startValue(start), firstValue = fixedStart ? dae.startValue(fixedValue) : kNoNode;
+        if (fixedStart && firstValue != value) {
+          const Node &x = g.node(firstValue), &y = g.node(value);
           if (x.op == Op::Constant && y.op == Op::Constant) {
             sink.error("A001", d.span, "'" + d.name + "' and '" + fixedStart->name + "' are the same variable (connected or equated) but have different fixed start values (" +
-                       dae.toString(start) + " and " + dae.toString(fixedValue) + ")",
+                       dae.toString(value) + " and " + dae.toString(firstValue) + ")",
                        "'" + fixedStart->name + "' is declared at " + location(fixedStart->span) + "; keep fixed = true on one of them only");
           }
         } else if (!fixedStart) {

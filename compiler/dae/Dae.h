@@ -42,6 +42,7 @@ struct Parameter {
   bool input = false;  // a top-level input: known, but changes with time
   int externalObject = -1;  // an index into Dae::externalObjects: a handle, not a number
   bool isString = false;    // a String: its value is known only as a constructor argument
+  bool isStart = false;     // the start value of a variable, "x.start" (bound to the attribute)
   Span span;
 };
 
@@ -114,6 +115,9 @@ struct Dae {
 
   std::string variableName(std::uint32_t index, std::uint32_t order) const;
   std::string toString(NodeId id) const;
+  // What a start value x.start (possibly negated, after alias elimination) is bound to: the
+  // attribute's expression; any other node as it is. For messages and comparisons.
+  NodeId startValue(NodeId id);
 };
 
 }  // namespace vmt::dae

@@ -24,6 +24,13 @@ std::string Dae::variableName(std::uint32_t index, std::uint32_t order) const {
   return name;
 }
 
+NodeId Dae::startValue(NodeId id) {
+  const bool negative = graph.node(id).op == symbolic::Op::Neg;
+  const symbolic::Node& n = graph.node(negative ? graph.node(id).args[0] : id);
+  if (n.op != symbolic::Op::Parameter || !parameters[n.index].isStart) return id;
+  return negative ? graph.neg(parameters[n.index].binding) : parameters[n.index].binding;
+}
+
 std::string Dae::toString(NodeId id) const {
   return graph.toString(id, [this](std::uint32_t v, std::uint32_t order) { return variableName(v, order); },
                         [this](std::uint32_t p) { return parameters.at(p).name; });
@@ -215,6 +222,19 @@ class Lowerer {
     return std::nullopt;
   }
 
+  // A start value is a parameter of its own, "x.start", bound to the attribute's expression, so
+  // that a run can change it (-p x.start=...) without recompiling, and expressions of other
+  // parameters follow their overrides.
+  NodeId startParameter(const std::string& variable, NodeId value, const Span& span) {
+    Parameter start;
+    start.name = variable + ".start";
+    start.binding = value;
+    start.isStart = true;
+    start.span = span;
+    dae_.parameters.push_back(std::move(start));
+    return dae_.graph.parameter(static_cast<std::uint32_t>(dae_.parameters.size() - 1));
+  }
+
   void attributes(const flat::Variable& v, bool parameters) {
     const Scalars& scalars = scalarsOf(v);
     if (scalars.parameter != parameters || isExternalObject(v)) return;
@@ -228,7 +248,7 @@ class Lowerer {
         return;
       }
       Variable& d = dae_.variables[scalar++];
-      if (const flat::Attribute* a = v.attribute("start")) d.start = elementOf(*a);
+      if (const flat::Attribute* a = v.attribute("start")) d.start = startParameter(d.name, elementOf(*a), a->value->span);
       if (const flat::Attribute* a = v.attribute("nominal")) d.nominal = elementOf(*a);
       if (const flat::Attribute* a = v.attribute("fixed")) {
         auto fixed = constantValue(elementOf(*a));

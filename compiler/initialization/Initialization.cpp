@@ -45,7 +45,7 @@ class Analysis {
       int u = r_.node(v, 0);
       if (u < 0 || known_[static_cast<std::size_t>(u)]) continue;  // discrete: its start is its value before the first event
       add(InitialCondition::Kind::FixedStart, d_.graph.sub(d_.graph.variable(v), var.start), var.span,
-          var.name + " = " + d_.toString(var.start) + " (fixed start value)");
+          var.name + " = " + d_.toString(d_.startValue(var.start)) + " (fixed start value)");
       result_.conditions.back().variable = d_.graph.variable(v);
       result_.conditions.back().start = var.start;
     }
@@ -135,7 +135,7 @@ class Analysis {
       const dae::Variable& var = d_.variables[node.variable];
       NodeId start = node.order == 0 && var.start != dae::kNoNode ? var.start : d_.graph.constant(0);
       InitialCondition c{InitialCondition::Kind::StateStart, d_.graph.sub(d_.graph.variable(node.variable, node.order), start), var.span,
-                         d_.variableName(node.variable, node.order) + " = " + d_.toString(start) + " (start value)"};
+                         d_.variableName(node.variable, node.order) + " = " + d_.toString(d_.startValue(start)) + " (start value)"};
       if (d_.graph.isParametric(start)) {
         c.state = static_cast<int>(u);
         c.value = start;

@@ -243,15 +243,14 @@ def fast_axis_move(vmtc, tmp):
     return len(data)
 
 
-def bouncing_ball(vmtc, tmp):
+def check_bouncing_ball(rows, h0):
     # Reference: free fall between impacts, h(t) = v_k (t - t_k) - g/2 (t - t_k)^2 after impact k at
     # t_k with rebound speed v_k = e^k sqrt(2 g h0); t_1 = sqrt(2 h0 / g), t_(k+1) = t_k + 2 v_k / g.
-    g, e, h0 = 9.81, 0.8, 1.0
+    g, e = 9.81, 0.8
     impacts, speeds = [math.sqrt(2 * h0 / g)], [e * math.sqrt(2 * g * h0)]
-    while impacts[-1] < 3:
+    while impacts[-1] < 3 and len(impacts) < 100:  # for h0 < g/18 = 0.55 they accumulate (Zeno) before t = 3
         impacts.append(impacts[-1] + 2 * speeds[-1] / g)
         speeds.append(speeds[-1] * e)
-    rows = simulate(vmtc, "BouncingBall", os.path.join(tmp, "ball.csv"))
     seen = []
     for r in rows:
         t = r["time"]
@@ -261,14 +260,33 @@ def bouncing_ball(vmtc, tmp):
         else:
             tau = t - impacts[k - 1]
             expected = speeds[k - 1] * tau - g / 2 * tau ** 2
-        check(f"h({t})", r["h"], expected, 1e-6)
+        check(f"h0 = {h0}: h({t})", r["h"], expected, 1e-6)
         if r["impacts"] > len(seen):
             seen.append(t)
     if len(seen) != sum(1 for ti in impacts if ti <= 3):
         sys.exit(f"{len(seen)} impacts in the results, the reference has {sum(1 for ti in impacts if ti <= 3)}")
     for k, (t, ti) in enumerate(zip(seen, impacts)):
-        check(f"impact {k + 1} time", t, ti, 1e-7)
+        check(f"h0 = {h0}: impact {k + 1} time", t, ti, 1e-7)
     return len(rows)
+
+
+def bouncing_ball(vmtc, tmp):
+    return check_bouncing_ball(simulate(vmtc, "BouncingBall", os.path.join(tmp, "ball.csv")), 1.0)
+
+
+def start_override(vmtc, tmp):
+    # Start values and parameters change at run time without recompiling (issue #4): the ball of
+    # BouncingBall.mo (h.start = h0) dropped from h.start = 2 and from h0 = 0.8 (the start follows
+    # its parameter), against the same analytic impacts; the build cache holds one executable.
+    cache = os.path.join(tmp, "cache")
+    os.environ["VMT_CACHE_DIR"] = cache
+    count = check_bouncing_ball(simulate(vmtc, "BouncingBall", os.path.join(tmp, "ball.csv")), 1.0)
+    built = sorted(os.listdir(cache))
+    count += check_bouncing_ball(simulate(vmtc, "BouncingBall", os.path.join(tmp, "ball2.csv"), "-p", "h.start=2"), 2.0)
+    count += check_bouncing_ball(simulate(vmtc, "BouncingBall", os.path.join(tmp, "ball08.csv"), "-p", "h0=0.8"), 0.8)
+    if sorted(os.listdir(cache)) != built:
+        sys.exit(f"the runs with -p rebuilt the model: {built} -> {sorted(os.listdir(cache))}")
+    return count
 
 
 def robertson_roots(vmtc, tmp):
@@ -581,7 +599,7 @@ def machining_slot(vmtc, tmp):
 
 
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "function_bodies": function_bodies, "linked_library": linked_library, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
-         "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
+         "bouncing_ball": bouncing_ball, "start_override": start_override, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
          "user_functions": user_functions, "function_derivatives": function_derivatives,

@@ -35,6 +35,9 @@ end BouncingBall;
 //
 // const vmt::runtime::NameBlock kParameterNames[] = {
 //     {"e", "", "", 0, {}},
+//     {"h.start", "", "", 0, {}},
+//     {"v.start", "", "", 0, {}},
+//     {"impacts.start", "", "", 0, {}},
 // };
 //
 // const OutputInfo kOutputs[] = {
@@ -59,13 +62,16 @@ end BouncingBall;
 //     e.tolerance = 1e-06;
 //     return e;
 //   }
-//   std::size_t parameterCount() const override { return 1; }
+//   std::size_t parameterCount() const override { return 4; }
 //   const ParameterInfo* parameterInfo() const override {
 //     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
 //     return table.parameters();
 //   }
 //   void parameters(double* p, const bool* overridden) const override {
 //     if (!overridden[0]) p[0] = 0.8;  // e
+//     if (!overridden[1]) p[1] = 1.0;  // h.start
+//     if (!overridden[2]) p[2] = 0.0;  // v.start
+//     if (!overridden[3]) p[3] = 0.0;  // impacts.start
 //   }
 //   std::size_t size() const override { return 2; }
 //   bool suppressAlgebraicErrors() const override { return false; }
@@ -75,8 +81,8 @@ end BouncingBall;
 //   }
 //   void startValues(const double* p, double* y, double* yp) const override {
 //     (void)p;
-//     y[0] = 1.0;  // h
-//     y[1] = 0.0;  // v
+//     y[0] = p[1];  // h
+//     y[1] = p[2];  // v
 //     for (std::size_t i = 0; i < 2; ++i) yp[i] = 0.0;
 //   }
 //   std::size_t initialConditionCount() const override { return 0; }
@@ -91,7 +97,7 @@ end BouncingBall;
 //   }
 //   void initializeDiscrete(const double* p) const override {
 //     (void)p;
-//     d_[0] = 0.0;  // impacts
+//     d_[0] = p[3];  // impacts
 //     for (double& z : z_) z = 0.0;
 //     for (double& c : c_) c = 0.0;
 //   }
@@ -144,14 +150,14 @@ end BouncingBall;
 //       double* w = work_;
 //       locals(t, y, yp, p, w);
 //       if (fired[0] == 0) {
-//         const double t18 = 1.0 + d_[0];
-//         next[0] = t18;  // impacts
+//         const double t21 = 1.0 + d_[0];
+//         next[0] = t21;  // impacts
 //       }
 //       if (fired[0] == 0) {
-//         const double t13 = y[1];
-//         const double t14 = p[0] * t13;
-//         const double t15 = -t14;
-//         const double reinit0 = t15;  // reinit(v, ...)
+//         const double t16 = y[1];
+//         const double t17 = p[0] * t16;
+//         const double t18 = -t17;
+//         const double reinit0 = t18;  // reinit(v, ...)
 //         y[1] = reinit0;
 //         changed = true;
 //       }
@@ -178,10 +184,10 @@ end BouncingBall;
 //   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t6 = yp[0] - y[1];
-//     r[0] = t6;  // der(h) = v
-//     const double t10 = yp[1] - (-9.81);
-//     r[1] = t10;  // der(v) = -9.81
+//     const double t9 = yp[0] - y[1];
+//     r[0] = t9;  // der(h) = v
+//     const double t13 = yp[1] - (-9.81);
+//     r[1] = t13;  // der(v) = -9.81
 //     return 0;
 //   }
 //   bool hasJacobian() const override { return true; }

@@ -41,6 +41,10 @@ end DerivativeUnsupported;
 // using vmt::runtime::OutputInfo;
 // using vmt::runtime::ParameterInfo;
 //
+// const vmt::runtime::NameBlock kParameterNames[] = {
+//     {"x.start", "", "", 0, {}},
+// };
+//
 // const OutputInfo kOutputs[] = {
 //     {"x", "", "", -1, false},
 // };
@@ -69,13 +73,13 @@ end DerivativeUnsupported;
 //     e.tolerance = 1e-06;
 //     return e;
 //   }
-//   std::size_t parameterCount() const override { return 0; }
+//   std::size_t parameterCount() const override { return 1; }
 //   const ParameterInfo* parameterInfo() const override {
-//     return nullptr;
+//     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
+//     return table.parameters();
 //   }
 //   void parameters(double* p, const bool* overridden) const override {
-//     (void)p;
-//     (void)overridden;
+//     if (!overridden[0]) p[0] = 1.0;  // x.start
 //   }
 //   std::size_t size() const override { return 1; }
 //   bool suppressAlgebraicErrors() const override { return false; }
@@ -84,7 +88,7 @@ end DerivativeUnsupported;
 //   }
 //   void startValues(const double* p, double* y, double* yp) const override {
 //     (void)p;
-//     y[0] = 1.0;  // x
+//     y[0] = p[0];  // x
 //     for (std::size_t i = 0; i < 1; ++i) yp[i] = 0.0;
 //   }
 //   std::size_t initialConditionCount() const override { return 0; }
@@ -133,9 +137,9 @@ end DerivativeUnsupported;
 //   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t2 = fn_DerivativeUnsupported_df(y[0]);
-//     const double t5 = t2 + yp[0];
-//     r[0] = t5;  // der(x) = -DerivativeUnsupported.f(x)
+//     const double t3 = fn_DerivativeUnsupported_df(y[0]);
+//     const double t6 = t3 + yp[0];
+//     r[0] = t6;  // der(x) = -DerivativeUnsupported.f(x)
 //     return 0;
 //   }
 //   // No analytic Jacobian: this statement in function 'DerivativeUnsupported.fder' (a call).

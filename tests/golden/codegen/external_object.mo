@@ -54,6 +54,7 @@ end ExternalObjectUse;
 // const vmt::runtime::NameBlock kParameterNames[] = {
 //     {"file", "", "", 0, {}},
 //     {"gain", "", "", 0, {}},
+//     {"x.start", "", "", 0, {}},
 // };
 //
 // const OutputInfo kOutputs[] = {
@@ -96,13 +97,14 @@ end ExternalObjectUse;
 //     e.tolerance = 1e-06;
 //     return e;
 //   }
-//   std::size_t parameterCount() const override { return 2; }
+//   std::size_t parameterCount() const override { return 3; }
 //   const ParameterInfo* parameterInfo() const override {
 //     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
 //     return table.parameters();
 //   }
 //   void parameters(double* p, const bool* overridden) const override {
 //     if (!overridden[1]) p[1] = 2.0;  // gain
+//     if (!overridden[2]) p[2] = 1.0;  // x.start
 //   }
 //   std::size_t externalObjectCount() const override { return 2; }
 //   void constructExternalObjects(const double* p) const override {
@@ -127,7 +129,7 @@ end ExternalObjectUse;
 //   }
 //   void startValues(const double* p, double* y, double* yp) const override {
 //     (void)p;
-//     y[0] = 1.0;  // x
+//     y[0] = p[2];  // x
 //     for (std::size_t i = 0; i < 1; ++i) yp[i] = 0.0;
 //   }
 //   std::size_t initialConditionCount() const override { return 0; }
@@ -176,9 +178,9 @@ end ExternalObjectUse;
 //   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t13 = fn_ExternalObjectUse_dlookup(objects_[0], y[0]);
-//     const double t16 = t13 + yp[0];
-//     r[0] = t16;  // der(x) = -ExternalObjectUse.lookup(t, x)
+//     const double t14 = fn_ExternalObjectUse_dlookup(objects_[0], y[0]);
+//     const double t17 = t14 + yp[0];
+//     r[0] = t17;  // der(x) = -ExternalObjectUse.lookup(t, x)
 //     return 0;
 //   }
 //   // No analytic Jacobian: no derivative is known for function 'ExternalObjectUse.lookup', and its body cannot be differentiated: it is an external function.
@@ -196,8 +198,8 @@ end ExternalObjectUse;
 //   // The explicitly solved unknowns, in BLT order.
 //   void locals(double t, const double* y, const double* yp, const double* p, double* w) const {
 //     (void)t; (void)y; (void)yp; (void)p; (void)w;
-//     const double t9 = fn_ExternalObjectUse_dlookup(objects_[1], t);
-//     w[0] = t9;  // y from y = ExternalObjectUse.lookup(u, time)
+//     const double t10 = fn_ExternalObjectUse_dlookup(objects_[1], t);
+//     w[0] = t10;  // y from y = ExternalObjectUse.lookup(u, time)
 //   }
 //   mutable double work_[1] = {};
 //   mutable double d_[1] = {};

@@ -42,6 +42,10 @@ end Functions;
 // using vmt::runtime::OutputInfo;
 // using vmt::runtime::ParameterInfo;
 //
+// const vmt::runtime::NameBlock kParameterNames[] = {
+//     {"x.start", "", "", 0, {}},
+// };
+//
 // const OutputInfo kOutputs[] = {
 //     {"x", "", "", -1, false},
 // };
@@ -92,13 +96,13 @@ end Functions;
 //     e.tolerance = 1e-06;
 //     return e;
 //   }
-//   std::size_t parameterCount() const override { return 0; }
+//   std::size_t parameterCount() const override { return 1; }
 //   const ParameterInfo* parameterInfo() const override {
-//     return nullptr;
+//     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
+//     return table.parameters();
 //   }
 //   void parameters(double* p, const bool* overridden) const override {
-//     (void)p;
-//     (void)overridden;
+//     if (!overridden[0]) p[0] = 1.0;  // x.start
 //   }
 //   std::size_t size() const override { return 1; }
 //   bool suppressAlgebraicErrors() const override { return false; }
@@ -107,7 +111,7 @@ end Functions;
 //   }
 //   void startValues(const double* p, double* y, double* yp) const override {
 //     (void)p;
-//     y[0] = 1.0;  // x
+//     y[0] = p[0];  // x
 //     for (std::size_t i = 0; i < 1; ++i) yp[i] = 0.0;
 //   }
 //   std::size_t initialConditionCount() const override { return 0; }
@@ -156,11 +160,11 @@ end Functions;
 //   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t2 = fn_Functions_dscaled_w1(t);
-//     const double t3 = fn_Functions_dcosine(t);
-//     const double t4 = t2 + t3;
-//     const double t7 = yp[0] - t4;
-//     r[0] = t7;  // der(x) = Functions.scaled(time) + Functions.cosine(time)
+//     const double t3 = fn_Functions_dscaled_w1(t);
+//     const double t4 = fn_Functions_dcosine(t);
+//     const double t5 = t3 + t4;
+//     const double t8 = yp[0] - t5;
+//     r[0] = t8;  // der(x) = Functions.scaled(time) + Functions.cosine(time)
 //     return 0;
 //   }
 //   bool hasJacobian() const override { return true; }

@@ -27,6 +27,10 @@ end IfEvent;
 // using vmt::runtime::OutputInfo;
 // using vmt::runtime::ParameterInfo;
 //
+// const vmt::runtime::NameBlock kParameterNames[] = {
+//     {"x.start", "", "", 0, {}},
+// };
+//
 // const OutputInfo kOutputs[] = {
 //     {"x", "", "", -1, false},
 //     {"y", "", "", -1, false},
@@ -47,13 +51,13 @@ end IfEvent;
 //     e.tolerance = 1e-06;
 //     return e;
 //   }
-//   std::size_t parameterCount() const override { return 0; }
+//   std::size_t parameterCount() const override { return 1; }
 //   const ParameterInfo* parameterInfo() const override {
-//     return nullptr;
+//     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
+//     return table.parameters();
 //   }
 //   void parameters(double* p, const bool* overridden) const override {
-//     (void)p;
-//     (void)overridden;
+//     if (!overridden[0]) p[0] = 0.0;  // x.start
 //   }
 //   std::size_t size() const override { return 1; }
 //   bool suppressAlgebraicErrors() const override { return false; }
@@ -62,7 +66,7 @@ end IfEvent;
 //   }
 //   void startValues(const double* p, double* y, double* yp) const override {
 //     (void)p;
-//     y[0] = 0.0;  // x
+//     y[0] = p[0];  // x
 //     for (std::size_t i = 0; i < 1; ++i) yp[i] = 0.0;
 //   }
 //   std::size_t initialConditionCount() const override { return 0; }
@@ -147,9 +151,9 @@ end IfEvent;
 //   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t4 = (z_[0] != 0.0) ? 1.0 : 0.0;
-//     const double t6 = yp[0] - t4;
-//     r[0] = t6;  // der(x) = if x < 1 then 1 else 0
+//     const double t5 = (z_[0] != 0.0) ? 1.0 : 0.0;
+//     const double t7 = yp[0] - t5;
+//     r[0] = t7;  // der(x) = if x < 1 then 1 else 0
 //     return 0;
 //   }
 //   bool hasJacobian() const override { return true; }
@@ -191,10 +195,10 @@ end IfEvent;
 //   // The explicitly solved unknowns, in BLT order.
 //   void locals(double t, const double* y, const double* yp, const double* p, double* w) const {
 //     (void)t; (void)y; (void)yp; (void)p; (void)w;
-//     const double t8 = (y[0] > 0.5 ? 1.0 : 0.0);
-//     const double t9 = (t8 != 0.0) ? y[0] : 0.0;
-//     const double t10 = t9;
-//     w[0] = t10;  // y from y = noEvent(if x > 0.5 then x else 0)
+//     const double t9 = (y[0] > 0.5 ? 1.0 : 0.0);
+//     const double t10 = (t9 != 0.0) ? y[0] : 0.0;
+//     const double t11 = t10;
+//     w[0] = t11;  // y from y = noEvent(if x > 0.5 then x else 0)
 //   }
 //   mutable double work_[1] = {};
 //   mutable double d_[1] = {};

@@ -38,6 +38,12 @@ end RolledLoops;
 // const vmt::runtime::NameBlock kParameterNames[] = {
 //     {"n", "", "", 0, {}},
 //     {"a", "", "", 1, {6}},
+//     {"x[1].start", "", "", 0, {}},
+//     {"x[2].start", "", "", 0, {}},
+//     {"x[3].start", "", "", 0, {}},
+//     {"x[4].start", "", "", 0, {}},
+//     {"x[5].start", "", "", 0, {}},
+//     {"x[6].start", "", "", 0, {}},
 // };
 //
 // const OutputInfo kOutputs[] = {
@@ -75,7 +81,7 @@ end RolledLoops;
 //     e.tolerance = 1e-06;
 //     return e;
 //   }
-//   std::size_t parameterCount() const override { return 7; }
+//   std::size_t parameterCount() const override { return 13; }
 //   const ParameterInfo* parameterInfo() const override {
 //     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
 //     return table.parameters();
@@ -88,6 +94,9 @@ end RolledLoops;
 //     if (!overridden[4]) p[4] = 4.0;  // a[4]
 //     if (!overridden[5]) p[5] = 5.0;  // a[5]
 //     if (!overridden[6]) p[6] = 6.0;  // a[6]
+//     for (int k = 0; k < 6; ++k) {  // x[1].start .. x[6].start
+//       if (!overridden[7 + k]) p[7 + k] = 1.0;
+//     }
 //   }
 //   std::size_t size() const override { return 6; }
 //   bool suppressAlgebraicErrors() const override { return false; }
@@ -99,7 +108,7 @@ end RolledLoops;
 //   void startValues(const double* p, double* y, double* yp) const override {
 //     (void)p;
 //     for (int k = 0; k < 6; ++k) {  // x[1] .. x[6]
-//       y[k] = 1.0;
+//       y[k] = p[7 + k];
 //     }
 //     for (std::size_t i = 0; i < 6; ++i) yp[i] = 0.0;
 //   }
@@ -149,8 +158,8 @@ end RolledLoops;
 //   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t9 = y[0] + yp[0];
-//     r[0] = t9;  // der(x[1]) = -x[1]
+//     const double t15 = y[0] + yp[0];
+//     r[0] = t15;  // der(x[1]) = -x[1]
 //     for (int k = 0; k < 5; ++k) {  // der(x[i]) = x[i - 1] - a[i] * x[i]
 //       const double l0_0 = p[2 + k] * y[1 + k];
 //       const double l0_1 = y[k] - l0_0;

@@ -18,7 +18,7 @@ end InitDump;
 // Result:
 // initialization of InitDump: 3 conditions, solved as a system with the equations
 //   initial equation: 0 = der(x)  // line 15
-//   fixed start: 0 = z - 4.0  // line 7
+//   fixed start: 0 = z - z.start  // line 7
 //   state start: 0 = y  // line 6
 // exit: 0
 // endResult
