@@ -391,8 +391,11 @@ class Generator {
     const std::size_t count = numericParameters();
     for (std::size_t i = 0; i < count;) {
       const std::string& name = d_.parameters[numeric_[i]].name;
-      const std::size_t bracket = name.rfind('[');
-      auto array = bracket == std::string::npos ? arrays.end() : arrays.find(name.substr(0, bracket));
+      // The start values of an array's elements, x[1].start ..., form a block of their own.
+      const std::string suffix = d_.parameters[numeric_[i]].isStart ? ".start" : "";
+      const std::string element = name.substr(0, name.size() - suffix.size());
+      const std::size_t bracket = element.rfind('[');
+      auto array = bracket == std::string::npos ? arrays.end() : arrays.find(element.substr(0, bracket));
       std::size_t elements = 0;
       if (array != arrays.end()) {
         const auto& dims = array->second->dimensions;
@@ -400,7 +403,7 @@ class Generator {
         for (std::size_t k = i; k < count; ++k) {
           std::string expected = array->first + "[";
           for (std::size_t j = 0; j < index.size(); ++j) expected += (j ? "," : "") + std::to_string(index[j]);
-          if (d_.parameters[numeric_[k]].name != expected + "]") break;
+          if (d_.parameters[numeric_[k]].name != expected + "]" + suffix) break;
           ++elements;
           std::size_t j = index.size();
           while (j > 0 && index[j - 1] == dims[j - 1]) index[--j] = 1;
@@ -418,7 +421,7 @@ class Generator {
       }
       out << "    {" << quoted(array->first) << ", \"\", \"\", " << array->second->dimensions.size() << ", {";
       for (std::size_t j = 0; j < array->second->dimensions.size(); ++j) out << (j ? ", " : "") << array->second->dimensions[j];
-      out << "}},\n";
+      out << "}" << (suffix.empty() ? "" : ", " + quoted(suffix)) << "},\n";
       i += elements;
     }
   }

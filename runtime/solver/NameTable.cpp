@@ -14,7 +14,7 @@ NameTable::NameTable(const NameBlock* blocks, std::size_t count) {
     for (;;) {
       std::string name = std::string(block.name) + "[";
       for (std::size_t k = 0; k < index.size(); ++k) name += (k ? "," : "") + std::to_string(index[k]);
-      names_.push_back(name + "]");
+      names_.push_back(name + "]" + block.suffix);
       parameters_.push_back({names_.back().c_str(), block.description, block.unit});
       // Row-major: the last index runs fastest.
       std::size_t k = index.size();

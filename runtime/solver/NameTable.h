@@ -20,6 +20,7 @@ struct NameBlock {
   const char* unit;
   int rank;
   int dimensions[4];        // rank entries
+  const char* suffix = "";  // after the subscripts: "x[1].start" is {"x", ..., 1, {n}, ".start"}
 };
 
 class NameTable {

@@ -38,12 +38,7 @@ end RolledLoops;
 // const vmt::runtime::NameBlock kParameterNames[] = {
 //     {"n", "", "", 0, {}},
 //     {"a", "", "", 1, {6}},
-//     {"x[1].start", "", "", 0, {}},
-//     {"x[2].start", "", "", 0, {}},
-//     {"x[3].start", "", "", 0, {}},
-//     {"x[4].start", "", "", 0, {}},
-//     {"x[5].start", "", "", 0, {}},
-//     {"x[6].start", "", "", 0, {}},
+//     {"x", "", "", 1, {6}, ".start"},
 // };
 //
 // const OutputInfo kOutputs[] = {
