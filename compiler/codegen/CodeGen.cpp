@@ -686,15 +686,35 @@ class Generator {
     out << "  // The explicitly solved unknowns, in BLT order.\n"
         << "  void locals(double t, const double* y, const double* yp, const double* p, double* w) const {\n"
         << "    (void)t; (void)y; (void)yp; (void)p; (void)w;\n";
+    statements(out, localAssignments(nullptr));
+    out << "  }\n";
+  }
+
+  // The assignments of the explicit unknowns, in BLT order: all of them, or (with `roots`) only
+  // those the expressions `roots` need, directly or through other explicit unknowns.
+  std::vector<Assignment> localAssignments(const std::vector<NodeId>* roots) const {
+    std::vector<char> needed(locals_.size(), roots == nullptr);
+    std::vector<NodeId> pending = roots ? *roots : std::vector<NodeId>{};
+    while (!pending.empty()) {
+      const NodeId id = pending.back();
+      pending.pop_back();
+      d_.graph.variables(id, [&](std::uint32_t v, std::uint32_t order) {
+        const int u = r_.node(v, order);
+        const int k = u >= 0 ? localSlot_[static_cast<std::size_t>(u)] : -1;
+        if (k < 0 || needed[static_cast<std::size_t>(k)]) return;
+        needed[static_cast<std::size_t>(k)] = 1;
+        pending.push_back(locals_[static_cast<std::size_t>(k)].solution);
+      });
+    }
     std::vector<Assignment> assignments;
     for (std::size_t k = 0; k < locals_.size(); ++k) {
+      if (!needed[k]) continue;
       const auto& node = r_.nodes[static_cast<std::size_t>(locals_[k].node)];
       const dae::Equation& source = d_.equations[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(locals_[k].equation)].source)];
       assignments.push_back({"w[" + std::to_string(k) + "]", locals_[k].solution,
                              d_.variableName(node.variable, node.order) + " from " + source.text, dae::kNoNode, source.span});
     }
-    statements(out, assignments);
-    out << "  }\n";
+    return assignments;
   }
 
   // The relations that generate state events (MLS 8.5): every <, <=, >, >= reachable from the
@@ -1118,12 +1138,19 @@ class Generator {
           << ", kNames" << k << ", kWeights" << k << "},\n";
     }
     out << "    };\n    return kSets;\n  }\n";
+    // Evaluated after every solver step: each case computes only the explicit unknowns its
+    // expressions need, not all of locals().
     auto method = [&](const std::string& signature, auto&& assignmentsOf) {
       out << "  void " << signature << " const override {\n"
-          << "    double* w = work_;\n    locals(t, y, yp, p, w);\n    switch (set) {\n";
+          << "    (void)t; (void)y; (void)yp; (void)p;\n    double* w = work_;\n    (void)w;\n    switch (set) {\n";
       for (std::size_t k = 0; k < sets.size(); ++k) {
         out << "      case " << k << ": {\n";
-        statements(out, assignmentsOf(sets[k]), "        ");
+        std::vector<Assignment> assignments = assignmentsOf(sets[k]);
+        std::vector<NodeId> roots;
+        for (const Assignment& a : assignments) roots.push_back(a.value);
+        std::vector<Assignment> all = localAssignments(&roots);
+        all.insert(all.end(), assignments.begin(), assignments.end());
+        statements(out, all, "        ");
         out << "        return;\n      }\n";
       }
       out << "    }\n  }\n";
