@@ -16,6 +16,7 @@ add_library(vmtfrontend STATIC
   instantiate/Evaluate.cpp
   instantiate/Instantiate.cpp
   flatten/Flatten.cpp
+  flatten/FunctionOutputs.cpp
   flat/Printer.cpp
   flat/Check.cpp
   flat/Shapes.cpp

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "flat/Printer.h"
+#include "flatten/FunctionOutputs.h"
 #include "flat/Shapes.h"
 
 namespace vmt::dae {
@@ -538,11 +539,29 @@ class Lowerer {
     for (const ast::Equation& eq : list) equation(eq, out, inWhen);
   }
 
+  // (a, , b) = f(x): a = f(x) and b = f$output3(x) (flatten/FunctionOutputs), scalar outputs.
+  void tupleEquation(const ast::Equation& eq, std::vector<Equation>& out, bool inWhen) {
+    const Expr& rhs = *eq.rhs;
+    if (rhs.kind != ExprKind::Call || rhs.path.size() != 1)
+      throw LowerError{eq.span, "not supported: a tuple on the left of an equation whose right side is not a function call"};
+    const std::string& text = equationText(eq);
+    for (std::size_t k = 0; k < eq.lhs->children.size(); ++k) {
+      const ast::ExprPtr& target = eq.lhs->children[k];
+      if (!target) continue;
+      if (!shapeOf(*target).empty()) throw LowerError{target->span, "not supported: an array output of a function call"};
+      auto output = std::make_shared<Expr>(rhs);
+      output->path[0].name = flatten::outputFunctionName(rhs.path[0].name, k + 1);
+      out.push_back({dae_.graph.sub(at(*target, {}), at(*output, {})), eq.span, inWhen, text});
+    }
+  }
+
   void equation(const ast::Equation& eq, std::vector<Equation>& out, bool inWhen) {
     switch (eq.kind) {
       case ast::EquationKind::Simple: {
-        if (eq.lhs->kind == ExprKind::Tuple)
-          throw LowerError{eq.span, "not supported: equations with several outputs of a function call"};
+        if (eq.lhs->kind == ExprKind::Tuple) {
+          tupleEquation(eq, out, inWhen);
+          return;
+        }
         const std::optional<Shape>* shape = &shapeIfKnown(*eq.lhs);
         if (!*shape || (*shape)->empty()) shape = &shapeIfKnown(*eq.rhs);
         const Shape s = shape->value_or(Shape{});

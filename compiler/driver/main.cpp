@@ -18,6 +18,7 @@
 #include "flat/Printer.h"
 #include "differentiate/FunctionDerivatives.h"
 #include "flatten/Flatten.h"
+#include "flatten/FunctionOutputs.h"
 #include "instantiate/Instantiate.h"
 #include "codegen/CodeGen.h"
 #include "load/Loader.h"
@@ -35,8 +36,9 @@ struct Options {
 };
 
 // Runs the front end; returns the flat model, or nullopt when errors were reported.
-// With `functionDerivatives`, the derivatives of function bodies are added (for the passes after
-// the flat model; `vmtc flatten` shows the model as written).
+// With `functionDerivatives`, functions with several outputs are split and the derivatives of
+// function bodies added (for the passes after the flat model; `vmtc flatten` shows the model as
+// written).
 std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::SourceManager& sources, vmt::DiagnosticSink& sink,
                                              vmt::flat::ModelCounts& counts, bool functionDerivatives = true) {
   vmt::load::Loader loader(sources, sink, vmt::load::Loader::defaultSearchPath(options.libraryDirectories));
@@ -56,7 +58,10 @@ std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::Source
   }
   counts = vmt::flat::checkModel(model, sink);
   if (sink.hasErrors()) return std::nullopt;
-  if (functionDerivatives) vmt::differentiate::addFunctionDerivatives(model);
+  if (functionDerivatives) {
+    vmt::flatten::splitFunctionOutputs(model);
+    vmt::differentiate::addFunctionDerivatives(model);
+  }
   return model;
 }
 

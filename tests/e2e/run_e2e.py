@@ -185,6 +185,21 @@ def linked_library(vmtc, tmp):
     return len(rows)
 
 
+def multiple_outputs(vmtc, tmp):
+    # Reference: x = R cos t, y = R sin t, so f = m (x'', y'') = -m R (cos t, sin t); the polar
+    # form of (x, y) is r = R and angle = atan2(sin t, cos t), t wrapped to (-pi, pi].
+    m, R = 2, 0.5
+    rows = simulate(vmtc, "MultipleOutputs", os.path.join(tmp, "outputs.csv"))
+    for row in rows:
+        t = row["time"]
+        check(f"fx({t})", row["fx"], -m * R * math.cos(t), 1e-9)
+        check(f"fy({t})", row["fy"], -m * R * math.sin(t), 1e-9)
+        check(f"vx({t})", row["vx"], -R * math.sin(t), 1e-9)
+        check(f"r({t})", row["r"], R, 1e-12)
+        check(f"angle({t})", row["angle"], math.atan2(math.sin(t), math.cos(t)), 1e-12)
+    return len(rows)
+
+
 def robertson(vmtc, tmp):
     # Reference: SUNDIALS examples/ida/serial/idaRoberts_dns.out (y at t = 0.4, 4, 40, 400), printed
     # there to 5 significant digits; compared to 0.2 % (the example runs at rtol 1e-4).
@@ -598,7 +613,7 @@ def machining_slot(vmtc, tmp):
     return len(rows)
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "function_bodies": function_bodies, "linked_library": linked_library, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "function_bodies": function_bodies, "linked_library": linked_library, "multiple_outputs": multiple_outputs, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "start_override": start_override, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,

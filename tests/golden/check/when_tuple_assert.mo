@@ -4,8 +4,8 @@
 // elsewhen branch has the same count); (r, phi) = polar(..) 2; der(q) = -q 3; assert 0; the
 // if-equation with the parameter condition false keeps loss = 0: 1. Total 9. State candidates:
 // h, v, q[3] = 5. Balanced.
-// vmtc check counts first and then rejects the tuple equation (r, phi) = polar(..) in the
-// structural analysis (U001, a documented subset limit of that phase), so the run ends with exit 1.
+// Structural analysis: (r, phi) = polar(..) lowers to r = polar(h, v) and phi = polar$output2(h, v)
+// (explicit assignments); states h, v, q[1..3]; loss = 0 is an alias removed.
 function polar
   input Real x;
   input Real y;
@@ -49,10 +49,12 @@ end CK;
 //   state candidates: 5
 //   equations:        9 (0 initial)
 //   balanced:         yes
-// check/when_tuple_assert.mo:36:3: error[U001]: not supported: equations with several outputs of a function call
-//  36 |   (r, phi) = polar(h, v);
-//     |   ^~~~~~~~~~~~~~~~~~~~~~
-// help: structural analysis is a narrower subset for now; see docs/architecture.md
-// 1 error found
-// exit: 1
+//   aliases removed:  1
+//   index:            1 (0 equations differentiated)
+//   states:           5: h, v, q[1], q[2], q[3]
+//   dummy derivatives: 0: none
+//   blocks:           8 (8 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   5 conditions (2 given, 3 states at their start values), start values of the states
+// exit: 0
 // endResult
