@@ -56,6 +56,7 @@ class FunctionWriter {
   void wrapper(const flat::Function& f, std::size_t arity);
   std::string expression(const ast::Expr& e, const Scope& scope);
   void statements(const std::vector<ast::Statement>& list, const Scope& scope, const std::string& indent, std::string& out);
+  void tupleAssignment(const ast::Statement& s, const Scope& scope, const std::string& indent, std::string& out);
   void libraries(const flat::Function& f, const ast::ModificationPtr& annotation);
   std::string directoryOfUri(const std::string& uri) const;
   void addLinkFlag(const std::string& flag);

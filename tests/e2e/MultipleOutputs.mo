@@ -1,6 +1,7 @@
 // Functions with several outputs (MLS 12.4.3): a circle traced by (x, y) = circle(time, R), which
 // index reduction differentiates twice for the forces (each output's derivative generated from
-// the body), and an output skipped with (, a) = polar(...).
+// the body), a skipped output, and a tuple assignment inside a function whose arguments read
+// its targets.
 model MultipleOutputs
   function circle
     input Real t;
@@ -22,8 +23,19 @@ model MultipleOutputs
     phi := atan2(y, x);
   end polar;
 
+  function swapped "(b, a) by a tuple assignment that reads what it assigns"
+    input Real a;
+    input Real b;
+    output Real first;
+    output Real second;
+  algorithm
+    first := a;
+    second := b;
+    (first, second) := polar(second, first);
+  end swapped;
+
   parameter Real m = 2, R = 0.5;
-  Real x, y, vx, vy, fx, fy, r, angle;
+  Real x, y, vx, vy, fx, fy, r, angle, r2, angle2, angle3;
 equation
   (x, y) = circle(time, R);
   der(x) = vx;
@@ -31,5 +43,7 @@ equation
   m * der(vx) = fx;
   m * der(vy) = fy;
   (r, angle) = polar(x, y);
+  (r2, angle2) = swapped(x, y);
+  (, angle3) = polar(1, time);
   annotation(experiment(StopTime = 3, Interval = 0.05, Tolerance = 1e-9));
 end MultipleOutputs;

@@ -187,7 +187,8 @@ def linked_library(vmtc, tmp):
 
 def multiple_outputs(vmtc, tmp):
     # Reference: x = R cos t, y = R sin t, so f = m (x'', y'') = -m R (cos t, sin t); the polar
-    # form of (x, y) is r = R and angle = atan2(sin t, cos t), t wrapped to (-pi, pi].
+    # form of (x, y) is r = R and angle = atan2(sin t, cos t), t wrapped to (-pi, pi]; swapped
+    # gives the polar form of (y, x): r2 = R, angle2 = atan2(cos t, sin t); angle3 = atan2(t, 1).
     m, R = 2, 0.5
     rows = simulate(vmtc, "MultipleOutputs", os.path.join(tmp, "outputs.csv"))
     for row in rows:
@@ -197,6 +198,9 @@ def multiple_outputs(vmtc, tmp):
         check(f"vx({t})", row["vx"], -R * math.sin(t), 1e-9)
         check(f"r({t})", row["r"], R, 1e-12)
         check(f"angle({t})", row["angle"], math.atan2(math.sin(t), math.cos(t)), 1e-12)
+        check(f"r2({t})", row["r2"], R, 1e-12)
+        check(f"angle2({t})", row["angle2"], math.atan2(math.cos(t), math.sin(t)), 1e-12)
+        check(f"angle3({t})", row["angle3"], math.atan2(t, 1), 1e-12)
     return len(rows)
 
 
