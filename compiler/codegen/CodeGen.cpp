@@ -98,20 +98,8 @@ class Generator {
     events(out);
     assertions(out);
     residual(out);
-    // Generated aside, so that a failure leaves no half of it: a user function without a
-    // derivative, or a derivative function that cannot be generated, makes the runtime difference
-    // the residual instead.
-    std::ostringstream jacobianCode;
-    try {
-      jacobian(jacobianCode);
-      out << jacobianCode.str();
-    } catch (const symbolic::DifferentiationError& e) {
-      expandedLocal_.clear();
-      out << "  // No analytic Jacobian: " << e.message << ".\n";
-    } catch (const Unsupported& u) {
-      expandedLocal_.clear();
-      out << "  // No analytic Jacobian: " << u.message << ".\n";
-    }
+    optionalJacobian(out, &Generator::jacobian, "analytic Jacobian");
+    if (!a_.initialization.startValuesOnly) optionalJacobian(out, &Generator::initialJacobian, "analytic Jacobian of the initialization system");
     out << "  const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }\n";
     out << "  std::size_t outputCount() const override { return " << d_.variables.size() << "; }\n"
         << "  const OutputInfo* outputInfo() const override { return " << (d_.variables.empty() ? "nullptr" : "kOutputs") << "; }\n";
@@ -128,6 +116,23 @@ class Generator {
     out << "  mutable double c_[" << std::max<std::size_t>(1, conditionCount_) << "] = {};\n";
     out << "};\n\nconst GeneratedModel kModel;\n\n}  // namespace\n\n"
         << "int main(int argc, char** argv) { return vmt::runtime::runModel(kModel, argc, argv); }\n";
+  }
+
+  // A Jacobian is generated aside, so that a failure leaves no half of it: a user function
+  // without a derivative, or a derivative function that cannot be generated, makes the runtime
+  // difference the residual instead.
+  void optionalJacobian(std::ostream& out, void (Generator::*generateJacobian)(std::ostream&), const char* what) {
+    std::ostringstream code;
+    try {
+      (this->*generateJacobian)(code);
+      out << code.str();
+    } catch (const symbolic::DifferentiationError& e) {
+      expandedLocal_.clear();
+      out << "  // No " << what << ": " << e.message << ".\n";
+    } catch (const Unsupported& u) {
+      expandedLocal_.clear();
+      out << "  // No " << what << ": " << u.message << ".\n";
+    }
   }
 
   void layout() {
@@ -880,9 +885,74 @@ class Generator {
     out << "    return 0;\n  }\n";
   }
 
+  // The solver slots of every (variable, order) node: y first, y' second (states only).
+  struct SolverSlots {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> y, yp;
+  };
+  SolverSlots solverSlots() const {
+    SolverSlots slots;
+    for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
+      const auto& node = r_.nodes[u];
+      if (ySlot_[u] >= 0) slots.y[{node.variable, node.order}] = ySlot_[u];
+      if (ypSlot_[u] >= 0) slots.yp[{node.variable, node.order}] = ypSlot_[u];
+    }
+    return slots;
+  }
+
+  // The explicit unknowns are functions of the solver's unknowns: each is expanded in BLT order
+  // (its solution with the earlier ones substituted) and registered in expandedLocal_, so that
+  // generated derivatives read its value from w, as computed by locals(). Returns the expansion
+  // for substitute(): (variable, order) -> expanded node.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> expandLocals() {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> expanded;
+    auto replace = [&](std::uint32_t v, std::uint32_t order) {
+      auto it = expanded.find({v, order});
+      return it != expanded.end() ? it->second : g_.variable(v, order);
+    };
+    for (std::size_t k = 0; k < locals_.size(); ++k) {
+      const auto& node = r_.nodes[static_cast<std::size_t>(locals_[k].node)];
+      const NodeId value = g_.substitute(locals_[k].solution, replace);
+      expanded[{node.variable, node.order}] = value;
+      if (!isLeaf(value)) expandedLocal_.emplace(value, static_cast<int>(k));
+    }
+    // Held relations keep their index when their operands are expanded.
+    for (std::size_t k = 0; k < crossings_.size(); ++k) crossingOf_.emplace(g_.substitute(crossings_[k], replace), static_cast<int>(k));
+    return expanded;
+  }
+
+  // The nonzero partial derivatives of `residual` (explicit unknowns expanded) by the solver's
+  // y and y', per slot.
+  struct Partials {
+    std::map<int, NodeId> y, yp;
+  };
+  Partials partials(NodeId residual, const SolverSlots& slots,
+                    const std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId>& expanded) {
+    const NodeId row = g_.substitute(residual, [&](std::uint32_t v, std::uint32_t order) {
+      auto it = expanded.find({v, order});
+      return it != expanded.end() ? it->second : g_.variable(v, order);
+    });
+    Partials result;
+    for (const auto& [variable, derivative] : g_.gradient(row)) {
+      if (derivative == dae::kNoNode || g_.isConstant(derivative, 0)) continue;
+      if (auto it = slots.y.find(variable); it != slots.y.end()) result.y[it->second] = derivative;
+      if (auto it = slots.yp.find(variable); it != slots.yp.end()) result.yp[it->second] = derivative;
+    }
+    return result;
+  }
+
+  // One entry of a generated sparse Jacobian: value + cj * timesCj (kNoNode: value alone).
+  struct Entry {
+    int row;
+    NodeId value, timesCj;
+  };
+  using Columns = std::vector<std::vector<Entry>>;
+  // The Model methods of one generated Jacobian.
+  struct JacobianMethods {
+    std::string has, nonZeros, columnStarts, rows, evaluate, parameters, unusedParameters, entry;
+  };
+
   // The row of each Jacobian entry, written as code that fills the table once, so that the rows
   // of a dense block roll into loops: `row[i]` is i, an index the loop roller can advance.
-  template <typename Columns>
   void jacobianRows(std::ostream& out, const Columns& columns, std::size_t count) const {
     out << "    static const std::vector<int> kRows = [] {\n"
         << "      std::vector<int> rows(" << std::max<std::size_t>(1, count) << ");\n"
@@ -897,75 +967,76 @@ class Generator {
     out << "      return rows;\n    }();\n    return kRows.data();\n  }\n";
   }
 
-  // The iteration matrix dF/dy + cj dF/dy' from the symbolic core, sparse (CSC). The explicit
-  // unknowns are functions of the solver's unknowns: each is expanded in BLT order (its solution
-  // with the earlier ones substituted), the residual rows likewise, and the partial derivatives
-  // of the expanded rows are taken with respect to the solver's y and y'. Inside the generated
-  // function the expanded value of an explicit unknown is read from w, as computed by locals().
-  void jacobian(std::ostream& out) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> ySlotOf, ypSlotOf;  // (variable, order) -> slot
-    for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
-      const auto& node = r_.nodes[u];
-      if (ySlot_[u] >= 0) ySlotOf[{node.variable, node.order}] = ySlot_[u];
-      if (ypSlot_[u] >= 0) ypSlotOf[{node.variable, node.order}] = ypSlot_[u];
-    }
-    std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> expanded;
-    auto replace = [&](std::uint32_t v, std::uint32_t order) {
-      auto it = expanded.find({v, order});
-      return it != expanded.end() ? it->second : g_.variable(v, order);
-    };
-    for (std::size_t k = 0; k < locals_.size(); ++k) {
-      const auto& node = r_.nodes[static_cast<std::size_t>(locals_[k].node)];
-      const NodeId value = g_.substitute(locals_[k].solution, replace);
-      expanded[{node.variable, node.order}] = value;
-      if (!isLeaf(value)) expandedLocal_.emplace(value, static_cast<int>(k));
-    }
-    // Held relations keep their index when their operands are expanded.
-    for (std::size_t k = 0; k < crossings_.size(); ++k) crossingOf_.emplace(g_.substitute(crossings_[k], replace), static_cast<int>(k));
-    struct Entry {
-      int row;
-      NodeId dy, dyp;
-    };
-    std::vector<std::vector<Entry>> columns(static_cast<std::size_t>(slots_));
-    for (std::size_t i = 0; i < order_.size(); ++i) {
-      const NodeId row = g_.substitute(r_.equations[static_cast<std::size_t>(order_[i])].residual, replace);
-      std::map<int, std::pair<NodeId, NodeId>> entries;  // slot -> (d/dy, d/dy'), kNoNode when absent
-      auto entry = [&](int slot) -> std::pair<NodeId, NodeId>& {
-        return entries.try_emplace(slot, dae::kNoNode, dae::kNoNode).first->second;
-      };
-      for (const auto& [variable, derivative] : g_.gradient(row)) {
-        if (auto it = ySlotOf.find(variable); it != ySlotOf.end()) entry(it->second).first = derivative;
-        if (auto it = ypSlotOf.find(variable); it != ypSlotOf.end()) entry(it->second).second = derivative;
-      }
-      auto absent = [&](NodeId d) { return d == dae::kNoNode || g_.isConstant(d, 0); };
-      for (const auto& [slot, derivatives] : entries) {
-        if (absent(derivatives.first) && absent(derivatives.second)) continue;
-        columns[static_cast<std::size_t>(slot)].push_back({static_cast<int>(i), absent(derivatives.first) ? g_.constant(0) : derivatives.first,
-                                                          absent(derivatives.second) ? dae::kNoNode : derivatives.second});
-      }
-    }
+  // The CSC tables and the function that fills the values in their order.
+  void writeJacobian(std::ostream& out, const JacobianMethods& methods, const Columns& columns) {
     std::vector<Assignment> values;
     std::string starts = "0";
     for (std::size_t j = 0; j < columns.size(); ++j) {
       for (const Entry& e : columns[j]) {
-        values.push_back({"values[" + std::to_string(values.size()) + "]", e.dy, "d r" + std::to_string(e.row) + " / d y" + std::to_string(j),
-                          dae::kNoNode, {}, e.dyp});
+        values.push_back({"values[" + std::to_string(values.size()) + "]", e.value,
+                          "d " + methods.entry + std::to_string(e.row) + " / d " + (methods.entry == "r" ? "y" : "z") + std::to_string(j),
+                          dae::kNoNode, {}, e.timesCj});
       }
       starts += ", " + std::to_string(values.size());
     }
-    out << "  bool hasJacobian() const override { return true; }\n"
-        << "  std::size_t jacobianNonZeros() const override { return " << values.size() << "; }\n"
-        << "  const int* jacobianColumnStarts() const override {\n    static constexpr int kStarts[] = {" << starts << "};\n    return kStarts;\n  }\n"
-        << "  const int* jacobianRows() const override {\n";
+    out << "  bool " << methods.has << "() const override { return true; }\n"
+        << "  std::size_t " << methods.nonZeros << "() const override { return " << values.size() << "; }\n"
+        << "  const int* " << methods.columnStarts << "() const override {\n    static constexpr int kStarts[] = {" << starts
+        << "};\n    return kStarts;\n  }\n"
+        << "  const int* " << methods.rows << "() const override {\n";
     jacobianRows(out, columns, values.size());
-    out
-        << "  int jacobian(double t, const double* y, const double* yp, const double* p, double cj, double* values) const override {\n"
-        << "    (void)t; (void)y; (void)yp; (void)p; (void)cj; (void)values;\n";
+    out << "  int " << methods.evaluate << "(double t, const double* y, const double* yp, const double* p, " << methods.parameters
+        << "double* values) const override {\n"
+        << "    (void)t; (void)y; (void)yp; (void)p; " << methods.unusedParameters << "(void)values;\n";
     if (!values.empty()) {
       out << "    double* w = work_;\n    locals(t, y, yp, p, w);\n";
       statements(out, values);
     }
     out << "    return 0;\n  }\n";
+  }
+
+  // The iteration matrix dF/dy + cj dF/dy' from the symbolic core, sparse (CSC): the partial
+  // derivatives of the residual rows with the explicit unknowns expanded.
+  void jacobian(std::ostream& out) {
+    const SolverSlots slots = solverSlots();
+    const auto expanded = expandLocals();
+    Columns columns(static_cast<std::size_t>(slots_));
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+      Partials d = partials(r_.equations[static_cast<std::size_t>(order_[i])].residual, slots, expanded);
+      std::set<int> touched;
+      for (const auto& entry : d.y) touched.insert(entry.first);
+      for (const auto& entry : d.yp) touched.insert(entry.first);
+      for (int slot : touched) {
+        auto dy = d.y.find(slot);
+        auto dyp = d.yp.find(slot);
+        columns[static_cast<std::size_t>(slot)].push_back(
+            {static_cast<int>(i), dy != d.y.end() ? dy->second : g_.constant(0), dyp != d.yp.end() ? dyp->second : dae::kNoNode});
+      }
+    }
+    writeJacobian(out, {"hasJacobian", "jacobianNonZeros", "jacobianColumnStarts", "jacobianRows", "jacobian", "double cj, ", "(void)cj; ", "r"},
+                  columns);
+    expandedLocal_.clear();
+  }
+
+  // The Jacobian of the initialization system [F; C] by its unknowns (y, then the states' y':
+  // the states are the first slots, so y'_k is column slots_ + k): the residual rows and the
+  // initial conditions differentiated like jacobian() does.
+  void initialJacobian(std::ostream& out) {
+    const SolverSlots slots = solverSlots();
+    const auto expanded = expandLocals();
+    Columns columns(static_cast<std::size_t>(slots_ + states_));
+    auto add = [&](int row, NodeId residual) {
+      const Partials d = partials(residual, slots, expanded);
+      for (const auto& [slot, value] : d.y) columns[static_cast<std::size_t>(slot)].push_back({row, value, dae::kNoNode});
+      for (const auto& [slot, value] : d.yp) columns[static_cast<std::size_t>(slots_ + slot)].push_back({row, value, dae::kNoNode});
+    };
+    for (std::size_t i = 0; i < order_.size(); ++i) add(static_cast<int>(i), r_.equations[static_cast<std::size_t>(order_[i])].residual);
+    const auto& conditions = a_.initialization.conditions;
+    for (std::size_t i = 0; i < conditions.size(); ++i) add(slots_ + static_cast<int>(i), conditions[i].residual);
+    writeJacobian(out,
+                  {"hasInitialJacobian", "initialJacobianNonZeros", "initialJacobianColumnStarts", "initialJacobianRows", "initialJacobian",
+                   "", "", "g"},
+                  columns);
     expandedLocal_.clear();
   }
 

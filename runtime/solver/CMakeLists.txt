@@ -11,6 +11,7 @@ add_library(vmtrt STATIC
   IdaSession.cpp
   DifferenceJacobian.cpp
   InitialSystem.cpp
+  CscMatrix.cpp
   JacobianCheck.cpp
   NameTable.cpp
   Simulator.cpp

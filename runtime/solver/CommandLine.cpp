@@ -138,6 +138,8 @@ void printStatistics(const Model& model, const SimulationResult& result, const s
   std::printf("  events                     %ld\n", s.events);
   std::printf("  nonlinear conv. failures   %ld\n", s.nonlinearConvergenceFailures);
   std::printf("  linear solver              %s\n", s.linearSolver.c_str());
+  if (!s.initializationSolver.empty())
+    std::printf("  initialization system      %s, %.3g s\n", s.initializationSolver.c_str(), s.initializationSystemSeconds);
   std::printf("  wall time                  %.3g s (initialization %.3g, integration %.3g, output %.3g)\n",
               s.initializationSeconds + s.integrationSeconds + s.outputSeconds, s.initializationSeconds,
               s.integrationSeconds, s.outputSeconds);
@@ -170,7 +172,7 @@ int runModel(const Model& model, int argc, char** argv) {
   app.add_option("--vars", pattern, "Regular expression (std::regex, whole name) selecting the names stored");
   app.add_flag("--quiet", quiet, "No progress bar and no statistics");
   app.add_flag("--difference-jacobian", options.differenceJacobian,
-               "Difference the residual instead of using the model's analytic Jacobian");
+               "Difference the residual instead of using the model's analytic Jacobians (also in the initialization system, there dense)");
   bool checkOnly = false;
   app.add_flag("--check-jacobian", checkOnly,
                "Compare the analytic Jacobian with central differences at the start values instead of simulating");

@@ -4,14 +4,23 @@
 //
 // Unknowns: every y_i and y'_i of the differential entries; equations: the residual F(t0, y, y')
 // and the initial conditions C(t0, y, y'), as many as there are states, so the system is square.
-// It is solved by KINSOL (SUNDIALS): Newton's method with a line search, the dense Jacobian by
-// KINSOL's difference quotients, from the start values as the first guess. The result is
-// consistent, so IDA starts from it without IDACalcIC.
+// It is solved by KINSOL (SUNDIALS): Newton's method with a line search from the start values.
+//
+// - Jacobian: the model's own (Model::initialJacobian, generated from the symbolic core), in
+//   KLU above `denseLimit` unknowns and dense LU below, as IDA's; without one (or with
+//   `differenceJacobian`) KINSOL's dense difference quotients.
+// - Scaling: unknown j is measured in units of its nominal value (Model::nominalValues; a
+//   derivative in those of its state per second), row i in units of its largest entry
+//   max_j |dg_i/dz_j| nominal_j at the start values, so that a scaled residual is the change of
+//   the unknowns, in nominal units, that it stands for. Both stopping tests are on scaled
+//   quantities and therefore the same whether the model is written in Pa or MPa, m or nm.
+// The result is consistent, so IDA starts from it without IDACalcIC.
 #pragma once
 
 #include "solver/Model.h"
 
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_matrix.h>
 
 #include <string>
 #include <vector>
@@ -20,28 +29,41 @@ namespace vmt::runtime {
 
 class InitialSystem {
  public:
-  InitialSystem(const Model& model, const double* p, double t0, SUNContext context);
+  InitialSystem(const Model& model, const double* p, double t0, SUNContext context, bool differenceJacobian,
+                std::size_t denseLimit);
 
   // y, yp: the start values in, consistent values out (y' of algebraic entries untouched).
-  // Returns an empty string on success, else the failure report naming the largest residuals.
+  // Returns an empty string on success, else the failure report naming the equations with the
+  // largest scaled residuals.
   std::string solve(double* y, double* yp, long* residualEvaluations);
 
   // Unknowns of the system (y and the states' y').
   std::size_t size() const { return model_.size() + states_.size(); }
+  // How the system is solved, e.g. "KLU (120 nonzeros, analytic Jacobian)".
+  const std::string& linearSolver() const { return linearSolver_; }
 
-  // For KINSOL's callback: g = [F; C] at the unknowns z.
+  // For KINSOL's callbacks: g = [F; C] at the unknowns z, and its Jacobian.
   int evaluate(const double* z, double* g);
+  int evaluateJacobian(const double* z, SUNMatrix jacobian);
 
  private:
   void unpack(const double* z);
+  // Fills unknownScale_ (1 / nominal) and rowScale_ (1 / the largest scaled entry of each row)
+  // at the start values z.
+  void computeScales(const double* z);
   std::string report(const std::string& error);
 
   const Model& model_;
   const double* p_;
   double t0_;
   SUNContext context_;
+  bool analytic_;  // the model's Jacobian, not differences
+  bool dense_;
+  std::string linearSolver_;
   std::vector<std::size_t> states_;  // indices of the differential entries
   std::vector<double> y_, yp_;        // the point being evaluated
+  std::vector<double> unknownScale_, rowScale_;
+  std::vector<double> jacobianValues_;  // in the model's CSC order
   long evaluations_ = 0;
 };
 

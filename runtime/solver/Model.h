@@ -123,6 +123,19 @@ class Model {
                                  double* /*r*/) const {}
   // Source of initial condition i ("file.mo:12 (initial equation)"), for failure reports.
   virtual const char* initialConditionSource(std::size_t /*i*/) const { return ""; }
+  // The Jacobian of the initialization system [F; C] with respect to its unknowns z = (y, then
+  // y' of the differential entries in index order), in compressed sparse columns: column j <
+  // size() is d/dy_j, column size() + k is d/dy'_s for the k-th differential entry s; rows are
+  // the residual rows, then the initial conditions (size() + i). Without it
+  // (hasInitialJacobian() false) the runtime differences [F; C].
+  virtual bool hasInitialJacobian() const { return false; }
+  virtual std::size_t initialJacobianNonZeros() const { return 0; }
+  virtual const int* initialJacobianColumnStarts() const { return nullptr; }
+  virtual const int* initialJacobianRows() const { return nullptr; }
+  virtual int initialJacobian(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+                              double* /*values*/) const {
+    return -1;
+  }
   // Fixed start values that the other initial conditions already imply, left out of the system:
   // after initialization the runtime checks that each variable (`actual`) has its start value
   // (`expected`).

@@ -2,6 +2,7 @@
 #include "solver/Simulator.h"
 
 #include "solver/IdaSession.h"
+#include "solver/CscMatrix.h"
 #include "solver/DifferenceJacobian.h"
 #include "solver/InitialSystem.h"
 
@@ -78,25 +79,7 @@ int analyticJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vec
   const Model& model = *data->model;
   const int flag = model.jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, cj, data->jacobianValues.data());
   if (flag != 0) return flag;
-  const int* starts = model.jacobianColumnStarts();
-  const int* rows = model.jacobianRows();
-  const auto columns = static_cast<sunindextype>(model.size());
-  if (SUNMatGetID(J) == SUNMATRIX_DENSE) {
-    SUNMatZero(J);
-    for (sunindextype j = 0; j < columns; ++j) {
-      double* column = SUNDenseMatrix_Column(J, j);
-      for (int k = starts[j]; k < starts[j + 1]; ++k) column[rows[k]] = data->jacobianValues[static_cast<std::size_t>(k)];
-    }
-    return 0;
-  }
-  sunindextype* pointers = SUNSparseMatrix_IndexPointers(J);
-  sunindextype* indices = SUNSparseMatrix_IndexValues(J);
-  double* values = SUNSparseMatrix_Data(J);
-  for (sunindextype j = 0; j <= columns; ++j) pointers[j] = starts[j];
-  for (std::size_t k = 0; k < data->jacobianValues.size(); ++k) {
-    indices[k] = rows[k];
-    values[k] = data->jacobianValues[k];
-  }
+  copyCompressedColumns(model.size(), model.jacobianColumnStarts(), model.jacobianRows(), data->jacobianValues.data(), J);
   return 0;
 }
 
@@ -271,8 +254,12 @@ void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std
   for (int round = 0;; ++round) {
     std::string failure;
     if (model_.initialConditionCount() > 0) {
-      InitialSystem system(model_, p_.data(), options_.startTime, session_.context());
+      const auto start = Clock::now();
+      InitialSystem system(model_, p_.data(), options_.startTime, session_.context(), options_.differenceJacobian,
+                           options_.denseLimit);
       failure = system.solve(y, yp, &data_.residualEvaluations);
+      statistics.initializationSolver = system.linearSolver();
+      statistics.initializationSystemSeconds += secondsSince(start);
       if (failure.empty()) session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
       else model_.startValues(p_.data(), y, yp);
     }

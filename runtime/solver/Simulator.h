@@ -47,7 +47,8 @@ struct SimulationOptions {
   // index reduction, but it is what makes the index-reduced pendulum work (Simulator.cpp).
   bool suppressAlgebraic = true;
   std::size_t denseLimit = 50;      // dense LU up to this many unknowns, KLU above
-  // Difference the residual even when the model has its own Jacobian (Model::hasJacobian).
+  // Difference the residual even when the model has its own Jacobian (Model::hasJacobian), and
+  // the initialization system with KINSOL's dense difference quotients (Model::hasInitialJacobian).
   bool differenceJacobian = false;
 
   bool IsValid(std::string* error) const;
@@ -66,6 +67,10 @@ struct SimulationStatistics {
   double integrationSeconds = 0;     // wall time in IDASolve
   double outputSeconds = 0;          // wall time: interpolation (IDAGetDky), Model::outputs, writer
   std::string linearSolver;          // "dense" or "KLU (nnz, colors)"
+  // The initialization system (InitialSystem), when the model has one: how it was solved and the
+  // wall time of its solves (part of initializationSeconds).
+  std::string initializationSolver;
+  double initializationSystemSeconds = 0;
 };
 
 enum class SimulationStatus { Completed, Failed, Interrupted };
