@@ -175,7 +175,7 @@ int runModel(const Model& model, int argc, char** argv) {
                "Difference the residual instead of using the model's analytic Jacobians (also in the initialization system, there dense)");
   bool checkOnly = false;
   app.add_flag("--check-jacobian", checkOnly,
-               "Compare the analytic Jacobian with central differences at the start values instead of simulating");
+               "Compare the analytic Jacobians (of the DAE and of the initialization system) with central differences at the start values instead of simulating");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -192,7 +192,10 @@ int runModel(const Model& model, int argc, char** argv) {
     if (checkOnly) {
       const JacobianCheckResult check = checkJacobian(model, p.data(), options.startTime);
       std::printf("%s: Jacobian check %s: %s\n", program.c_str(), check.passed ? "passed" : "FAILED", check.report.c_str());
-      return check.passed ? 0 : 1;
+      const JacobianCheckResult initial = checkInitialJacobian(model, p.data(), options.startTime);
+      std::printf("%s: initialization Jacobian check %s: %s\n", program.c_str(), initial.passed ? "passed" : "FAILED",
+                  initial.report.c_str());
+      return check.passed && initial.passed ? 0 : 1;
     }
     std::unique_ptr<OutputSelection> selection;
     try {

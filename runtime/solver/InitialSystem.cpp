@@ -104,7 +104,7 @@ void InitialSystem::computeScales(const double* z) {
   }
   std::vector<double> columnNominal(n);
   for (std::size_t j = 0; j < m; ++j) columnNominal[j] = nominal[j];
-  for (std::size_t k = 0; k < states_.size(); ++k) columnNominal[m + k] = nominal[states_[k]];
+  for (std::size_t k = 0; k < states_.size(); ++k) columnNominal[m + k] = 1.0;  // derivatives have no nominal
   for (std::size_t j = 0; j < n; ++j) unknownScale_[j] = 1 / columnNominal[j];
 
   std::vector<double> g(n), largest(n, 0.0);

@@ -9,8 +9,9 @@
 // - Jacobian: the model's own (Model::initialJacobian, generated from the symbolic core), in
 //   KLU above `denseLimit` unknowns and dense LU below, as IDA's; without one (or with
 //   `differenceJacobian`) KINSOL's dense difference quotients.
-// - Scaling: unknown j is measured in units of its nominal value (Model::nominalValues; a
-//   derivative in those of its state per second), row i in units of its largest entry
+// - Scaling: unknown j is measured in units of its nominal value (Model::nominalValues; 1 for a
+//   derivative, which has none: a state's nominal per second would be a guess of its time scale,
+//   and a bad one makes the difference quotients drown in rounding), row i in units of its largest entry
 //   max_j |dg_i/dz_j| nominal_j at the start values, so that a scaled residual is the change of
 //   the unknowns, in nominal units, that it stands for. Both stopping tests are on scaled
 //   quantities and therefore the same whether the model is written in Pa or MPa, m or nm.
