@@ -23,7 +23,7 @@ endif()
 # End-to-end tests: vmtc simulate against analytic or independent references (tests/e2e).
 foreach(case rlc cascade gear pendulum robertson sampled_pi fast_axis_move bouncing_ball robertson_roots events failing_assert
              initial_steady_state contradictory_starts jacobians dense_matrix user_functions
-             function_derivatives torn_loop nominal discrete_counters)
+             function_derivatives torn_loop nominal discrete_counters awkward_units initial_failure)
   add_test(NAME e2e/${case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_e2e.py $<TARGET_FILE:vmtc> ${case})
   set_tests_properties(e2e/${case} PROPERTIES ENVIRONMENT "VMT_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
 endforeach()

@@ -263,6 +263,9 @@ def contradictory_starts(vmtc, tmp):
 
 
 NO_JACOBIAN = {"UserFunctions"}
+# The models whose initialization system (initial equations beyond start values of states) has an
+# analytic Jacobian to check.
+INITIALIZATION_SYSTEMS = {"AwkwardUnits", "InitialFailure", "InitialSteadyState", "Oscillators"}
 
 
 def jacobians(vmtc, tmp):
@@ -281,8 +284,53 @@ def jacobians(vmtc, tmp):
             expected = "no analytic Jacobian" if model in NO_JACOBIAN else "Jacobian check passed"
             if run.returncode != 0 or expected not in run.stdout:
                 sys.exit(f"{model}: {run.stdout}{run.stderr}")
+            # The initialization system's Jacobian is checked the same way, by y and y' separately.
+            initial = [line for line in run.stdout.splitlines() if "initialization Jacobian check" in line]
+            checked = len(initial) == 1 and "initialization Jacobian check passed" in initial[0] and "nothing to check" not in initial[0]
+            if checked != (model in INITIALIZATION_SYSTEMS):
+                sys.exit(f"{model}: initialization Jacobian {'not ' if not checked else ''}checked:\n{run.stdout}")
             count += 1
     return count
+
+
+def awkward_units(vmtc, tmp):
+    # Reference: the static equilibrium of AwkwardUnits.mo, in closed form. v = 0; the orifice
+    # flow equals the leakage, Kv sqrt(pS - p) = G p, a quadratic in s = sqrt(pS - p):
+    # G s^2 + Kv s - G pS = 0, s = (sqrt(Kv^2 + 4 G^2 pS) - Kv) / (2 G), p = pS - s^2; the lever's
+    # moment balance p A r = M = M0 sinh(phi / phi0) gives phi = phi0 asinh(p A r / M0) and
+    # x = phi r / 1000. The equilibrium holds for all t. Scaled stopping tests must find it although
+    # the rows are of order 1e9 Pa/s and 1e-9 m/s (before: the initialization fell back to IDACalcIC),
+    # with the analytic Jacobian and with difference quotients.
+    pS, Kv, G, A, r, M0, phi0 = 2e7, 2e-9, 1e-12, 1e-4, 50.0, 1e3, 5e-9
+    s = (math.sqrt(Kv ** 2 + 4 * G ** 2 * pS) - Kv) / (2 * G)
+    p = pS - s * s
+    phi = phi0 * math.asinh(p * A * r / M0)
+    for options in ((), ("--difference-jacobian",)):
+        run, rows = run_model(vmtc, "AwkwardUnits", os.path.join(tmp, "awkward.csv"), *options)
+        if run.returncode != 0 or "warning" in run.stderr:
+            sys.exit(f"{' '.join(options)}: expected a clean run, got {run.returncode}:\n{run.stderr}")
+        for row in rows:
+            t = row["time"]
+            check(f"p({t})", row["p"], p, 1e-8 * p)
+            check(f"x({t})", row["x"], phi * r / 1000, 1e-8 * phi * r / 1000)
+            check(f"v({t})", row["v"], 0.0, 1e-15)
+            check(f"M({t})", row["M"], p * A * r, 1e-8 * p * A * r)
+    return len(rows)
+
+
+def initial_failure(vmtc, tmp):
+    # Reference: 1e-6 (x^2 + 1) = 0 has no real solution, so the initialization system of
+    # InitialFailure.mo cannot be solved; the warning must name that initial equation (line 15)
+    # first, by its scaled residual (1e-6 absolute, about 1 against its row), and the run must go on
+    # from the start values of the states: x = 0.5 e^-t.
+    run, rows = run_model(vmtc, "InitialFailure", os.path.join(tmp, "failure.csv"))
+    expected = ("warning: the initialization system was not solved, so its initial conditions do not hold",
+                "largest scaled residuals of the initialization system:\n    InitialFailure.mo:15 (1e-06 * (x * x + 1) = 0): residual 1e-06")
+    if run.returncode != 0 or not all(e in run.stderr for e in expected):
+        sys.exit(f"expected exit code 0 and {expected}, got {run.returncode}:\n{run.stderr}")
+    for row in rows:
+        check(f"x({row['time']})", row["x"], 0.5 * math.exp(-row["time"]), 1e-5)
+    return len(rows)
 
 
 def dense_matrix(vmtc, tmp):
@@ -380,7 +428,7 @@ CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "ro
          "jacobians": jacobians, "dense_matrix": dense_matrix,
          "user_functions": user_functions, "function_derivatives": function_derivatives,
          "torn_loop": torn_loop, "nominal": nominal,
-         "discrete_counters": discrete_counters}
+         "discrete_counters": discrete_counters, "awkward_units": awkward_units, "initial_failure": initial_failure}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]
