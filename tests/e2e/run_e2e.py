@@ -324,10 +324,12 @@ def initial_failure(vmtc, tmp):
     # first, by its scaled residual (1e-6 absolute, about 1 against its row), and the run must go on
     # from the start values of the states: x = 0.5 e^-t.
     run, rows = run_model(vmtc, "InitialFailure", os.path.join(tmp, "failure.csv"))
-    expected = ("warning: the initialization system was not solved, so its initial conditions do not hold",
-                "largest scaled residuals of the initialization system:\n    InitialFailure.mo:15 (1e-06 * (x * x + 1) = 0): residual 1e-06")
-    if run.returncode != 0 or not all(e in run.stderr for e in expected):
-        sys.exit(f"expected exit code 0 and {expected}, got {run.returncode}:\n{run.stderr}")
+    lines = run.stderr.splitlines()
+    header = "  largest scaled residuals of the initialization system:"
+    first = lines[lines.index(header) + 1] if header in lines and lines.index(header) + 1 < len(lines) else ""
+    warned = "warning: the initialization system was not solved, so its initial conditions do not hold" in run.stderr
+    if run.returncode != 0 or not warned or "InitialFailure.mo:15 (1e-06 * (x * x + 1) = 0): residual 1e-06 (scaled 1)" not in first:
+        sys.exit(f"expected exit code 0, the warning and line 15 as the largest scaled residual, got {run.returncode}:\n{run.stderr}")
     for row in rows:
         check(f"x({row['time']})", row["x"], 0.5 * math.exp(-row["time"]), 1e-5)
     return len(rows)
