@@ -1,7 +1,7 @@
 # Tests of libvmtrt. runtime_tests (GoogleTest) drives the Simulator and runModel with the
 # hand-written models of TestModels.h; check_mat.py reads the MAT files of a real run with scipy,
 # independently of the writer.
-add_executable(runtime_tests SimulatorTest.cpp CommandLineTest.cpp OutputSelectionTest.cpp)
+add_executable(runtime_tests SimulatorTest.cpp CommandLineTest.cpp OutputSelectionTest.cpp InitialSystemTest.cpp)
 target_link_libraries(runtime_tests PRIVATE vmtrt GTest::gtest_main)
 gtest_discover_tests(runtime_tests)
 

@@ -176,4 +176,70 @@ class ExplicitModel final : public Model {
   }
 };
 
+// A steady state in awkward units: a pressure p (about 1e7 Pa) relaxing to the supply pressure
+// pS at a rate c, and a displacement x (about 3e-9 m) where a hardening spring K sinh(x / x0)
+// carries the piston force A p:
+//   r0 = p' - c (pS - p)   [Pa/s],   r1 = A p - K sinh(x / x0)   [N],   initial: p' = 0.
+// Steady state: p = pS, x = x0 asinh(A pS / K). `analytic` false leaves out the initialization
+// Jacobian; `wrongEntry` scales its d r1/dx (a wrong derivative for the Jacobian check).
+class AwkwardSteadyState final : public Model {
+ public:
+  static constexpr double pS = 1e7, c = 1e3, A = 1e-4, K = 1e2, x0 = 1e-9;
+  explicit AwkwardSteadyState(bool analytic = true, double wrongEntry = 1) : analytic_(analytic), wrongEntry_(wrongEntry) {}
+  const char* name() const override { return "AwkwardSteadyState"; }
+  Experiment experiment() const override { return {0, 1e-3, 1e-4, 1e-8}; }
+  std::size_t parameterCount() const override { return 0; }
+  const ParameterInfo* parameterInfo() const override { return nullptr; }
+  void parameters(double*, const bool*) const override {}
+  std::size_t size() const override { return 2; }
+  void differentialIds(double* id) const override { id[0] = 1, id[1] = 0; }
+  bool nominalValues(const double*, double* nominal) const override {
+    nominal[0] = 1e7, nominal[1] = 1e-9;
+    return true;
+  }
+  void startValues(const double*, double* y, double* yp) const override {
+    y[0] = 9e6, y[1] = 0;
+    yp[0] = yp[1] = 0;
+  }
+  int residual(double, const double* y, const double* yp, const double*, double* r) const override {
+    r[0] = yp[0] - c * (pS - y[0]);
+    r[1] = A * y[0] - K * std::sinh(y[1] / x0);
+    return 0;
+  }
+  const char* equationSource(std::size_t i) const override {
+    static const char* sources[] = {"Awkward.mo:1", "Awkward.mo:2"};
+    return sources[i];
+  }
+  std::size_t initialConditionCount() const override { return 1; }
+  void initialConditions(double, const double*, const double* yp, const double*, double* r) const override { r[0] = yp[0]; }
+  const char* initialConditionSource(std::size_t) const override { return "Awkward.mo:3 (der(p) = 0)"; }
+  // z = (p, x, p'); rows r0, r1, c0.
+  bool hasInitialJacobian() const override { return analytic_; }
+  std::size_t initialJacobianNonZeros() const override { return 5; }
+  const int* initialJacobianColumnStarts() const override {
+    static constexpr int starts[] = {0, 2, 3, 5};
+    return starts;
+  }
+  const int* initialJacobianRows() const override {
+    static constexpr int rows[] = {0, 1, 1, 0, 2};
+    return rows;
+  }
+  int initialJacobian(double, const double* y, const double*, const double*, double* values) const override {
+    values[0] = c, values[1] = A;
+    values[2] = -wrongEntry_ * K * std::cosh(y[1] / x0) / x0;
+    values[3] = 1, values[4] = 1;
+    return 0;
+  }
+  std::size_t outputCount() const override { return 2; }
+  const OutputInfo* outputInfo() const override {
+    static const OutputInfo info[] = {{"p", "", "Pa", -1, false}, {"x", "", "m", -1, false}};
+    return info;
+  }
+  void outputs(double, const double* y, const double*, const double*, double* out) const override { out[0] = y[0], out[1] = y[1]; }
+
+ private:
+  bool analytic_;
+  double wrongEntry_;
+};
+
 }  // namespace vmt::runtime::test

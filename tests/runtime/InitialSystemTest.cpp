@@ -1,0 +1,87 @@
+// The initialization system (InitialSystem, through the Simulator) on a steady state in awkward
+// units, against its closed form, with each linear solver and Jacobian; and the check of the
+// initialization Jacobian (JacobianCheck) on a right and a wrong one.
+#include "TestModels.h"
+#include "solver/JacobianCheck.h"
+#include "solver/Simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vmt::runtime::test {
+namespace {
+
+class Recorder final : public ResultWriter {
+ public:
+  void begin(const OutputSelection&, const double*, double, double) override {}
+  void write(double, const double* outputs) override {
+    if (!written) p = outputs[0], x = outputs[1];
+    written = true;
+  }
+  void flush() override {}
+  bool written = false;
+  double p = 0, x = 0;  // at the start time
+};
+
+// Closed form (TestModels.h): p = pS, x = x0 asinh(A pS / K).
+void expectSteadyState(const AwkwardSteadyState& model, SimulationOptions options, const std::string& solver) {
+  Recorder recorder;
+  const SimulationResult result = Simulator(model, {}, options).run(recorder);
+  ASSERT_EQ(result.status, SimulationStatus::Completed) << result.message;
+  EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
+  EXPECT_EQ(result.statistics.initializationSolver, solver);
+  using M = AwkwardSteadyState;
+  EXPECT_NEAR(recorder.p, M::pS, 1e-10 * M::pS);
+  EXPECT_NEAR(recorder.x, M::x0 * std::asinh(M::A * M::pS / M::K), 1e-10 * M::x0);
+}
+
+TEST(InitialSystem, AwkwardUnitsWithKluAndTheAnalyticJacobian) {
+  SimulationOptions options;
+  options.denseLimit = 0;
+  expectSteadyState(AwkwardSteadyState(), options, "KLU (5 nonzeros, analytic Jacobian)");
+}
+
+TEST(InitialSystem, AwkwardUnitsDenseWithTheAnalyticJacobian) {
+  expectSteadyState(AwkwardSteadyState(), SimulationOptions{}, "dense (analytic Jacobian)");
+}
+
+TEST(InitialSystem, AwkwardUnitsWithDifferenceQuotients) {
+  SimulationOptions options;
+  options.denseLimit = 0;  // without the model's Jacobian the system stays dense
+  expectSteadyState(AwkwardSteadyState(false), options, "dense (difference quotients)");
+  options.differenceJacobian = true;
+  expectSteadyState(AwkwardSteadyState(), options, "dense (difference quotients)");
+}
+
+TEST(JacobianCheck, InitialJacobianPasses) {
+  const JacobianCheckResult check = checkInitialJacobian(AwkwardSteadyState(), nullptr, 0);
+  EXPECT_TRUE(check.passed) << check.report;
+  EXPECT_EQ(check.entries, 9u);
+}
+
+TEST(JacobianCheck, WrongInitialJacobianNamesTheRow) {
+  const JacobianCheckResult check = checkInitialJacobian(AwkwardSteadyState(true, 2), nullptr, 0);
+  EXPECT_FALSE(check.passed);
+  EXPECT_EQ(check.report.rfind("row 1 (Awkward.mo:2), column 1: analytic ", 0), 0u) << check.report;
+}
+
+TEST(JacobianCheck, NothingToCheckWithoutInitialJacobian) {
+  const JacobianCheckResult missing = checkInitialJacobian(AwkwardSteadyState(false), nullptr, 0);
+  EXPECT_TRUE(missing.passed);
+  EXPECT_EQ(missing.report,
+            "the model has no analytic Jacobian of its initialization system (the runtime differences it): nothing to check");
+  const LinearDecay decay;
+  std::vector<double> p(decay.parameterCount());
+  const std::unique_ptr<bool[]> overridden = std::make_unique<bool[]>(p.size());
+  decay.parameters(p.data(), overridden.get());
+  const JacobianCheckResult none = checkInitialJacobian(decay, p.data(), 0);
+  EXPECT_TRUE(none.passed);
+  EXPECT_EQ(none.report, "the model has no initialization system (its states keep their start values): nothing to check");
+}
+
+}  // namespace
+}  // namespace vmt::runtime::test
