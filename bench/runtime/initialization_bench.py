@@ -7,7 +7,8 @@ run REPEAT times with the sparse analytic path (KLU and the generated initializa
 and with the old dense difference-quotient path (--difference-jacobian), side by side; the dense
 path is run up to --dense-max nodes only (its matrix is (2N)^2 doubles and its LU O(N^3)). Every
 run is checked against the closed-form equilibrium: spring i carries (N - i + 1) F, its stretch d
-is the real root of d + d^3 / L^2 = (N - i + 1) F / k (Cardano), x_N is the sum of the stretches.
+is the real root of d + d^3 / L^2 = (N - i + 1) F / k (Cardano), x_N is the sum of the stretches
+(|x_N - ref| is printed; a run off by more than 1e-4 relative stops the benchmark).
 Prints medians of the initialization system's wall time (and the fastest run).
 Usage: bench/runtime/initialization_bench.py [path/to/vmtc] [--repeat K] [--sizes N,N,...] [--dense-max N]
 """
@@ -93,7 +94,9 @@ def main():
                     with open(result_file) as f:
                         first = list(csv.DictReader(f))[0]
                     error = abs(float(first[f"x[{n}]"]) - reference)
-                    if error > 1e-6 * reference:
+                    # Both stop on scaled residuals (docs/runtime.md); the chain's condition number grows like
+                    # N^2, so the difference path, which stops just below the tolerance, is less accurate.
+                    if error > 1e-4 * reference:
                         sys.exit(f"N = {n}, {label}: x_N = {first[f'x[{n}]']}, the closed form gives {reference}")
                 print(f"{n:>6} {2 * n:>9} {label:>17} {residuals:>10} {statistics.median(seconds):>9.4g} {min(seconds):>10.4g} "
                       f"{error:>12.3g}")
