@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Time of the initialization system of a vmtc-generated model: a chain of N hardening springs
-(f = k (d + d^3 / L^2)) under a load F = k L / N on every node, overdamped (c x_i' = f_(i+1) - f_i
-+ F), starting in static equilibrium (initial equation der(x[i]) = 0 for every node): 2N coupled
-nonlinear equations (x and x') solved by KINSOL from x = 0. Each size is built once with vmtc and
+(f = k (d + h d^3), h = 1 / L^2 a parameter of its own, so that no subexpression is shared
+between rows and vmtc rolls the generated rows into loops) under a load F = k L / N on every
+node, overdamped (c x_i' = f_(i+1) - f_i + F), starting in static equilibrium (initial equation
+der(x[i]) = 0 for every node): 2N coupled nonlinear equations (x and x') solved by KINSOL from
+x = 0. Each size is built once with vmtc and
 run REPEAT times with the sparse analytic path (KLU and the generated initialization Jacobian)
 and with the old dense difference-quotient path (--difference-jacobian), side by side; the dense
 path is run up to --dense-max nodes only (its matrix is (2N)^2 doubles and its LU O(N^3)). Every
@@ -29,14 +31,15 @@ model SpringChain
   parameter Integer n = {n};
   parameter Real k = 1e3 "stiffness [N/m]";
   parameter Real L = 0.01 "hardening length [m]";
+  parameter Real h = 1 / L ^ 2 "hardening [1/m2]";
   parameter Real F = k * L / n "load on each node [N]";
   parameter Real c = 10 "damping [N.s/m]";
   Real x[n](each start = 0) "node displacements [m]";
   Real f[n] "spring forces [N]";
 equation
-  f[1] = k * (x[1] + x[1] ^ 3 / L ^ 2);
+  f[1] = k * (x[1] + h * x[1] ^ 3);
   for i in 2:n loop
-    f[i] = k * ((x[i] - x[i - 1]) + (x[i] - x[i - 1]) ^ 3 / L ^ 2);
+    f[i] = k * ((x[i] - x[i - 1]) + h * (x[i] - x[i - 1]) ^ 3);
   end for;
   for i in 1:n - 1 loop
     c * der(x[i]) = f[i + 1] - f[i] + F;

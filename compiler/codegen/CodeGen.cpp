@@ -899,24 +899,28 @@ class Generator {
     return slots;
   }
 
-  // The explicit unknowns are functions of the solver's unknowns: each is expanded in BLT order
-  // (its solution with the earlier ones substituted) and registered in expandedLocal_, so that
-  // generated derivatives read its value from w, as computed by locals(). Returns the expansion
-  // for substitute(): (variable, order) -> expanded node.
-  std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> expandLocals() {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId> expanded;
-    auto replace = [&](std::uint32_t v, std::uint32_t order) {
+  // (variable, order) of an explicit unknown -> its value in terms of the solver's unknowns.
+  using Expansion = std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId>;
+  NodeId expand(NodeId id, const Expansion& expanded) {
+    return g_.substitute(id, [&](std::uint32_t v, std::uint32_t order) {
       auto it = expanded.find({v, order});
       return it != expanded.end() ? it->second : g_.variable(v, order);
-    };
+    });
+  }
+
+  // The explicit unknowns are functions of the solver's unknowns: each is expanded in BLT order
+  // (its solution with the earlier ones substituted) and registered in expandedLocal_, so that
+  // generated derivatives read its value from w, as computed by locals().
+  Expansion expandLocals() {
+    Expansion expanded;
     for (std::size_t k = 0; k < locals_.size(); ++k) {
       const auto& node = r_.nodes[static_cast<std::size_t>(locals_[k].node)];
-      const NodeId value = g_.substitute(locals_[k].solution, replace);
+      const NodeId value = expand(locals_[k].solution, expanded);
       expanded[{node.variable, node.order}] = value;
       if (!isLeaf(value)) expandedLocal_.emplace(value, static_cast<int>(k));
     }
     // Held relations keep their index when their operands are expanded.
-    for (std::size_t k = 0; k < crossings_.size(); ++k) crossingOf_.emplace(g_.substitute(crossings_[k], replace), static_cast<int>(k));
+    for (std::size_t k = 0; k < crossings_.size(); ++k) crossingOf_.emplace(expand(crossings_[k], expanded), static_cast<int>(k));
     return expanded;
   }
 
@@ -925,14 +929,9 @@ class Generator {
   struct Partials {
     std::map<int, NodeId> y, yp;
   };
-  Partials partials(NodeId residual, const SolverSlots& slots,
-                    const std::map<std::pair<std::uint32_t, std::uint32_t>, NodeId>& expanded) {
-    const NodeId row = g_.substitute(residual, [&](std::uint32_t v, std::uint32_t order) {
-      auto it = expanded.find({v, order});
-      return it != expanded.end() ? it->second : g_.variable(v, order);
-    });
+  Partials partials(NodeId residual, const SolverSlots& slots, const Expansion& expanded) {
     Partials result;
-    for (const auto& [variable, derivative] : g_.gradient(row)) {
+    for (const auto& [variable, derivative] : g_.gradient(expand(residual, expanded))) {
       if (derivative == dae::kNoNode || g_.isConstant(derivative, 0)) continue;
       if (auto it = slots.y.find(variable); it != slots.y.end()) result.y[it->second] = derivative;
       if (auto it = slots.yp.find(variable); it != slots.yp.end()) result.yp[it->second] = derivative;
@@ -946,9 +945,10 @@ class Generator {
     NodeId value, timesCj;
   };
   using Columns = std::vector<std::vector<Entry>>;
-  // The Model methods of one generated Jacobian.
+  // The Model methods of one generated Jacobian, and the names of its rows and columns in the
+  // comments of the generated code.
   struct JacobianMethods {
-    std::string has, nonZeros, columnStarts, rows, evaluate, parameters, unusedParameters, entry;
+    std::string has, nonZeros, columnStarts, rows, evaluate, parameters, unusedParameters, rowName, columnName;
   };
 
   // The row of each Jacobian entry, written as code that fills the table once, so that the rows
@@ -974,7 +974,7 @@ class Generator {
     for (std::size_t j = 0; j < columns.size(); ++j) {
       for (const Entry& e : columns[j]) {
         values.push_back({"values[" + std::to_string(values.size()) + "]", e.value,
-                          "d " + methods.entry + std::to_string(e.row) + " / d " + (methods.entry == "r" ? "y" : "z") + std::to_string(j),
+                          "d " + methods.rowName + std::to_string(e.row) + " / d " + methods.columnName + std::to_string(j),
                           dae::kNoNode, {}, e.timesCj});
       }
       starts += ", " + std::to_string(values.size());
@@ -1002,7 +1002,7 @@ class Generator {
     const auto expanded = expandLocals();
     Columns columns(static_cast<std::size_t>(slots_));
     for (std::size_t i = 0; i < order_.size(); ++i) {
-      Partials d = partials(r_.equations[static_cast<std::size_t>(order_[i])].residual, slots, expanded);
+      const Partials d = partials(r_.equations[static_cast<std::size_t>(order_[i])].residual, slots, expanded);
       std::set<int> touched;
       for (const auto& entry : d.y) touched.insert(entry.first);
       for (const auto& entry : d.yp) touched.insert(entry.first);
@@ -1013,7 +1013,7 @@ class Generator {
             {static_cast<int>(i), dy != d.y.end() ? dy->second : g_.constant(0), dyp != d.yp.end() ? dyp->second : dae::kNoNode});
       }
     }
-    writeJacobian(out, {"hasJacobian", "jacobianNonZeros", "jacobianColumnStarts", "jacobianRows", "jacobian", "double cj, ", "(void)cj; ", "r"},
+    writeJacobian(out, {"hasJacobian", "jacobianNonZeros", "jacobianColumnStarts", "jacobianRows", "jacobian", "double cj, ", "(void)cj; ", "r", "y"},
                   columns);
     expandedLocal_.clear();
   }
@@ -1035,7 +1035,7 @@ class Generator {
     for (std::size_t i = 0; i < conditions.size(); ++i) add(slots_ + static_cast<int>(i), conditions[i].residual);
     writeJacobian(out,
                   {"hasInitialJacobian", "initialJacobianNonZeros", "initialJacobianColumnStarts", "initialJacobianRows", "initialJacobian",
-                   "", "", "g"},
+                   "", "", "g", "z"},
                   columns);
     expandedLocal_.clear();
   }
