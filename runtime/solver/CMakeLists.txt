@@ -12,6 +12,7 @@ add_library(vmtrt STATIC
   DifferenceJacobian.cpp
   InitialSystem.cpp
   CscMatrix.cpp
+  RowScales.cpp
   JacobianCheck.cpp
   NameTable.cpp
   Simulator.cpp

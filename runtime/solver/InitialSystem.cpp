@@ -2,6 +2,7 @@
 #include "solver/InitialSystem.h"
 
 #include "solver/CscMatrix.h"
+#include "solver/RowScales.h"
 
 #include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
@@ -98,10 +99,7 @@ int InitialSystem::evaluateJacobian(const double* z, SUNMatrix jacobian) {
 void InitialSystem::computeScales(const double* z) {
   const std::size_t n = size();
   const std::size_t m = model_.size();
-  std::vector<double> nominal(m, 1.0);
-  if (model_.nominalValues(p_, nominal.data())) {
-    for (double& value : nominal) value = value != 0 && std::isfinite(value) ? std::fabs(value) : 1.0;  // as the tolerances
-  }
+  const std::vector<double> nominal = nominalMagnitudes(model_, p_);
   std::vector<double> columnNominal(n);
   for (std::size_t j = 0; j < m; ++j) columnNominal[j] = nominal[j];
   for (std::size_t k = 0; k < states_.size(); ++k) columnNominal[m + k] = 1.0;  // derivatives have no nominal
@@ -111,31 +109,15 @@ void InitialSystem::computeScales(const double* z) {
   if (evaluate(z, g.data()) != 0) return;  // KINSOL reports the failure; unscaled rows meanwhile
   if (analytic_) {
     unpack(z);
-    if (model_.initialJacobian(t0_, y_.data(), yp_.data(), p_, jacobianValues_.data()) == 0) {
-      const int* starts = model_.initialJacobianColumnStarts();
-      const int* rows = model_.initialJacobianRows();
-      for (std::size_t j = 0; j < n; ++j)
-        for (int k = starts[j]; k < starts[j + 1]; ++k) {
-          double& entry = largest[static_cast<std::size_t>(rows[k])];
-          entry = std::max(entry, std::fabs(jacobianValues_[static_cast<std::size_t>(k)]) * columnNominal[j]);
-        }
-    }
+    if (model_.initialJacobian(t0_, y_.data(), yp_.data(), p_, jacobianValues_.data()) == 0)
+      raiseToLargestEntries(n, model_.initialJacobianColumnStarts(), model_.initialJacobianRows(), jacobianValues_.data(), columnNominal,
+                            largest);
   } else {
-    // Forward differences, one column at a time: the dense path costs O(n^2) per Jacobian anyway.
-    std::vector<double> moved(z, z + n), shifted(n);
-    for (std::size_t j = 0; j < n; ++j) {
-      const double step = 1e-7 * std::max(std::fabs(z[j]), columnNominal[j]);
-      moved[j] = z[j] + step;
-      if (evaluate(moved.data(), shifted.data()) == 0)
-        for (std::size_t i = 0; i < n; ++i) largest[i] = std::max(largest[i], std::fabs(shifted[i] - g[i]) / step * columnNominal[j]);
-      moved[j] = z[j];
-    }
+    // One sweep of forward differences: the dense path costs O(n^2) per Jacobian anyway.
+    raiseToLargestDifferences(std::vector<double>(z, z + n), g, columnNominal,
+                              [&](const double* at, double* out) { return evaluate(at, out); }, largest);
   }
-  // A row that does not move at the start values is measured against its own size there.
-  for (std::size_t i = 0; i < n; ++i) {
-    const double size = largest[i] > 0 && std::isfinite(largest[i]) ? largest[i] : std::fabs(g[i]);
-    rowScale_[i] = size > 0 ? 1 / size : 1.0;
-  }
+  rowScale_ = rowScales(largest, g);
 }
 
 std::string InitialSystem::solve(double* y, double* yp, long* residualEvaluations) {

@@ -11,10 +11,11 @@
 //   `differenceJacobian`) KINSOL's dense difference quotients.
 // - Scaling: unknown j is measured in units of its nominal value (Model::nominalValues; 1 for a
 //   derivative, which has none: a state's nominal per second would be a guess of its time scale,
-//   and a bad one makes the difference quotients drown in rounding), row i in units of its largest entry
-//   max_j |dg_i/dz_j| nominal_j at the start values, so that a scaled residual is the change of
-//   the unknowns, in nominal units, that it stands for. Both stopping tests are on scaled
-//   quantities and therefore the same whether the model is written in Pa or MPa, m or nm.
+//   and a bad one makes the difference quotients drown in rounding), row i in units of its
+//   largest entry max_j |dg_i/dz_j| nominal_j at the start values (RowScales.h), so that a scaled
+//   residual is the change of the unknowns, in nominal units, that it stands for. Both stopping
+//   tests are on scaled quantities and therefore the same whether the model is written in Pa or
+//   MPa, m or nm.
 // The result is consistent, so IDA starts from it without IDACalcIC.
 #pragma once
 
@@ -49,8 +50,7 @@ class InitialSystem {
 
  private:
   void unpack(const double* z);
-  // Fills unknownScale_ (1 / nominal) and rowScale_ (1 / the largest scaled entry of each row)
-  // at the start values z.
+  // Fills unknownScale_ (1 / nominal) and rowScale_ (RowScales.h) at the start values z.
   void computeScales(const double* z);
   std::string report(const std::string& error);
 

@@ -1,23 +1,17 @@
 // See JacobianCheck.h.
 #include "solver/JacobianCheck.h"
 
+#include "solver/RowScales.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <functional>
 #include <limits>
 #include <vector>
 
 namespace vmt::runtime {
 namespace {
-
-// The nominal magnitudes of y (Model::nominalValues, 1 where none or 0).
-std::vector<double> nominals(const Model& model, const double* p) {
-  std::vector<double> nominal(model.size(), 1.0);
-  if (model.nominalValues(p, nominal.data()))
-    for (double& value : nominal) value = value != 0 && std::isfinite(value) ? std::fabs(value) : 1.0;
-  return nominal;
-}
 
 // The start values, each entry of y moved by a small, entry-dependent amount relative to its
 // nominal (a nanometre stays a nanometre), each of y' relative to 1.
@@ -115,7 +109,7 @@ JacobianCheckResult checkJacobian(const Model& model, const double* p, double t)
     return result;
   }
   const std::size_t n = model.size();
-  const std::vector<double> nominal = nominals(model, p);
+  const std::vector<double> nominal = nominalMagnitudes(model, p);
   std::vector<double> y, yp;
   checkPoint(model, p, nominal, y, yp);
   const double cj = 1.0;
@@ -152,7 +146,7 @@ JacobianCheckResult checkInitialJacobian(const Model& model, const double* p, do
   std::vector<std::size_t> states;
   for (std::size_t i = 0; i < n; ++i)
     if (id[i] != 0) states.push_back(i);
-  const std::vector<double> nominal = nominals(model, p);
+  const std::vector<double> nominal = nominalMagnitudes(model, p);
   std::vector<double> y, yp;
   checkPoint(model, p, nominal, y, yp);
   std::vector<double> values(model.initialJacobianNonZeros());

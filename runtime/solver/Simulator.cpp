@@ -5,6 +5,7 @@
 #include "solver/CscMatrix.h"
 #include "solver/DifferenceJacobian.h"
 #include "solver/InitialSystem.h"
+#include "solver/RowScales.h"
 
 #include <ida/ida.h>
 #include <ida/ida_ls.h>
@@ -500,23 +501,30 @@ void SimulationRun::checkAssertions(double time, N_Vector y, N_Vector yp, std::v
 }
 
 std::string SimulationRun::initializationReport(const std::string& error) const {
-  // The residual at the start values, largest rows first: the equations the initialization could
+  // The residual at the start values, largest scaled rows first (RowScales.h, from one sweep of
+  // differences by y and y', on this failure path only): the equations the initialization could
   // not satisfy (or, if the residual itself fails there, the failure alone).
   const std::size_t n = model_.size();
-  std::vector<double> y(n), yp(n), r(n);
-  model_.startValues(p_.data(), y.data(), yp.data());
+  std::vector<double> z(2 * n), r(n);
+  model_.startValues(p_.data(), z.data(), z.data() + n);
   std::string report = "initialization failed at t = " + format("%g", options_.startTime) + ": " + error;
-  if (model_.residual(options_.startTime, y.data(), yp.data(), p_.data(), r.data()) != 0)
-    return report + "\n  the residual fails at the start values";
+  auto evaluate = [&](const double* at, double* out) { return model_.residual(options_.startTime, at, at + n, p_.data(), out); };
+  if (evaluate(z.data(), r.data()) != 0) return report + "\n  the residual fails at the start values";
+  std::vector<double> nominal = nominalMagnitudes(model_, p_.data());
+  nominal.resize(2 * n, 1.0);  // derivatives have no nominal
+  std::vector<double> largest(n, 0.0);
+  raiseToLargestDifferences(z, r, nominal, evaluate, largest);
+  const std::vector<double> scale = rowScales(largest, r);
+  auto scaled = [&](std::size_t i) { return std::fabs(r[i]) * scale[i]; };
   std::vector<std::size_t> rows(n);
   std::iota(rows.begin(), rows.end(), 0);
   const std::size_t shown = std::min<std::size_t>(5, n);
   std::partial_sort(rows.begin(), rows.begin() + static_cast<long>(shown), rows.end(),
-                    [&](std::size_t a, std::size_t b) { return std::fabs(r[a]) > std::fabs(r[b]); });
-  report += "\n  largest residuals at the start values:";
+                    [&](std::size_t a, std::size_t b) { return scaled(a) > scaled(b); });
+  report += "\n  largest scaled residuals at the start values:";
   for (std::size_t k = 0; k < shown && r[rows[k]] != 0; ++k)
-    report += "\n    " + std::string(model_.equationSource(rows[k])) + ": residual " + format("%.6g", r[rows[k]]) +
-              " (row " + std::to_string(rows[k]) + ")";
+    report += "\n    " + std::string(model_.equationSource(rows[k])) + ": residual " + format("%.6g", r[rows[k]]) + " (scaled " +
+              format("%.3g", scaled(rows[k])) + ", row " + std::to_string(rows[k]) + ")";
   return report;
 }
 

@@ -169,7 +169,11 @@ TEST(Simulator, InitializationFailureNamesTheEquation) {
   const SimulationResult result = simulate(model, SimulationOptions{}, writer);
   ASSERT_EQ(result.status, SimulationStatus::Failed);
   EXPECT_NE(result.message.find("initialization failed at t = 0: IDACalcIC failed"), std::string::npos) << result.message;
-  EXPECT_NE(result.message.find("Inconsistent.mo:5: residual 1 (row 1)"), std::string::npos) << result.message;
+  // Row 1 (z^2 + 1 = 0) first: its residual 1 against a derivative of 0 at z = 0 (1e-7 by the
+  // differences' step) is scaled to 1e7; row 0 (x' + x) to 1.
+  const std::size_t impossible = result.message.find("largest scaled residuals at the start values:\n    Inconsistent.mo:5: residual 1 (scaled 1e+07, row 1)");
+  EXPECT_NE(impossible, std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("Inconsistent.mo:4: residual 1 (scaled 1, row 0)"), std::string::npos) << result.message;
   EXPECT_TRUE(writer.times.empty());
 }
 
