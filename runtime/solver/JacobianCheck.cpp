@@ -47,7 +47,8 @@ JacobianCheckResult compare(const Differenced& f, const int* starts, const int* 
     for (int k = starts[j]; k < starts[j + 1]; ++k) dense[j * n + static_cast<std::size_t>(rowsOf[k])] = values[static_cast<std::size_t>(k)];
   // Where a residual is large against an entry (a row of 1e9 Pa/s with an entry 1), rounding
   // drowns the differences at the first step; where it is strongly curved, truncation does. An
-  // entry agrees when the differences with steps h, 100 h, 10^4 h or h / 100 agree with it.
+  // entry agrees when the differences with steps h, 100 h, 10^4 h or h / 100 agree with it, up to
+  // the rounding error of the residual values (10 eps |F_i| / h).
   constexpr double kSteps[] = {1.0, 1e2, 1e4, 1e-2};
   std::vector<double> plus(n), minus(n), best(n);
   int failures = 0;
@@ -66,7 +67,9 @@ JacobianCheckResult compare(const Differenced& f, const int* starts, const int* 
       allAgree = true;
       for (std::size_t i = 0; i < n; ++i) {
         const double difference = (plus[i] - minus[i]) / (2 * h);
-        const double deviation = std::fabs(dense[j * n + i] - difference) / (1 + std::fabs(dense[j * n + i]));
+        // What rounding of the two residual values alone makes of the difference quotient.
+        const double rounding = 10 * std::numeric_limits<double>::epsilon() * (std::fabs(plus[i]) + std::fabs(minus[i])) / (2 * h);
+        const double deviation = std::max(0.0, std::fabs(dense[j * n + i] - difference) - rounding) / (1 + std::fabs(dense[j * n + i]));
         if (deviation < best[i]) {
           best[i] = deviation;
           closest[i] = difference;

@@ -7,8 +7,9 @@
 // F(y + h e_j, y' + cj h e_j) - F(y - h e_j, y' - cj h e_j) over 2h with
 // h = 1e-6 (|y_j| + nominal_j), and for the entries that disagree again with 100 h and 10^4 h
 // (rounding, in a row much larger than the entry) and h / 100 (truncation). Every entry, in the
-// pattern or not, must agree within 1e-5 (1 + |J_ij|) at one of the steps (central differences
-// are accurate to O(h^2) relative to the second derivatives).
+// pattern or not, must agree within 1e-5 (1 + |J_ij|) plus the rounding error of the residual
+// values, 10 eps (|F_i(+)| + |F_i(-)|) / 2h, at one of the steps (central differences are accurate
+// to O(h^2) relative to the second derivatives).
 //
 // checkInitialJacobian does the same for the Jacobian of the initialization system
 // (Model::initialJacobian): [F; C] differenced by y and by the states' y' separately.
