@@ -25,6 +25,8 @@ struct Unsupported {
   std::string message;
 };
 
+constexpr const char* kStringsOnlyInConstructors = " (Strings are supported as arguments of external object constructors only)";
+
 std::string literal(double v) {
   if (v != v) return "std::numeric_limits<double>::quiet_NaN()";
   std::string text = flat::formatReal(v);
@@ -49,7 +51,15 @@ std::string quoted(const std::string& s) {
 class Generator {
  public:
   Generator(const flat::FlatModel& model, structure::StructuralAnalysis& a, const std::function<std::string(const Span&)>& location)
-      : model_(model), a_(a), d_(a.dae), g_(a.dae.graph), r_(a.reduced), location_(location), functions_(model) {}
+      : model_(model), a_(a), d_(a.dae), g_(a.dae.graph), r_(a.reduced), location_(location), functions_(model) {
+    // p[] holds the numeric parameters in DAE order; external objects (which lowering numbers
+    // after them) and the selections of dynamic state sets (which index reduction adds after
+    // those) are not in the same places in both.
+    for (const dae::Parameter& parameter : d_.parameters) {
+      parameterSlot_.push_back(parameter.externalObject >= 0 ? -1 : static_cast<int>(numeric_.size()));
+      if (parameter.externalObject < 0) numeric_.push_back(static_cast<std::uint32_t>(parameterSlot_.size() - 1));
+    }
+  }
 
   GeneratedCode run() {
     layout();
@@ -73,15 +83,16 @@ class Generator {
     out << "class GeneratedModel final : public vmt::runtime::Model {\n public:\n";
     out << "  const char* name() const override { return " << quoted(model_.name) << "; }\n";
     experiment(out);
-    out << "  std::size_t parameterCount() const override { return " << d_.parameters.size() << "; }\n"
+    out << "  std::size_t parameterCount() const override { return " << numericParameters() << "; }\n"
         << "  const ParameterInfo* parameterInfo() const override {\n";
-    if (d_.parameters.empty()) {
+    if (numericParameters() == 0) {
       out << "    return nullptr;\n  }\n";
     } else {
       out << "    static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));\n"
           << "    return table.parameters();\n  }\n";
     }
     parameters(out);
+    externalObjects(out);
     out << "  std::size_t size() const override { return " << slots_ << "; }\n";
     // The algebraic unknowns leave IDA's error test after index reduction (the dummy derivatives)
     // and without states (IDA's error estimate needs a differential unknown).
@@ -104,6 +115,7 @@ class Generator {
     out << "  std::size_t outputCount() const override { return " << d_.variables.size() << "; }\n"
         << "  const OutputInfo* outputInfo() const override { return " << (d_.variables.empty() ? "nullptr" : "kOutputs") << "; }\n";
     outputs(out);
+    stateSets(out);
     out << "\n private:\n";
     locals(out);
     // Scratch for the explicit unknowns: allocated once with the model, never in a residual call.
@@ -114,6 +126,7 @@ class Generator {
     out << "  mutable double d_[" << std::max<std::size_t>(1, discretes_.size()) << "] = {};\n";
     out << "  mutable double z_[" << std::max<std::size_t>(1, crossings_.size()) << "] = {};\n";
     out << "  mutable double c_[" << std::max<std::size_t>(1, conditionCount_) << "] = {};\n";
+    if (!d_.externalObjects.empty()) out << "  mutable void* objects_[" << d_.externalObjects.size() << "] = {};\n";
     out << "};\n\nconst GeneratedModel kModel;\n\n}  // namespace\n\n"
         << "int main(int argc, char** argv) { return vmt::runtime::runModel(kModel, argc, argv); }\n";
   }
@@ -136,6 +149,10 @@ class Generator {
   }
 
   void layout() {
+    for (const dae::Variable& v : d_.variables) {
+      where_ = v.span;
+      if (v.isString) throw Unsupported{"the String variable '" + v.name + "'" + kStringsOnlyInConstructors};
+    }
     ySlot_.assign(r_.nodes.size(), -1);
     ypSlot_.assign(r_.nodes.size(), -1);
     for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
@@ -239,12 +256,83 @@ class Generator {
     }
     if (n.index >= symbolic::BuiltinCount) {
       try {
-        return functions_.call(d_.graph.functionName(n.index), c);
+        const std::string& name = d_.graph.functionName(n.index);
+        checkArguments(functions_.function(name), n);
+        return functions_.call(name, c);
       } catch (const UnsupportedFunction& u) {
         throw Unsupported{u.message};
       }
     }
     throw Unsupported{"'" + d_.graph.functionName(n.index) + "()' (events and clocks are not generated yet)"};
+  }
+
+  // In equations a String exists only as a constructor argument, and an external object only as
+  // itself: each argument must match the kind of its input.
+  void checkArguments(const flat::Function& f, const Node& n) const {
+    for (std::size_t i = 0; i < n.args.size() && i < f.inputs.size(); ++i) {
+      const flat::Variable& input = f.inputs[i];
+      if (input.typeName == "String")
+        throw Unsupported{"the String input '" + input.name + "' of function '" + f.name + "' in an equation" + kStringsOnlyInConstructors};
+      const Node& argument = d_.graph.node(n.args[i]);
+      const bool object = argument.op == Op::Parameter && d_.parameters[argument.index].externalObject >= 0;
+      if (object != functions_.isExternalObject(input))
+        throw Unsupported{"argument " + std::to_string(i + 1) + " of '" + f.name + "' for its " + input.typeName + " input '" + input.name +
+                          "' (an external object input takes an external object, and only it does)"};
+    }
+  }
+
+  // Parameters are numbered numeric ones first, then the external objects (Lower.cpp).
+  std::size_t numericParameters() const { return numeric_.size(); }
+  std::string parameterToken(std::uint32_t index) const { return "p[" + std::to_string(parameterSlot_[index]) + "]"; }
+
+  // The constructors, once before the run in declaration order, and the destructors, last first
+  // (Model.h). A constructor's numeric arguments are expressions of the parameters (flatten
+  // rejects others, T022).
+  void externalObjects(std::ostream& out) {
+    if (d_.externalObjects.empty()) return;
+    out << "  std::size_t externalObjectCount() const override { return " << d_.externalObjects.size() << "; }\n"
+        << "  void constructExternalObjects(const double* p) const override {\n    (void)p;\n";
+    for (std::size_t k = 0; k < d_.externalObjects.size(); ++k) {
+      const dae::ExternalObject& object = d_.externalObjects[k];
+      where_ = object.span;
+      std::vector<std::string> arguments;
+      for (const auto& argument : object.arguments) {
+        if (argument.isString) {
+          arguments.push_back(quoted(argument.text));
+          continue;
+        }
+        usesLaterObject(argument.value, k, object.name);
+        arguments.push_back(inlineExpression(argument.value));
+      }
+      try {
+        out << "    objects_[" << k << "] = " << functions_.call(object.type + ".constructor", arguments) << ";  // " << object.name << "\n";
+      } catch (const UnsupportedFunction& u) {
+        throw Unsupported{u.message};
+      }
+    }
+    out << "  }\n  void destructExternalObjects() const override {\n";
+    for (std::size_t k = d_.externalObjects.size(); k-- > 0;) {
+      const dae::ExternalObject& object = d_.externalObjects[k];
+      where_ = object.span;
+      std::string call;
+      try {
+        call = functions_.call(object.type + ".destructor", {"object"});
+      } catch (const UnsupportedFunction& u) {
+        throw Unsupported{u.message};
+      }
+      out << "    if (void* object = objects_[" << k << "]) {  // " << object.name << "\n      objects_[" << k
+          << "] = nullptr;\n      " << call << ";\n    }\n";
+    }
+    out << "  }\n";
+  }
+
+  // Objects are constructed in declaration order: an argument may use the objects before it only.
+  void usesLaterObject(NodeId id, std::size_t object, const std::string& name) const {
+    const Node& n = d_.graph.node(id);
+    if (n.op == Op::Parameter && d_.parameters[n.index].externalObject >= static_cast<int>(object))
+      throw Unsupported{"the constructor of '" + name + "' uses the external object '" + d_.parameters[n.index].name +
+                        "', which is declared after it (objects are constructed in declaration order)"};
+    for (NodeId c : n.args) usesLaterObject(c, object, name);
   }
 
   // pre(v) of a discrete v: the value before the event, d_[k], in every context.
@@ -273,7 +361,11 @@ class Generator {
     switch (n.op) {
       case Op::Constant: return literal(n.value);
       case Op::Variable: return variableToken(n.index, n.order);
-      case Op::Parameter: return "p[" + std::to_string(n.index) + "]";
+      case Op::Parameter:
+        if (const int object = d_.parameters[n.index].externalObject; object >= 0) return "objects_[" + std::to_string(object) + "]";
+        if (d_.parameters[n.index].isString)
+          throw Unsupported{"the String parameter '" + d_.parameters[n.index].name + "' in an expression" + kStringsOnlyInConstructors};
+        return parameterToken(n.index);
       case Op::Time: return "t";
       default: return "";
     }
@@ -301,18 +393,19 @@ class Generator {
     for (const auto& v : model_.variables) {
       if (!v.dimensions.empty() && v.dimensions.size() <= 4) arrays.emplace(v.name, &v);
     }
-    for (std::size_t i = 0; i < d_.parameters.size();) {
-      const std::string& name = d_.parameters[i].name;
+    const std::size_t count = numericParameters();
+    for (std::size_t i = 0; i < count;) {
+      const std::string& name = d_.parameters[numeric_[i]].name;
       const std::size_t bracket = name.rfind('[');
       auto array = bracket == std::string::npos ? arrays.end() : arrays.find(name.substr(0, bracket));
       std::size_t elements = 0;
       if (array != arrays.end()) {
         const auto& dims = array->second->dimensions;
         std::vector<long long> index(dims.size(), 1);
-        for (std::size_t k = i; k < d_.parameters.size(); ++k) {
+        for (std::size_t k = i; k < count; ++k) {
           std::string expected = array->first + "[";
           for (std::size_t j = 0; j < index.size(); ++j) expected += (j ? "," : "") + std::to_string(index[j]);
-          if (d_.parameters[k].name != expected + "]") break;
+          if (d_.parameters[numeric_[k]].name != expected + "]") break;
           ++elements;
           std::size_t j = index.size();
           while (j > 0 && index[j - 1] == dims[j - 1]) index[--j] = 1;
@@ -336,7 +429,7 @@ class Generator {
   }
 
   void tables(std::ostream& out) const {
-    if (!d_.parameters.empty()) {
+    if (numericParameters() > 0) {
       out << "const vmt::runtime::NameBlock kParameterNames[] = {\n";
       parameterNames(out);
       out << "};\n\n";
@@ -420,6 +513,9 @@ class Generator {
           stack.pop_back();
           if (!seen.insert(id).second) continue;
           const Node& n = d_.graph.node(id);
+          if (n.op == Op::Parameter && d_.parameters[n.index].externalObject >= 0)
+            throw Unsupported{"parameter '" + d_.parameters[i].name + "' depends on the external object '" + d_.parameters[n.index].name +
+                              "' (parameters are computed before the external objects are constructed)"};
           if (n.op == Op::Parameter) visit(n.index);
           if (n.op == Op::Variable) throw Unsupported{"parameter '" + d_.parameters[i].name + "' depends on a variable"};
           for (NodeId c : n.args) stack.push_back(c);
@@ -428,17 +524,19 @@ class Generator {
       state[i] = 2;
       order.push_back(static_cast<int>(i));
     };
-    for (std::size_t i = 0; i < d_.parameters.size(); ++i) {
+    for (std::uint32_t i : numeric_) {
       where_ = d_.parameters[i].span;
       visit(i);
     }
     out << "  void parameters(double* p, const bool* overridden) const override {\n";
-    if (d_.parameters.empty()) out << "    (void)p;\n    (void)overridden;\n";
+    if (numericParameters() == 0) out << "    (void)p;\n    (void)overridden;\n";
     RowWriter rows;
     for (int i : order) {
       const auto& parameter = d_.parameters[static_cast<std::size_t>(i)];
+      if (parameter.isString) continue;  // its value went to the constructors that use it
       std::string value = parameter.binding == dae::kNoNode ? "0.0" : inlineExpression(parameter.binding);
-      rows.add({{"if (!overridden[" + std::to_string(i) + "]) p[" + std::to_string(i) + "] = " + value + ";"}, parameter.name});
+      const std::string slot = std::to_string(parameterSlot_[static_cast<std::size_t>(i)]);
+      rows.add({{"if (!overridden[" + slot + "]) p[" + slot + "] = " + value + ";"}, parameter.name});
     }
     rows.write(out, "    ");
     out << "  }\n";
@@ -1054,6 +1152,70 @@ class Generator {
   }
 
 
+  // Dynamic state sets: their tables, the constraints' Jacobian with respect to the candidate
+  // derivatives (partial derivatives of the residuals, the explicit unknowns read from w), and
+  // the candidates' values.
+  void stateSets(std::ostream& out) const {
+    const auto& sets = r_.stateSets;
+    if (sets.empty()) return;
+    std::string tables;
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      const auto& set = sets[k];
+      tables += "    static constexpr std::size_t kSlots" + std::to_string(k) + "[] = {";
+      for (std::size_t i = 0; i < set.states.size(); ++i)
+        tables += (i ? ", " : "") + std::to_string(ySlot_[static_cast<std::size_t>(r_.node(set.states[i], 0))]);
+      std::string names, orders;
+      for (std::size_t j = 0; j < set.candidates.size(); ++j) {
+        const auto& x = r_.nodes[static_cast<std::size_t>(r_.nodes[static_cast<std::size_t>(set.candidates[j])].integral)];
+        names += (j ? ", " : "") + quoted(d_.variableName(x.variable, x.order));
+        orders += (j ? ", " : "") + std::to_string(x.order);
+      }
+      tables += "};\n    static const char* const kNames" + std::to_string(k) + "[] = {" + names + "};\n    static constexpr int kOrders" +
+                std::to_string(k) + "[] = {" + orders + "};\n";
+    }
+    out << "  std::size_t stateSetCount() const override { return " << sets.size() << "; }\n"
+        << "  const vmt::runtime::StateSetInfo* stateSets() const override {\n" << tables
+        << "    static const vmt::runtime::StateSetInfo kSets[] = {\n";
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      out << "      {" << sets[k].candidates.size() << ", " << sets[k].constraints.size() << ", " << parameterSlot_[sets[k].firstSelection] << ", kSlots" << k
+          << ", kNames" << k << ", kOrders" << k << "},\n";
+    }
+    out << "    };\n    return kSets;\n  }\n";
+    auto method = [&](const std::string& signature, auto&& assignmentsOf) {
+      out << "  void " << signature << " const override {\n"
+          << "    double* w = work_;\n    locals(t, y, yp, p, w);\n    switch (set) {\n";
+      for (std::size_t k = 0; k < sets.size(); ++k) {
+        out << "      case " << k << ": {\n";
+        statements(out, assignmentsOf(sets[k]), "        ");
+        out << "        return;\n      }\n";
+      }
+      out << "    }\n  }\n";
+    };
+    method("stateSetJacobian(std::size_t set, double t, const double* y, const double* yp, const double* p, double* jacobian)",
+           [&](const index_reduce::StateSet& set) {
+             std::vector<Assignment> assignments;
+             for (std::size_t i = 0; i < set.constraints.size(); ++i) {
+               const auto& eq = r_.equations[static_cast<std::size_t>(set.constraints[i])];
+               for (std::size_t j = 0; j < set.candidates.size(); ++j) {
+                 const auto& c = r_.nodes[static_cast<std::size_t>(set.candidates[j])];
+                 assignments.push_back({"jacobian[" + std::to_string(i * set.candidates.size() + j) + "]",
+                                        g_.partial(eq.residual, c.variable, c.order), "d/d " + d_.variableName(c.variable, c.order)});
+               }
+             }
+             return assignments;
+           });
+    method("stateSetCandidates(std::size_t set, double t, const double* y, const double* yp, const double* p, double* x, double* dx)",
+           [&](const index_reduce::StateSet& set) {
+             std::vector<Assignment> assignments;
+             for (std::size_t j = 0; j < set.candidates.size(); ++j) {
+               const auto& c = r_.nodes[static_cast<std::size_t>(set.candidates[j])];
+               assignments.push_back({"x[" + std::to_string(j) + "]", g_.variable(c.variable, c.order - 1), d_.variableName(c.variable, c.order - 1)});
+               assignments.push_back({"dx[" + std::to_string(j) + "]", g_.variable(c.variable, c.order), ""});
+             }
+             return assignments;
+           });
+  }
+
  public:
   // The source of what is being generated, for the location of an Unsupported error.
   const Span& where() const { return where_; }
@@ -1068,6 +1230,8 @@ class Generator {
   const std::function<std::string(const Span&)>& location_;
   mutable FunctionWriter functions_;  // the user functions the generated code calls
   std::vector<int> ySlot_, ypSlot_;
+  std::vector<int> parameterSlot_;      // per DAE parameter: its index in p[], or -1 for an external object
+  std::vector<std::uint32_t> numeric_;  // the DAE parameters in p[], in order
   struct Local {
     int node;
     NodeId solution;

@@ -25,6 +25,7 @@ enum class StateSelect { Never, Avoid, Default, Prefer, Always };
 struct Variable {
   std::string name;       // scalar flat name: a.b[2].x[3]
   bool discrete = false;  // Integer/Boolean/enumeration, or assigned only in when-equations
+  bool isString = false;  // a String: structure only (its values are 0 in the graph)
   NodeId start = kNoNode;
   bool fixed = false;
   NodeId nominal = kNoNode;
@@ -39,6 +40,27 @@ struct Parameter {
   NodeId binding = kNoNode;
   bool constant = false;
   bool input = false;  // a top-level input: known, but changes with time
+  int externalObject = -1;  // an index into Dae::externalObjects: a handle, not a number
+  bool isString = false;    // a String: its value is known only as a constructor argument
+  Span span;
+};
+
+// A parameter or constant of an ExternalObject class (MLS 12.9.7), made once before the run by its
+// constructor and freed by its destructor at the end. In expressions it is its Parameter (known,
+// derivative 0); external objects are numbered after the numeric parameters of the model (the
+// selections of dynamic state sets, added by index reduction, come after them).
+struct ExternalObject {
+  std::string name;         // the flat name
+  std::string type;         // the ExternalObject class; its functions are type + ".constructor" / ".destructor"
+  std::uint32_t parameter = 0;
+  // The constructor call's arguments, in input order: a String (a literal, or a String parameter
+  // bound to one), or a numeric expression of parameters (other external objects included).
+  struct Argument {
+    bool isString = false;
+    std::string text;
+    NodeId value = kNoNode;
+  };
+  std::vector<Argument> arguments;
   Span span;
 };
 
@@ -84,6 +106,7 @@ struct Dae {
   symbolic::ExpressionGraph graph;
   std::vector<Variable> variables;
   std::vector<Parameter> parameters;
+  std::vector<ExternalObject> externalObjects;
   std::vector<Equation> equations;
   std::vector<Equation> initialEquations;
   std::vector<WhenClause> whenClauses;

@@ -352,8 +352,12 @@ NodeId ExpressionGraph::callDerivative(const Node& n, const std::function<NodeId
     }
     return call(derivative.function, std::move(args));
   }
-  throw DifferentiationError{functionName(n.index), "no derivative is known for function '" + functionName(n.index) + "'"};
+  std::string message = "no derivative is known for function '" + functionName(n.index) + "'";
+  if (auto it = noDerivativeReasons_.find(n.index); it != noDerivativeReasons_.end()) message += ", and its body cannot be differentiated: " + it->second;
+  throw DifferentiationError{functionName(n.index), message};
 }
+
+void ExpressionGraph::setNoDerivativeReason(std::uint32_t function, std::string reason) { noDerivativeReasons_[function] = std::move(reason); }
 
 NodeId ExpressionGraph::timeDerivative(NodeId id) {
   if (id < timeDerivatives_.size() && timeDerivatives_[id] != kNone) return timeDerivatives_[id];
@@ -574,6 +578,22 @@ void ExpressionGraph::variables(NodeId id, const std::function<void(std::uint32_
     for (NodeId a : n.args) stack.push_back(a);
   }
   for (NodeId v : found) f(nodes_[v].index, nodes_[v].order);
+}
+
+bool ExpressionGraph::isParametric(NodeId id) const {
+  if (visitedStamp_.size() < nodes_.size()) visitedStamp_.resize(nodes_.size(), 0);
+  const std::uint32_t stamp = nextStamp(variablesStamp_, visitedStamp_);
+  std::vector<NodeId> stack{id};
+  while (!stack.empty()) {
+    const NodeId top = stack.back();
+    stack.pop_back();
+    if (visitedStamp_[top] == stamp) continue;
+    visitedStamp_[top] = stamp;
+    const Node& n = nodes_[top];
+    if (n.op == Op::Variable || n.op == Op::Time) return false;
+    for (NodeId a : n.args) stack.push_back(a);
+  }
+  return true;
 }
 
 std::string ExpressionGraph::toString(NodeId id, const std::function<std::string(std::uint32_t, std::uint32_t)>& variableName,

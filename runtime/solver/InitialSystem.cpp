@@ -2,6 +2,7 @@
 #include "solver/InitialSystem.h"
 
 #include "solver/CscMatrix.h"
+#include "solver/ExternalError.h"
 #include "solver/RowScales.h"
 
 #include <kinsol/kinsol.h>
@@ -19,12 +20,18 @@
 namespace vmt::runtime {
 namespace {
 
-int systemCallback(N_Vector z, N_Vector g, void* user) {
+// Called from KINSOL's C code (both callbacks): an external function's error is held and rethrown
+// after KINSol.
+int systemCallback(N_Vector z, N_Vector g, void* user) try {
   return static_cast<InitialSystem*>(user)->evaluate(N_VGetArrayPointer(z), N_VGetArrayPointer(g));
+} catch (...) {
+  return holdCallbackError();
 }
 
-int jacobianCallback(N_Vector z, N_Vector, SUNMatrix jacobian, void* user, N_Vector, N_Vector) {
+int jacobianCallback(N_Vector z, N_Vector, SUNMatrix jacobian, void* user, N_Vector, N_Vector) try {
   return static_cast<InitialSystem*>(user)->evaluateJacobian(N_VGetArrayPointer(z), jacobian);
+} catch (...) {
+  return holdCallbackError();
 }
 
 // KINSOL's objects, freed in reverse order of creation whatever happens.
@@ -159,6 +166,7 @@ std::string InitialSystem::solve(double* y, double* yp, long* residualEvaluation
   if (flag >= 0) flag = KINSetErrHandlerFn(k.kinsol, [](int, const char*, const char*, char*, void*) {}, nullptr);
   if (flag < 0) return report("KINSOL set-up failed (flag " + std::to_string(flag) + ")");
   flag = KINSol(k.kinsol, k.z, KIN_LINESEARCH, k.unknownScale, k.rowScale);
+  rethrowHeldCallbackError();
   *residualEvaluations += evaluations_;
   std::vector<double> g(n);
   const bool evaluable = evaluate(z, g.data()) == 0;

@@ -25,6 +25,18 @@ struct OutputInfo {
   bool negated;             // with aliasOf: this = -that
 };
 
+// A dynamic state set (see compiler/index_reduce StateSet): states s = A x, der(s) = A der(x),
+// with the selection matrix A in the parameters; the runtime picks A so that the constraints'
+// Jacobian with respect to the der(x) not selected is well-conditioned.
+struct StateSetInfo {
+  std::size_t candidates;          // n: the x
+  std::size_t constraints;         // m: the equations whose Jacobian is pivoted
+  std::size_t firstSelection;      // parameter index of A[0][0]; A is (n - m) x n, row-major
+  const std::size_t* stateSlots;   // n - m: the y (and yp) index of each s
+  const char* const* candidateNames;  // n: the names of the x
+  const int* candidateOrders;      // n: the derivative order of each x (0: a declared variable)
+};
+
 struct ParameterInfo {
   const char* name;
   const char* description;
@@ -185,12 +197,33 @@ class Model {
   // initial() go back to false, so that the next sample instant rises again.
   virtual void finishEvent(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/) const {}
 
+  // ---- Dynamic state selection ---------------------------------------------------------------
+  virtual std::size_t stateSetCount() const { return 0; }
+  virtual const StateSetInfo* stateSets() const { return nullptr; }
+  // jacobian (constraints x candidates, row-major): d constraint / d der(x) at (t, y, yp).
+  virtual void stateSetJacobian(std::size_t /*set*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
+                                const double* /*p*/, double* /*jacobian*/) const {}
+  // The candidates x and their derivatives der(x) at (t, y, yp).
+  virtual void stateSetCandidates(std::size_t /*set*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
+                                  const double* /*p*/, double* /*x*/, double* /*dx*/) const {}
+
   // ---- Assertions (MLS 8.3.7), checked at every output point and after every solver step -----
   virtual std::size_t assertionCount() const { return 0; }
   virtual const AssertionInfo* assertionInfo() const { return nullptr; }
   // holds[i]: whether the condition of assertion i is true at (t, y, yp).
   virtual void checkAssertions(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
                                bool* /*holds*/) const {}
+
+  // ---- External objects (MLS 12.9.7) -----------------------------------------------------------
+  // Handles made by the constructors of ExternalObject classes, held in the model like its discrete
+  // variables. constructExternalObjects(p) calls every constructor once, in declaration order,
+  // after the parameters are known; destructExternalObjects() calls the destructor of every
+  // object constructed and not yet destroyed, last first, forgetting each handle before its call,
+  // so a second call (after a destructor threw) goes on with the others and destroys none twice.
+  // runModel calls both around the run, whatever its outcome.
+  virtual std::size_t externalObjectCount() const { return 0; }
+  virtual void constructExternalObjects(const double* /*p*/) const {}
+  virtual void destructExternalObjects() const {}
 };
 
 }  // namespace vmt::runtime

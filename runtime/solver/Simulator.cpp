@@ -3,9 +3,11 @@
 
 #include "solver/IdaSession.h"
 #include "solver/CscMatrix.h"
+#include "solver/ExternalError.h"
 #include "solver/DifferenceJacobian.h"
 #include "solver/InitialSystem.h"
 #include "solver/RowScales.h"
+#include "solver/StateSelection.h"
 
 #include <ida/ida.h>
 #include <ida/ida_ls.h>
@@ -54,45 +56,55 @@ struct CallbackData {
   void* ida = nullptr;
 };
 
-int residualCallback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
+// The callbacks are called from IDA's C code: an exception (an external function's error) is held
+// and reported as a fatal failure, and IdaSession::check rethrows it (ExternalError.h).
+int residualCallback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) try {
   auto* data = static_cast<CallbackData*>(user);
   ++data->residualEvaluations;
   return data->model->residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, N_VGetArrayPointer(r));
+} catch (...) {
+  return holdCallbackError();
 }
 
-int rootCallback(double t, N_Vector y, N_Vector yp, double* g, void* user) {
+int rootCallback(double t, N_Vector y, N_Vector yp, double* g, void* user) try {
   auto* data = static_cast<CallbackData*>(user);
   data->model->zeroCrossings(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, g);
   return 0;
+} catch (...) {
+  return holdCallbackError();
 }
 
 int jacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J, void* user,
-                     N_Vector scratch1, N_Vector scratch2, N_Vector scratch3) {
+                     N_Vector scratch1, N_Vector scratch2, N_Vector scratch3) try {
   auto* data = static_cast<CallbackData*>(user);
   return data->jacobian->evaluate(t, cj, y, yp, r, J, data->ida, scratch1, scratch2, scratch3);
+} catch (...) {
+  return holdCallbackError();
 }
 
 // The model's own Jacobian (generated from the symbolic core), copied into IDA's dense or CSC
 // matrix.
 int analyticJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J, void* user, N_Vector,
-                             N_Vector, N_Vector) {
+                             N_Vector, N_Vector) try {
   auto* data = static_cast<CallbackData*>(user);
   const Model& model = *data->model;
   const int flag = model.jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, cj, data->jacobianValues.data());
   if (flag != 0) return flag;
   copyCompressedColumns(model.size(), model.jacobianColumnStarts(), model.jacobianRows(), data->jacobianValues.data(), J);
   return 0;
+} catch (...) {
+  return holdCallbackError();
 }
 
 class SimulationRun {
  public:
-  SimulationRun(const Model& model, const std::vector<double>& p, const SimulationOptions& options,
+  SimulationRun(const Model& model, std::vector<double>& p, const SimulationOptions& options,
                 ResultWriter& writer)
       : model_(model), p_(p), options_(options), writer_(writer), session_(model.size()),
         outputs_(model.outputCount()), roots_(model.zeroCrossingCount()), trends_(roots_.size()),
         crossingsAt_(roots_.size()), crossingsAhead_(roots_.size()),
         assertionHolds_(std::make_unique<bool[]>(model.assertionCount() + 1)),
-        assertionWarned_(model.assertionCount(), false) {
+        assertionWarned_(model.assertionCount(), false), stateSelection_(model) {
     data_.model = &model;
     data_.p = p.data();
     data_.ida = session_.ida();
@@ -132,8 +144,12 @@ class SimulationRun {
   void emit(double time, N_Vector y, N_Vector yp, SimulationStatistics& statistics);
   std::string unknownName(std::size_t i, double time, const double* y, const double* yp);
 
+  // Dynamic state selection after a step or an event: on a switch, the solver restarts from the
+  // same point with the new states.
+  bool selectStates(double time);
+
   const Model& model_;
-  const std::vector<double>& p_;
+  std::vector<double>& p_;  // the selection matrices of dynamic state sets change during the run
   const SimulationOptions& options_;
   ResultWriter& writer_;
   IdaSession session_;
@@ -150,6 +166,7 @@ class SimulationRun {
   bool terminated_ = false;  // terminate() ended the run, with this message:
   std::string terminateMessage_;
   Clock::time_point lastFlush_ = Clock::now();
+  StateSelection stateSelection_;
 };
 
 void SimulationRun::setUp(SimulationStatistics& statistics) {
@@ -163,6 +180,8 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
   double* y = N_VGetArrayPointer(session_.y);
   double* yp = N_VGetArrayPointer(session_.yp);
   model_.startValues(p_.data(), y, yp);
+  // States chosen for the start values; their own start values follow from the selection.
+  if (!stateSelection_.empty() && stateSelection_.update(options_.startTime, y, yp, p_.data())) model_.startValues(p_.data(), y, yp);
   model_.differentialIds(N_VGetArrayPointer(session_.id));
 
   session_.check(IDAInit(ida, residualCallback, options_.startTime, session_.y, session_.yp), "IDAInit");
@@ -215,7 +234,13 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
     // KLU needs at least one entry per column to factor: a Jacobian without entries is singular anyway.
     SUNMatrix matrix = SUNSparseMatrix(size, size, static_cast<sunindextype>(std::max<std::size_t>(1, nonZeros)), CSC_MAT,
                                        session_.context());
-    session_.attachLinearSolver(matrix, SUNLinSol_KLU(session_.y, matrix, session_.context()));
+    SUNLinearSolver klu = SUNLinSol_KLU(session_.y, matrix, session_.context());
+    // Without the block triangular form: IDA solves with the factors several times per
+    // factorization, and KLU's solve with BTF runs block by block, dividing by each pivot on the
+    // critical path. A chain-like Jacobian (the cascade) is N singleton blocks: its solve took
+    // 2.3 times as long with BTF (perf samples in klu_l_solve, docs/runtime.md).
+    if (klu != nullptr) SUNLinSol_KLUGetCommon(klu)->btf = 0;
+    session_.attachLinearSolver(matrix, klu);
     statistics.linearSolver = "KLU (" + std::to_string(nonZeros) + " nonzeros, " + jacobianKind + ")";
   }
   session_.check(IDASetJacFn(ida, analytic ? analyticJacobianCallback : jacobianCallback), "IDASetJacFn");
@@ -225,17 +250,22 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
 // IDACalcIC takes its Newton step size from tout1 (h = 0.001 (tout1 - t0)), and a first output
 // point far away gives a step that fails on stiff models (Robertson with tout1 = 4e6). So a
 // failure is retried from the start values with tout1 a thousand times closer, three times.
+// Then once with full Newton steps: the line search rejects the first step when a start far from
+// consistent makes a quadratic term jump (tests/e2e/PendulumSwing.mo, started at 5 m/s: the
+// centripetal term of the differentiated constraint goes from 0 to 50 in one step).
 void SimulationRun::calculateConsistentValues() {
   void* ida = session_.ida();
-  double reach = outputTime(1) - options_.startTime;
-  for (int attempt = 0;; ++attempt, reach *= 1e-3) {
-    const int flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options_.startTime + reach);
-    if (flag >= 0 || attempt == 3) {
-      session_.check(flag, "IDACalcIC");
-      break;
-    }
-    session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
+  const double first = outputTime(1) - options_.startTime;
+  int flag = 0;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    if (attempt > 0) session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
+    const bool fullSteps = attempt == 4;
+    session_.check(IDASetLineSearchOffIC(ida, fullSteps ? SUNTRUE : SUNFALSE), "IDASetLineSearchOffIC");
+    flag = IDACalcIC(ida, IDA_YA_YDP_INIT, options_.startTime + (fullSteps ? first : first * std::pow(1e-3, attempt)));
+    if (flag >= 0) break;
   }
+  session_.check(IDASetLineSearchOffIC(ida, SUNFALSE), "IDASetLineSearchOffIC");
+  session_.check(flag, "IDACalcIC");
   session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
 }
 
@@ -279,7 +309,17 @@ void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std
     session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
   }
   checkRedundantStarts();
+  selectStates(options_.startTime);
   initialEvent(statistics);
+}
+
+bool SimulationRun::selectStates(double time) {
+  if (stateSelection_.empty() ||
+      !stateSelection_.update(time, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp), p_.data()))
+    return false;
+  collect(segments_);
+  session_.check(IDAReInit(session_.ida(), time, session_.y, session_.yp), "IDAReInit");
+  return true;
 }
 
 // The initial event: when-equations with initial() or a sample() due at the start time.
@@ -401,6 +441,7 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
       if (timeEvent) event = model_.nextTimeEvent(time, false, p_.data());
       session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
     }
+    if (selectStates(time)) session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
     if (onStep) onStep(time, steps);
     if (stop != nullptr && stop->load() && next <= lastOutput_) return SimulationStatus::Interrupted;
   }
@@ -581,6 +622,7 @@ void SimulationRun::collect(SimulationStatistics& statistics) const {
   statistics.errorTestFailures = segments_.errorTestFailures + errorTests;
   statistics.nonlinearConvergenceFailures = segments_.nonlinearConvergenceFailures + convergence;
   statistics.residualEvaluations = data_.residualEvaluations;
+  statistics.stateSetSwitches = stateSelection_.switches();
 }
 
 }  // namespace
@@ -629,6 +671,13 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
     run.collect(statistics);
     statistics.initializationSeconds = secondsSince(start);
     return result;
+  } catch (const ExternalFunctionError& e) {
+    result.status = SimulationStatus::Failed;
+    result.message = "external function error at initialization (t = " + format("%.10g", result.time) + "): " + e.what();
+    writer.flush();
+    run.collect(statistics);
+    statistics.initializationSeconds = secondsSince(start);
+    return result;
   }
   statistics.initializationSeconds = secondsSince(start);
   run.collect(statistics);
@@ -646,6 +695,9 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
   } catch (const SolverError& e) {
     result.status = SimulationStatus::Failed;
     result.message = run.integrationReport(result.time, e.what());
+  } catch (const ExternalFunctionError& e) {
+    result.status = SimulationStatus::Failed;
+    result.message = "external function error at t = " + format("%.10g", result.time) + ": " + e.what();
   }
   writer.flush();
   run.collect(statistics);

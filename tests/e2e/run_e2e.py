@@ -8,24 +8,26 @@ independent solve (scipy's solve_ivp on a different formulation). Usage:
 import csv
 import math
 import os
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def run_model(vmtc, model, result, *options):
+def run_model(vmtc, model, result, *options, cwd=None):
     command = [vmtc, "simulate", os.path.join(HERE, model + ".mo"), "-m", model, "-r", result, "--quiet", *options]
-    run = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    run = subprocess.run(command, capture_output=True, text=True, timeout=600, cwd=cwd)
     with open(result) as f:
         rows = list(csv.reader(f))
     names = rows[0]
     return run, [dict(zip(names, map(float, r))) for r in rows[1:]]
 
 
-def simulate(vmtc, model, result, *options):
-    run, rows = run_model(vmtc, model, result, *options)
+def simulate(vmtc, model, result, *options, cwd=None):
+    run, rows = run_model(vmtc, model, result, *options, cwd=cwd)
     if run.returncode != 0:
         sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
     return rows
@@ -77,19 +79,79 @@ def gear(vmtc, tmp):
     return len(rows)
 
 
-def pendulum(vmtc, tmp):
+def swinging_pendulum(vmtc, model, theta0, omega0, tmp):
     # Reference: an independent solve of the angle form theta'' = -(g/L) sin(theta) with scipy
-    # (theta from the downward vertical; released at theta = pi/2 at rest), x = L sin theta,
-    # y = -L cos theta. Run at rtol 1e-8, compared to 1e-6.
+    # (theta from the downward vertical), x = L sin theta, y = -L cos theta. Runs at rtol 1e-8 to
+    # t = 10 s (about 5 periods, passing x = 0 and y = 0, where dynamic state selection must
+    # switch): 1e-6 up to t = 0.4, then 1e-4 (the global error of 5 periods at rtol 1e-8; measured
+    # 1.0e-6 on the released pendulum, 1.5e-5 on the fast swing).
     from scipy.integrate import solve_ivp
     L, g = 1.0, 9.81
-    rows = simulate(vmtc, "Pendulum", os.path.join(tmp, "pendulum.csv"))
+    rows = simulate(vmtc, model, os.path.join(tmp, model + ".csv"))
     times = [r["time"] for r in rows]
-    reference = solve_ivp(lambda t, s: [s[1], -g / L * math.sin(s[0])], (0, times[-1]), [math.pi / 2, 0],
-                          t_eval=times, rtol=1e-11, atol=1e-12)
+    if times[-1] != 10:
+        sys.exit(f"the run ended at t = {times[-1]}")
+    reference = solve_ivp(lambda t, s: [s[1], -g / L * math.sin(s[0])], (0, times[-1]), [theta0, omega0],
+                          t_eval=times, rtol=1e-12, atol=1e-12, method="DOP853")
     for r, theta in zip(rows, reference.y[0]):
-        check(f"x({r['time']})", r["x"], L * math.sin(theta), 1e-6)
-        check(f"y({r['time']})", r["y"], -L * math.cos(theta), 1e-6)
+        tolerance = 1e-6 if r["time"] <= 0.4 else 1e-4
+        check(f"x({r['time']})", r["x"], L * math.sin(theta), tolerance)
+        check(f"y({r['time']})", r["y"], -L * math.cos(theta), tolerance)
+    return len(rows)
+
+
+def pendulum(vmtc, tmp):
+    # Released at rest from the horizontal: theta = pi/2.
+    return swinging_pendulum(vmtc, "Pendulum", math.pi / 2, 0, tmp)
+
+
+def pendulum_swing(vmtc, tmp):
+    # Started at the bottom with vx = 5 m/s: theta = 0, omega = vx / L.
+    return swinging_pendulum(vmtc, "PendulumSwing", 0, 5, tmp)
+
+
+def slider_crank(vmtc, tmp):
+    # Reference: the crank's equation of motion in its one coordinate (Lagrange, massless rod,
+    # slider mass m): xs(phi) = r cos phi + sqrt(l^2 - r^2 sin^2 phi), and
+    # (J + m xs'^2) phi'' + m xs' xs'' phi'^2 = T, with xs' and xs'' differentiated by hand, solved
+    # by scipy. The DAE has the rod forces and the loop closure instead (index 3, states chosen at
+    # run time). rtol 1e-8 for 2 s (the crank reaches 135 rad): phi to 2e-5 relative (measured
+    # 4.4e-6), xs to 2e-4 (measured 3.9e-5).
+    from scipy.integrate import solve_ivp
+    r, l, m, J, T = 0.1, 0.3, 1, 0.01, 1
+
+    def motion(t, s):
+        phi, w = s
+        S, C = math.sin(phi), math.cos(phi)
+        D = math.sqrt(l * l - r * r * S * S)
+        d1 = -r * S - r * r * S * C / D
+        d2 = -r * C - r * r * (C * C - S * S) / D - r ** 4 * S * S * C * C / D ** 3
+        return [w, (T - m * d1 * d2 * w * w) / (J + m * d1 * d1)]
+
+    rows = simulate(vmtc, "SliderCrank", os.path.join(tmp, "slider_crank.csv"))
+    times = [r_["time"] for r_ in rows]
+    reference = solve_ivp(motion, (0, times[-1]), [0.1, 0], t_eval=times, rtol=1e-12, atol=1e-12, method="DOP853")
+    for row, phi in zip(rows, reference.y[0]):
+        check(f"phi({row['time']})", row["phi"], phi, 2e-5 * max(1.0, abs(phi)))
+        check(f"xs({row['time']})", row["xs"], r * math.cos(phi) + math.sqrt(l * l - (r * math.sin(phi)) ** 2), 2e-4)
+    return len(rows)
+
+
+def function_bodies(vmtc, tmp):
+    # Reference: s = (1 + a t)^3 + sin(2t)/4, so v = 3a (1 + a t)^2 + cos(2t)/2 and
+    # f = m s'' = m (6 a^2 (1 + a t) - sin(2t)); z' = -z^3 from z(0) = 1 gives z = 1/sqrt(1 + 2t).
+    # The generated code must have its analytic Jacobian (through the derivative of cube).
+    m, a = 2, 0.5
+    source = subprocess.run([vmtc, "--dump=cpp", os.path.join(HERE, "FunctionBodies.mo"), "-m", "FunctionBodies"],
+                            capture_output=True, text=True, timeout=120).stdout
+    if "No analytic Jacobian" in source or "int jacobian(" not in source:
+        sys.exit("FunctionBodies has no analytic Jacobian")
+    rows = simulate(vmtc, "FunctionBodies", os.path.join(tmp, "function_bodies.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"v({t})", r["v"], 3 * a * (1 + a * t) ** 2 + math.cos(2 * t) / 2, 1e-9)
+        check(f"f({t})", r["f"], m * (6 * a * a * (1 + a * t) - math.sin(2 * t)), 1e-9)
+        check(f"z({t})", r["z"], 1 / math.sqrt(1 + 2 * t), 1e-7)
     return len(rows)
 
 
@@ -262,7 +324,7 @@ def contradictory_starts(vmtc, tmp):
     return 1
 
 
-NO_JACOBIAN = {"UserFunctions"}
+NO_JACOBIAN = {"UserFunctions", "ExternalCounter"}
 # The models whose initialization system (initial equations beyond start values of states) has an
 # analytic Jacobian to check.
 INITIALIZATION_SYSTEMS = {"AwkwardUnits", "InitialFailure", "InitialSteadyState", "Oscillators"}
@@ -279,8 +341,9 @@ def jacobians(vmtc, tmp):
                 continue
             model = name[:-3]
             command = [vmtc, "simulate", os.path.join(directory, name), "-m", model, "--check-jacobian"]
-            run = subprocess.run(command, capture_output=True, text=True, timeout=600)
-            # Models calling user functions have no analytic Jacobian (no derivatives of functions yet).
+            # In tmp: external objects may write files (ExternalCounter's log).
+            run = subprocess.run(command, capture_output=True, text=True, timeout=600, cwd=tmp)
+            # A model calling an external function of a state has no analytic Jacobian.
             expected = "no analytic Jacobian" if model in NO_JACOBIAN else "Jacobian check passed"
             if run.returncode != 0 or expected not in run.stdout:
                 sys.exit(f"{model}: {run.stdout}{run.stderr}")
@@ -355,7 +418,7 @@ def dense_matrix(vmtc, tmp):
 
 def user_functions(vmtc, tmp):
     # Reference: x' = exp(-t) |-2| / 2 with x(0) = 0 gives x = 1 - exp(-t); z' = -z/2, z(0) = 1
-    # gives z = exp(-t/2); y is the Taylor sum
+    # gives z = exp(-t/2); q' = exp(-q), q(0) = 0 gives q = log(1 + t); y is the Taylor sum
     # of exp(-t) to 20 terms, summed here independently; the Collatz iteration from 27 takes 111
     # steps (OEIS A006577, a(27) = 111).
     rows = simulate(vmtc, "UserFunctions", os.path.join(tmp, "functions.csv"))
@@ -363,6 +426,7 @@ def user_functions(vmtc, tmp):
         t = r["time"]
         check(f"x({t})", r["x"], 1 - math.exp(-t), 1e-7)
         check(f"z({t})", r["z"], math.exp(-t / 2), 1e-7)
+        check(f"q({t})", r["q"], math.log(1 + t), 1e-7)
         check(f"y({t})", r["y"], sum((-t) ** i / math.factorial(i) for i in range(21)), 1e-12)
         check(f"collatz({t})", r["collatz"], 111, 0)
         check(f"rangeLength({t})", r["rangeLength"], 4, 0)  # 0:0.1:0.3 = {0, 0.1, 0.2, 0.3} (MLS 10.4.2.1)
@@ -424,13 +488,126 @@ def discrete_counters(vmtc, tmp):
     return 2
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
+def external_objects(vmtc, tmp):
+    # Reference: der(x) = -k x through an external function of an external object
+    # (ExternalCounter.cpp), x = exp(-k t) with k = 2; the constructor and the destructor each run
+    # exactly once (their log), also when the run ends in an assert failure, in an external
+    # function's error (vmt_external_error) or by SIGINT, which exit with code 1 and keep the points reached.
+    exe = os.path.join(tmp, "ExternalCounter")
+    build = subprocess.run([vmtc, "build", os.path.join(HERE, "ExternalCounter.mo"), "-m", "ExternalCounter", "-o", exe],
+                           capture_output=True, text=True, timeout=600)
+    if build.returncode != 0:
+        sys.exit(f"build failed:\n{build.stdout}{build.stderr}")
+    log = os.path.join(tmp, "ExternalCounter.log")
+    count = 0
+    for label, options, code, messages, last in [
+            ("completed", [], 0, [], 1.0),
+            ("assert", ["-p", "assertAt=0.5"], 1, ["assertion failed at t = 0.5: assert failure requested"], 0.5),
+            ("external error", ["-p", "failAt=0.5"], 1,
+             ["ExternalCounter: error: external function error at t = ", ": vmt_test_counter_rate: failure requested"], 0.5)]:
+        if os.path.exists(log):
+            os.remove(log)
+        result = os.path.join(tmp, "counter.csv")
+        run = subprocess.run([exe, "-r", result, "--quiet", "--interval", "0.05", *options], capture_output=True, text=True,
+                             timeout=600, cwd=tmp)
+        if run.returncode != code or any(m not in run.stderr for m in messages):
+            sys.exit(f"{label}: expected exit code {code} and {messages}, got {run.returncode}:\n{run.stderr}")
+        with open(log) as f:
+            if f.read() != "constructed\ndestructed\n":
+                sys.exit(f"{label}: the constructor and destructor did not run exactly once each")
+        with open(result) as f:
+            rows = [dict(zip(rows[0], map(float, r))) for rows in [list(csv.reader(f))] for r in rows[1:]]
+        if not rows or rows[-1]["time"] < last - 0.05 - 1e-9:
+            sys.exit(f"{label}: the result file ends at {rows[-1]['time'] if rows else None}, expected about {last}")
+        for r in rows:
+            check(f"{label}: x({r['time']})", r["x"], math.exp(-2 * r["time"]), 1e-5)
+        count += len(rows)
+    # SIGINT during a run that would take hours (small steps to a far stop time): interrupted,
+    # exit code 1, and the destructor still runs once.
+    # The signal is sent once the result file holds data: its rows reach the file only from the
+    # step loop (a full stdio buffer or the writer's flush), where SIGINT is a stop request.
+    os.remove(log)
+    result = os.path.join(tmp, "interrupted.csv")
+    run = subprocess.Popen([exe, "-r", result, "--quiet", "--stop-time", "1e6", "--max-step", "1e-4", "--interval", "0.01"],
+                           stderr=subprocess.PIPE, text=True, cwd=tmp)
+    deadline = time.monotonic() + 60
+    while (not os.path.exists(result) or os.path.getsize(result) == 0) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    run.send_signal(signal.SIGINT)
+    _, stderr = run.communicate(timeout=60)
+    if run.returncode != 1 or "interrupted at t = " not in stderr:
+        sys.exit(f"SIGINT: expected exit code 1 and 'interrupted', got {run.returncode}:\n{stderr}")
+    with open(log) as f:
+        if f.read() != "constructed\ndestructed\n":
+            sys.exit("SIGINT: the constructor and destructor did not run exactly once each")
+    return count
+
+
+def machining_slot(vmtc, tmp):
+    # Reference: the mean cutting forces per revolution of the linear edge-force model, Altintas,
+    # Manufacturing Automation, 2nd ed., eq. (2.27), with the full axial depth a engaged between
+    # the entry and exit angles phi_st, phi_ex (immersion measured from the feed frame's +y):
+    #   Fx = (N a c / (8 pi)) [Ktc cos 2phi - Krc (2phi - sin 2phi)] + (N a / (2 pi)) [-Kte sin phi + Kre cos phi]
+    #   Fy = (N a c / (8 pi)) [Ktc (2phi - sin 2phi) + Krc cos 2phi] - (N a / (2 pi)) [Kte cos phi + Kre sin phi]
+    #   Fz = (N a / (2 pi)) [-Kac c cos phi + Kae phi],   each [.] taken from phi_st to phi_ex;
+    # independent of the helix angle over whole revolutions. A slot is phi_st = 0, phi_ex = pi:
+    #   Fx = -N a c Krc / 4 - N a Kre / pi,  Fy = N a c Ktc / 4 + N a Kte / pi,  Fz = N a c Kac / pi + N a Kae / 2.
+    # The spindle torque is (D/2) times the tangential force (Altintas sect. 2.3), whose mean over a
+    # revolution is (N a / (2 pi)) integral of (Ktc c sin phi + Kte) over the engaged arc:
+    #   T = (D/2) (N a / (2 pi)) (2 Ktc c + pi Kte) for a slot.
+    # Feed along world +x and tool axis +z make the feed frame the world frame. Al7075-T6
+    # coefficients as in VMT.Machining.MillingForce (CJME 34 (2021), doi 10.1186/s10033-021-00536-9, Table 5).
+    N, a, n, feed = 3, 2.0, 100.0, 15.0  # flutes, mm, rev/s, mm/s
+    c = feed / (N * n)  # mm per tooth
+    Ktc, Krc, Kac, Kte, Kre, Kae = 767.01, 168.8, 222.0, 27.7, 26.6, 0.7
+    reference = {"x": -N * a * c * Krc / 4 - N * a * Kre / math.pi,
+                 "y": N * a * c * Ktc / 4 + N * a * Kte / math.pi,
+                 "z": N * a * c * Kac / math.pi + N * a * Kae / 2}
+    D = 10.0  # mm
+    reference["torque"] = D / 2 * 1e-3 * N * a / (2 * math.pi) * (2 * Ktc * c + math.pi * Kte)  # N m
+    rows = simulate(vmtc, "MachiningSlot", os.path.join(tmp, "slot.csv"), cwd=tmp)
+    at = {round(r["time"], 6): r for r in rows}
+    # Over 30 whole revolutions in the established slot (the tip is 1.5 .. 6 mm into the block).
+    start, stop = at[0.5], at[0.8]
+    for axis, expected in reference.items():
+        mean = (stop["I" + axis] - start["I" + axis]) / 0.3
+        print(f"mean {axis}: {mean:.4f}, reference {expected:.4f}")
+        check(f"mean {axis}", mean, expected, 0.03 * abs(expected))
+    # Before the cutter's edge reaches the block (x = -5 mm at t = 1/15 s) there is no force.
+    check("Fx before the cut", at[0.05]["mill.Fx"], 0.0, 0.0)
+    # The destructor wrote the machined block (stlFile): its volume, by the divergence theorem over
+    # the triangles, is the block minus the slot swept up to x = 6 mm at t = 0.8 s, 2 mm deep: the
+    # rectangle 0..6 mm x 10 mm plus the half disc of radius 5 mm in front (the start disc lies
+    # outside the block), within the dexel staircase of the curved wall (h = 0.1 mm).
+    import struct
+    with open(os.path.join(tmp, "MachiningSlot.stl"), "rb") as f:
+        data = f.read()
+    triangles = struct.unpack_from("<I", data, 80)[0]
+    volume = 0.0
+    for k in range(triangles):
+        v = struct.unpack_from("<9f", data, 84 + 50 * k + 12)
+        a, b, c = v[0:3], v[3:6], v[6:9]
+        volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6
+    expected = 20 * 20 * 5 - 2 * (6 * 10 + math.pi * 5 ** 2 / 2)
+    print(f"machined volume: {volume:.2f} mm^3, reference {expected:.2f} mm^3")
+    check("machined volume", volume, expected, 0.01 * (2000 - expected))
+    # A bad constructor argument ends the run before it starts, with the C API's message.
+    run = subprocess.run([vmtc, "simulate", os.path.join(HERE, "MachiningSlot.mo"), "-m", "MachiningSlot", "--quiet",
+                          "-r", os.path.join(tmp, "bad.csv"), "-p", "mill.toolShape=7"], capture_output=True, text=True, timeout=600)
+    expected = "MachiningSlot: error: vmt_machining_process_create: tool shape 7 is not 1 (flat), 2 (bull-nose) or 3 (ball)"
+    if run.returncode != 1 or expected not in run.stderr:
+        sys.exit(f"bad tool shape: expected exit code 1 and '{expected}', got {run.returncode}:\n{run.stderr}")
+    return len(rows)
+
+
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "function_bodies": function_bodies, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
          "user_functions": user_functions, "function_derivatives": function_derivatives,
          "torn_loop": torn_loop, "nominal": nominal,
-         "discrete_counters": discrete_counters, "awkward_units": awkward_units, "initial_failure": initial_failure}
+         "discrete_counters": discrete_counters, "external_objects": external_objects, "machining_slot": machining_slot,
+         "awkward_units": awkward_units, "initial_failure": initial_failure}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]
