@@ -1,14 +1,23 @@
 // vmtc: --dump=cpp -m InitialJacobianUnsupported
-// An initial equation calls a function without a derivative: the model keeps its analytic
-// Jacobian (the equations do not call it), the initialization system has none (the runtime
-// differences it, dense) and no half-written one.
+// An initial equation calls a function whose derivative function cannot be generated (an assert
+// statement): the model keeps its analytic Jacobian (the equations do not call it), the
+// initialization system has none (the runtime differences it, dense) and no half-written one.
 model InitialJacobianUnsupported
   function square
     input Real u;
     output Real y;
   algorithm
     y := u * u;
+    annotation(derivative = squareDerivative);
   end square;
+  function squareDerivative
+    input Real u;
+    input Real du;
+    output Real dy;
+  algorithm
+    assert(du > -1e9, "finite");
+    dy := 2 * u * du;
+  end squareDerivative;
   Real x(start = 1);
 equation
   der(x) = -x;
@@ -39,11 +48,11 @@ end InitialJacobianUnsupported;
 // };
 //
 // const char* const kInitialConditionSources[] = {
-//     "codegen/initial_jacobian_unsupported.mo:16 (InitialJacobianUnsupported.square(x) = 4)",
+//     "codegen/initial_jacobian_unsupported.mo:25 (InitialJacobianUnsupported.square(x) = 4)",
 // };
 //
 // const char* const kEquationSources[] = {
-//     "codegen/initial_jacobian_unsupported.mo:14",
+//     "codegen/initial_jacobian_unsupported.mo:23",
 // };
 //
 // // Functions of the model.
@@ -164,7 +173,7 @@ end InitialJacobianUnsupported;
 //     values[0] = 1.0 + cj * 1.0;  // d r0 / d y0
 //     return 0;
 //   }
-//   // No analytic Jacobian of the initialization system: no derivative is known for function 'InitialJacobianUnsupported.square'.
+//   // No analytic Jacobian of the initialization system: this statement in function 'InitialJacobianUnsupported.squareDerivative' (a call).
 //   const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }
 //   std::size_t outputCount() const override { return 1; }
 //   const OutputInfo* outputInfo() const override { return kOutputs; }
