@@ -13,6 +13,8 @@ add_library(vmtrt STATIC
   SerialVectorOperations.cpp
   DifferenceJacobian.cpp
   InitialSystem.cpp
+  CscMatrix.cpp
+  RowScales.cpp
   JacobianCheck.cpp
   NameTable.cpp
   Simulator.cpp

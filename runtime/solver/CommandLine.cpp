@@ -161,6 +161,8 @@ void printStatistics(const Model& model, const SimulationResult& result, const s
   if (model.stateSetCount() > 0) std::printf("  state set switches         %ld\n", s.stateSetSwitches);
   std::printf("  nonlinear conv. failures   %ld\n", s.nonlinearConvergenceFailures);
   std::printf("  linear solver              %s\n", s.linearSolver.c_str());
+  if (!s.initializationSolver.empty())
+    std::printf("  initialization system      %s, %.3g s\n", s.initializationSolver.c_str(), s.initializationSystemSeconds);
   std::printf("  wall time                  %.3g s (initialization %.3g, integration %.3g, output %.3g)\n",
               s.initializationSeconds + s.integrationSeconds + s.outputSeconds, s.initializationSeconds,
               s.integrationSeconds, s.outputSeconds);
@@ -193,10 +195,10 @@ int runModel(const Model& model, int argc, char** argv) {
   app.add_option("--vars", pattern, "Regular expression (std::regex, whole name) selecting the names stored");
   app.add_flag("--quiet", quiet, "No progress bar and no statistics");
   app.add_flag("--difference-jacobian", options.differenceJacobian,
-               "Difference the residual instead of using the model's analytic Jacobian");
+               "Difference the residual instead of using the model's analytic Jacobians (also in the initialization system, there dense)");
   bool checkOnly = false;
   app.add_flag("--check-jacobian", checkOnly,
-               "Compare the analytic Jacobian with central differences at the start values instead of simulating");
+               "Compare the analytic Jacobians (of the DAE and of the initialization system) with central differences at the start values instead of simulating");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -215,7 +217,10 @@ int runModel(const Model& model, int argc, char** argv) {
     if (checkOnly) {
       const JacobianCheckResult check = checkJacobian(model, p.data(), options.startTime);
       std::printf("%s: Jacobian check %s: %s\n", program.c_str(), check.passed ? "passed" : "FAILED", check.report.c_str());
-      return check.passed ? 0 : 1;
+      const JacobianCheckResult initial = checkInitialJacobian(model, p.data(), options.startTime);
+      std::printf("%s: initialization Jacobian check %s: %s\n", program.c_str(), initial.passed ? "passed" : "FAILED",
+                  initial.report.c_str());
+      return check.passed && initial.passed ? 0 : 1;
     }
     std::unique_ptr<OutputSelection> selection;
     try {
