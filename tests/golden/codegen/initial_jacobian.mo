@@ -40,6 +40,7 @@ end InitialJacobian;
 //     {"m", "", "", 0, {}},
 //     {"k", "", "", 0, {}},
 //     {"k3", "", "", 0, {}},
+//     {"f.start", "", "", 0, {}},
 // };
 //
 // const OutputInfo kOutputs[] = {
@@ -69,7 +70,7 @@ end InitialJacobian;
 //     e.tolerance = 1e-06;
 //     return e;
 //   }
-//   std::size_t parameterCount() const override { return 3; }
+//   std::size_t parameterCount() const override { return 4; }
 //   const ParameterInfo* parameterInfo() const override {
 //     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
 //     return table.parameters();
@@ -78,6 +79,7 @@ end InitialJacobian;
 //     if (!overridden[0]) p[0] = 2.0;  // m
 //     if (!overridden[1]) p[1] = 100.0;  // k
 //     if (!overridden[2]) p[2] = 5.0;  // k3
+//     if (!overridden[3]) p[3] = 3.0;  // f.start
 //   }
 //   std::size_t size() const override { return 2; }
 //   bool suppressAlgebraicErrors() const override { return false; }
@@ -98,8 +100,8 @@ end InitialJacobian;
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
 //     r[0] = yp[0];  // der(x) = 0
-//     const double t32 = w[0] - 3.0;
-//     r[1] = t32;  // f = 3.0 (fixed start value)
+//     const double t33 = w[0] - p[3];
+//     r[1] = t33;  // f = 3.0 (fixed start value)
 //   }
 //   std::size_t redundantStartCount() const override { return 0; }
 //   const char* redundantStartSource(std::size_t i) const override { return (void)i, ""; }
@@ -142,11 +144,11 @@ end InitialJacobian;
 //   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t16 = yp[0] - y[1];
-//     r[0] = t16;  // der(x) = v
-//     const double t20 = p[0] * yp[1];
-//     const double t21 = w[0] + t20;
-//     r[1] = t21;  // m * der(v) = -f
+//     const double t17 = yp[0] - y[1];
+//     r[0] = t17;  // der(x) = v
+//     const double t21 = p[0] * yp[1];
+//     const double t22 = w[0] + t21;
+//     r[1] = t22;  // m * der(v) = -f
 //     return 0;
 //   }
 //   bool hasJacobian() const override { return true; }
@@ -175,11 +177,11 @@ end InitialJacobian;
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
 //     values[0] = 0.0 + cj * 1.0;  // d r0 / d y0
-//     const double t23 = std::pow(y[0], 2.0);
-//     const double t24 = 3.0 * t23;
-//     const double t25 = p[2] * t24;
-//     const double t26 = p[1] + t25;
-//     values[1] = t26;  // d r1 / d y0
+//     const double t24 = std::pow(y[0], 2.0);
+//     const double t25 = 3.0 * t24;
+//     const double t26 = p[2] * t25;
+//     const double t27 = p[1] + t26;
+//     values[1] = t27;  // d r1 / d y0
 //     values[2] = (-1.0);  // d r0 / d y1
 //     values[3] = 0.0 + cj * p[0];  // d r1 / d y1
 //     return 0;
@@ -211,12 +213,12 @@ end InitialJacobian;
 //     (void)t; (void)y; (void)yp; (void)p; (void)values;
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t23 = std::pow(y[0], 2.0);
-//     const double t24 = 3.0 * t23;
-//     const double t25 = p[2] * t24;
-//     const double t26 = p[1] + t25;
-//     values[0] = t26;  // d g1 / d z0
-//     values[1] = t26;  // d g3 / d z0
+//     const double t24 = std::pow(y[0], 2.0);
+//     const double t25 = 3.0 * t24;
+//     const double t26 = p[2] * t25;
+//     const double t27 = p[1] + t26;
+//     values[0] = t27;  // d g1 / d z0
+//     values[1] = t27;  // d g3 / d z0
 //     values[2] = (-1.0);  // d g0 / d z1
 //     values[3] = 1.0;  // d g0 / d z2
 //     values[4] = 1.0;  // d g2 / d z2
@@ -238,11 +240,11 @@ end InitialJacobian;
 //   // The explicitly solved unknowns, in BLT order.
 //   void locals(double t, const double* y, const double* yp, const double* p, double* w) const {
 //     (void)t; (void)y; (void)yp; (void)p; (void)w;
-//     const double t7 = p[1] * y[0];
-//     const double t9 = std::pow(y[0], 3.0);
-//     const double t10 = p[2] * t9;
-//     const double t11 = t7 + t10;
-//     w[0] = t11;  // f from f = k * x + k3 * x ^ 3
+//     const double t8 = p[1] * y[0];
+//     const double t10 = std::pow(y[0], 3.0);
+//     const double t11 = p[2] * t10;
+//     const double t12 = t8 + t11;
+//     w[0] = t12;  // f from f = k * x + k3 * x ^ 3
 //   }
 //   mutable double work_[1] = {};
 //   mutable double d_[1] = {};

@@ -43,6 +43,10 @@ end InitialJacobianUnsupported;
 // using vmt::runtime::OutputInfo;
 // using vmt::runtime::ParameterInfo;
 //
+// const vmt::runtime::NameBlock kParameterNames[] = {
+//     {"x.start", "", "", 0, {}},
+// };
+//
 // const OutputInfo kOutputs[] = {
 //     {"x", "", "", -1, false},
 // };
@@ -75,13 +79,13 @@ end InitialJacobianUnsupported;
 //     e.tolerance = 1e-06;
 //     return e;
 //   }
-//   std::size_t parameterCount() const override { return 0; }
+//   std::size_t parameterCount() const override { return 1; }
 //   const ParameterInfo* parameterInfo() const override {
-//     return nullptr;
+//     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
+//     return table.parameters();
 //   }
 //   void parameters(double* p, const bool* overridden) const override {
-//     (void)p;
-//     (void)overridden;
+//     if (!overridden[0]) p[0] = 1.0;  // x.start
 //   }
 //   std::size_t size() const override { return 1; }
 //   bool suppressAlgebraicErrors() const override { return false; }
@@ -90,7 +94,7 @@ end InitialJacobianUnsupported;
 //   }
 //   void startValues(const double* p, double* y, double* yp) const override {
 //     (void)p;
-//     y[0] = 1.0;  // x
+//     y[0] = p[0];  // x
 //     for (std::size_t i = 0; i < 1; ++i) yp[i] = 0.0;
 //   }
 //   std::size_t initialConditionCount() const override { return 1; }
@@ -99,9 +103,9 @@ end InitialJacobianUnsupported;
 //     (void)t; (void)y; (void)yp; (void)p; (void)r;
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t6 = fn_InitialJacobianUnsupported_dsquare(y[0]);
-//     const double t7 = t6 - 4.0;
-//     r[0] = t7;  // InitialJacobianUnsupported.square(x) = 4
+//     const double t7 = fn_InitialJacobianUnsupported_dsquare(y[0]);
+//     const double t8 = t7 - 4.0;
+//     r[0] = t8;  // InitialJacobianUnsupported.square(x) = 4
 //   }
 //   std::size_t redundantStartCount() const override { return 0; }
 //   const char* redundantStartSource(std::size_t i) const override { return (void)i, ""; }
@@ -144,8 +148,8 @@ end InitialJacobianUnsupported;
 //   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
 //     double* w = work_;
 //     locals(t, y, yp, p, w);
-//     const double t4 = y[0] + yp[0];
-//     r[0] = t4;  // der(x) = -x
+//     const double t5 = y[0] + yp[0];
+//     r[0] = t5;  // der(x) = -x
 //     return 0;
 //   }
 //   bool hasJacobian() const override { return true; }
