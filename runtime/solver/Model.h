@@ -68,8 +68,10 @@ struct AssertionInfo {
 // the one the relation takes just after the root.
 enum class Relation { Less, LessEq, Greater, GreaterEq };
 
+// `direction` (from a crossing, or the trend of a function at zero after an event) decides when
+// given: the function's value is then rounding noise around its root.
 inline double relationValue(Relation relation, double g, int direction) {
-  if (g == 0 && direction != 0) g = direction;
+  if (direction != 0) g = direction;
   switch (relation) {
     case Relation::Less: return g < 0 ? 1.0 : 0.0;
     case Relation::LessEq: return g <= 0 ? 1.0 : 0.0;

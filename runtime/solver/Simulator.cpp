@@ -96,6 +96,10 @@ int analyticJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vec
   return holdCallbackError();
 }
 
+// What "at zero" means for a zero-crossing function after an event, in time at its present rate
+// (see SimulationRun::zeroTrends).
+constexpr double kZeroTime = 1e-12;
+
 class SimulationRun {
  public:
   SimulationRun(const Model& model, std::vector<double>& p, const SimulationOptions& options,
@@ -130,9 +134,9 @@ class SimulationRun {
   EventOutcome handleEvent(double time, const int* crossed, EventKind kind, SimulationStatistics& statistics);
   // The terminal event at the end of a completed run; writes the point after it when it changed.
   void terminalEvent(double time, SimulationStatistics& statistics);
-  // At the end of an event: fills trends_ for the zero-crossing functions that are exactly zero
-  // (+1 rising, -1 falling); false when none is.
-  bool exactZeroTrends(double time);
+  // After an event: fills trends_ for the zero-crossing functions that are zero, to within what
+  // root finding can tell apart (+1 rising, -1 falling, 0 for the others); false when none is.
+  bool zeroTrends(double time);
   void checkRedundantStarts();
   // Throws AssertionFailure for a violated error-level assertion; warnings go to `warnings` once each.
   void checkAssertions(double time, N_Vector y, N_Vector yp, std::vector<std::string>& warnings);
@@ -470,7 +474,7 @@ EventOutcome SimulationRun::handleEvent(double time, const int* crossed, EventKi
       // A relation whose function sits exactly on zero takes the value it has just after the
       // event, from the trend of the function (a reinit may have reversed it): the next
       // crossing must find it on the right side. A flip changes the equations: restart.
-      if (!exactZeroTrends(time) ||
+      if (!zeroTrends(time) ||
           !model_.updateRelations(time, y, N_VGetArrayPointer(session_.yp), p_.data(), trends_.data())) {
         model_.finishEvent(time, y, N_VGetArrayPointer(session_.yp), p_.data());
         break;
@@ -486,6 +490,9 @@ EventOutcome SimulationRun::handleEvent(double time, const int* crossed, EventKi
     const double reach = std::max(1e-12 * std::max(1.0, std::abs(time)), 1e-6 * options_.interval);
     session_.check(IDACalcIC(ida, IDA_YA_YDP_INIT, time + reach), "IDACalcIC");
     session_.check(IDAGetConsistentIC(ida, session_.y, session_.yp), "IDAGetConsistentIC");
+    // The crossing's direction holds only while its function is still at zero: consistent values
+    // computed anew (an algebraic x at +1e-16 after its root at -5e-17) or a reinit decide.
+    directions = zeroTrends(time) ? trends_.data() : nullptr;
   }
   return outcome;
 }
@@ -511,20 +518,27 @@ void SimulationRun::terminalEvent(double time, SimulationStatistics& statistics)
   if (handleEvent(time, nullptr, EventKind::Terminal, statistics).changed) emit(time, session_.y, session_.yp, statistics);
 }
 
-bool SimulationRun::exactZeroTrends(double time) {
+bool SimulationRun::zeroTrends(double time) {
   if (roots_.empty()) return false;
   const double* y = N_VGetArrayPointer(session_.y);
   const double* yp = N_VGetArrayPointer(session_.yp);
   model_.zeroCrossings(time, y, yp, p_.data(), crossingsAt_.data());
-  if (std::none_of(crossingsAt_.begin(), crossingsAt_.end(), [](double g) { return g == 0; })) return false;
   // A first-order step along the derivatives, small against the time scale of the run.
   const double delta = 1e-8 * std::max(std::abs(time), options_.stopTime - options_.startTime);
   double* ahead = N_VGetArrayPointer(session_.yOut);
   for (std::size_t i = 0; i < model_.size(); ++i) ahead[i] = y[i] + delta * yp[i];
   model_.zeroCrossings(time + delta, ahead, yp, p_.data(), crossingsAhead_.data());
-  for (std::size_t k = 0; k < roots_.size(); ++k)
-    trends_[k] = crossingsAt_[k] != 0 ? 0 : crossingsAhead_[k] > 0 ? 1 : crossingsAhead_[k] < 0 ? -1 : 0;
-  return true;
+  // Zero: exactly, or reached within kZeroTime at the function's present rate, far below the
+  // time resolution of IDA's root finding, so only rounding separates it from its root.
+  const double zeroTime = kZeroTime * std::max(1.0, std::abs(time));
+  bool any = false;
+  for (std::size_t k = 0; k < roots_.size(); ++k) {
+    const double g = crossingsAt_[k], rate = (crossingsAhead_[k] - g) / delta;
+    const bool zero = g == 0 || std::abs(g) <= std::abs(rate) * zeroTime;
+    trends_[k] = !zero ? 0 : crossingsAhead_[k] > 0 ? 1 : crossingsAhead_[k] < 0 ? -1 : 0;
+    any = any || trends_[k] != 0;
+  }
+  return any;
 }
 
 void SimulationRun::checkAssertions(double time, N_Vector y, N_Vector yp, std::vector<std::string>& warnings) {

@@ -204,6 +204,26 @@ def multiple_outputs(vmtc, tmp):
     return len(rows)
 
 
+def pendulum_crossings(vmtc, tmp):
+    # Reference: the angle form theta'' = -(g/L) sin(theta) from theta = asin(0.6) at rest (scipy,
+    # its events for the downward crossings of x = L sin(theta) through 0); n counts each once
+    # (5 in 10 s), at the reference's times to 1e-6 s.
+    from scipy.integrate import solve_ivp
+    L, g = 1.0, 9.81
+    downward = lambda t, s: math.sin(s[0])
+    downward.direction = -1
+    reference = solve_ivp(lambda t, s: [s[1], -g / L * math.sin(s[0])], (0, 10), [math.asin(0.6), 0],
+                          events=downward, rtol=1e-12, atol=1e-12, method="DOP853").t_events[0]
+    rows = simulate(vmtc, "PendulumCrossings", os.path.join(tmp, "crossings.csv"))
+    increments = [rows[i]["time"] for i in range(1, len(rows)) if rows[i]["n"] > rows[i - 1]["n"]]
+    check("final n", rows[-1]["n"], len(reference), 0)
+    if len(increments) != len(reference):
+        sys.exit(f"n increased at {increments}, the reference crosses at {list(reference)}")
+    for k, (t, expected) in enumerate(zip(increments, reference)):
+        check(f"crossing {k + 1}", t, expected, 1e-6)
+    return len(increments)
+
+
 def robertson(vmtc, tmp):
     # Reference: SUNDIALS examples/ida/serial/idaRoberts_dns.out (y at t = 0.4, 4, 40, 400), printed
     # there to 5 significant digits; compared to 0.2 % (the example runs at rtol 1e-4).
@@ -667,7 +687,7 @@ def machining_slot(vmtc, tmp):
     return len(rows)
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "function_bodies": function_bodies, "linked_library": linked_library, "multiple_outputs": multiple_outputs, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "pendulum_crossings": pendulum_crossings, "function_bodies": function_bodies, "linked_library": linked_library, "multiple_outputs": multiple_outputs, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
          "bouncing_ball": bouncing_ball, "start_override": start_override, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
