@@ -49,6 +49,25 @@ class Analysis {
       result_.conditions.back().variable = d_.graph.variable(v);
       result_.conditions.back().start = var.start;
     }
+    aliasedFixedStarts();
+  }
+
+  // A fixed start of a variable that alias elimination removed, other than the one its
+  // representative took: equal when compiled (else A001), but `-p b.start=...` may change it, so
+  // it is checked when the simulation starts, like a redundant fixed start.
+  void aliasedFixedStarts() {
+    for (std::uint32_t v = 0; v < d_.variables.size(); ++v) {
+      const dae::Variable& var = d_.variables[v];
+      const std::uint32_t kept = aliases_.representative[v];
+      if (!var.fixed || var.start == dae::kNoNode || aliases_.kept(v) || aliases_.value[v] != dae::kNoNode || !aliases_.kept(kept)) continue;
+      const NodeId start = aliases_.negated[v] ? d_.graph.neg(var.start) : var.start;
+      if (start == d_.variables[kept].start) continue;
+      InitialCondition c{InitialCondition::Kind::FixedStart, d_.graph.sub(d_.graph.variable(kept), start), var.span,
+                         var.name + " = " + d_.toString(d_.startValue(var.start)) + " (fixed start value of an alias of " + d_.variables[kept].name + ")"};
+      c.variable = aliases_.negated[v] ? d_.graph.neg(d_.graph.variable(kept)) : d_.graph.variable(kept);
+      c.start = var.start;
+      result_.leftOut.push_back(std::move(c));
+    }
   }
 
   void add(InitialCondition::Kind kind, NodeId residual, const Span& span, const std::string& text) {

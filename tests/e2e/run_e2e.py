@@ -408,13 +408,21 @@ def contradictory_starts(vmtc, tmp):
         sys.exit(f"expected exit code 1 and '{expected}', got {run.returncode}:\n{run.stderr}")
     if rows:
         sys.exit(f"{len(rows)} result rows for a run that failed at initialization")
-    return 1
+    # An alias's fixed start changed at run time: b = a, a(0) = 1, but -p b.start=5.
+    run, rows = run_model(vmtc, "AliasedStarts", os.path.join(tmp, "aliased.csv"), "-p", "b.start=5")
+    expected = "AliasedStarts.mo:6 (b = 1.0 (fixed start value of an alias of a)) is left out as implied by the others, which give 1 instead of 5"
+    if run.returncode != 1 or expected not in run.stderr:
+        sys.exit(f"expected exit code 1 and '{expected}', got {run.returncode}:\n{run.stderr}")
+    # Unchanged, the two agree: a = b = exp(-t).
+    for row in simulate(vmtc, "AliasedStarts", os.path.join(tmp, "aliased.csv")):
+        check(f"b({row['time']})", row["b"], math.exp(-row["time"]), 1e-5)
+    return 2
 
 
 NO_JACOBIAN = {"UserFunctions", "ExternalCounter"}
 # The models whose initialization system (initial equations beyond start values of states) has an
 # analytic Jacobian to check.
-INITIALIZATION_SYSTEMS = {"AwkwardUnits", "InitialFailure", "InitialSteadyState", "Oscillators"}
+INITIALIZATION_SYSTEMS = {"AwkwardUnits", "InitialFailure", "InitialSteadyState", "Oscillators", "PendulumCrossings"}
 
 
 def jacobians(vmtc, tmp):
