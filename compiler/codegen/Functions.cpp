@@ -223,7 +223,8 @@ void FunctionWriter::defineExternal(const flat::Function& f) {
 }
 
 // The directory a file:// or modelica:// URI names (MLS 13.5): modelica://A.B.C/d/e is
-// directory d/e of package A.B.C, i.e. A's root directory followed by B/C/d/e.
+// directory d/e of package A.B.C: A's root directory, then B and C as long as they are directory
+// packages (a class stored in its parent's file has its parent's directory), then d/e.
 std::string FunctionWriter::directoryOfUri(const std::string& uri) const {
   if (uri.rfind("file://", 0) == 0) return uri.substr(7);
   const std::string scheme = "modelica://";
@@ -238,7 +239,10 @@ std::string FunctionWriter::directoryOfUri(const std::string& uri) const {
   std::string directory = root->second;
   for (std::size_t dot = authority.find('.'); dot != std::string::npos;) {
     const std::size_t next = authority.find('.', dot + 1);
-    directory += "/" + authority.substr(dot + 1, next == std::string::npos ? std::string::npos : next - dot - 1);
+    const std::string nested = directory + "/" + authority.substr(dot + 1, next == std::string::npos ? std::string::npos : next - dot - 1);
+    std::error_code error;
+    if (!std::filesystem::is_directory(nested, error)) break;
+    directory = nested;
     dot = next;
   }
   return directory + path;

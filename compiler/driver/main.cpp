@@ -54,7 +54,7 @@ std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::Source
     if (!cls || !cls->span.valid()) continue;
     const std::filesystem::path file = sources.file(cls->span.file).path;
     // Name/package.mo or Name.mo: either way the directory that holds it is the package's root.
-    model.packageDirectories[name] = file.parent_path().string();
+    model.packageDirectories[name] = std::filesystem::absolute(file).parent_path().string();
   }
   counts = vmt::flat::checkModel(model, sink);
   if (sink.hasErrors()) return std::nullopt;

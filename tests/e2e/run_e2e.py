@@ -158,8 +158,9 @@ def function_bodies(vmtc, tmp):
 def linked_library(vmtc, tmp):
     # External C libraries found through the package's Resources (MLS 12.9.4): the default
     # modelica://LinkedMath/Resources/Library/linux64 and an explicit modelica:// LibraryDirectory.
-    # The libraries are built here from Resources/Source into a copy of the package. Reference:
-    # y = cbrt(t + 1), and x' = -2x from x(0) = 1 gives x = exp(-2t).
+    # The libraries are built here from Resources/Source into a copy of the package, which is
+    # simulated by its full path and, from its directory, by its bare file name. Reference:
+    # y = cbrt(t + 1), z = 3t, and x' = -2x from x(0) = 1 gives x = exp(-2t).
     import shutil
     package = os.path.join(tmp, "LinkedMath")
     shutil.copytree(os.path.join(HERE, "LinkedMath"), package)
@@ -169,20 +170,23 @@ def linked_library(vmtc, tmp):
         objectFile = os.path.join(tmp, source + ".o")
         subprocess.run(["cc", "-c", "-O2", "-fPIC", os.path.join(package, "Resources", "Source", source + ".c"), "-o", objectFile], check=True)
         subprocess.run(["ar", "rcs", os.path.join(target, "lib" + source + ".a"), objectFile], check=True)
-    result = os.path.join(tmp, "linked.csv")
-    run = subprocess.run([vmtc, "simulate", os.path.join(package, "package.mo"), "-m", "LinkedMath.Use", "-r", result, "--quiet"],
-                         capture_output=True, text=True, timeout=600)
-    if run.returncode != 0:
-        sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
-    with open(result) as f:
-        rows = list(csv.reader(f))
-    names = rows[0]
-    rows = [dict(zip(names, map(float, r))) for r in rows[1:]]
-    for r in rows:
-        t = r["time"]
-        check(f"y({t})", r["y"], (t + 1) ** (1 / 3), 1e-12)
-        check(f"x({t})", r["x"], math.exp(-2 * t), 1e-7)
-    return len(rows)
+    count = 0
+    for file, directory in ((os.path.join(package, "package.mo"), tmp), ("package.mo", package)):
+        result = os.path.join(tmp, "linked.csv")
+        run = subprocess.run([vmtc, "simulate", file, "-m", "LinkedMath.Use", "-r", result, "--quiet"],
+                             capture_output=True, text=True, timeout=600, cwd=directory)
+        if run.returncode != 0:
+            sys.exit(f"simulation of {file} failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
+        with open(result) as f:
+            rows = list(csv.reader(f))
+        names = rows[0]
+        for r in [dict(zip(names, map(float, r))) for r in rows[1:]]:
+            t = r["time"]
+            check(f"y({t})", r["y"], (t + 1) ** (1 / 3), 1e-12)
+            check(f"z({t})", r["z"], 3 * t, 1e-12)
+            check(f"x({t})", r["x"], math.exp(-2 * t), 1e-7)
+            count += 1
+    return count
 
 
 def multiple_outputs(vmtc, tmp):
