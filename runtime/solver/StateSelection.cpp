@@ -8,81 +8,104 @@
 
 namespace vmt::runtime {
 
-namespace {
-
 using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// |det| of the columns of J that are not selected: the dummy derivatives' block.
-double dummyDeterminant(const Matrix& jacobian, const std::vector<std::size_t>& selected) {
-  Matrix block(jacobian.rows(), jacobian.rows());
-  Eigen::Index column = 0;
-  for (Eigen::Index j = 0; j < jacobian.cols(); ++j) {
-    if (std::binary_search(selected.begin(), selected.end(), static_cast<std::size_t>(j))) continue;
-    block.col(column++) = jacobian.col(j);
+struct StatePivot::Workspace {
+  Matrix jacobian, block;
+  Eigen::FullPivLU<Matrix> lu, blockLu;
+  std::vector<char> dummy;
+  std::vector<std::size_t> best;
+
+  // |det| of the columns of the (weighted) J that are not selected: the dummies' block.
+  double dummyDeterminant(const std::vector<std::size_t>& selected) {
+    Eigen::Index column = 0;
+    for (Eigen::Index j = 0; j < jacobian.cols(); ++j) {
+      if (std::binary_search(selected.begin(), selected.end(), static_cast<std::size_t>(j))) continue;
+      block.col(column++) = jacobian.col(j);
+    }
+    return std::fabs(blockLu.compute(block).determinant());
   }
-  return std::fabs(block.fullPivLu().determinant());
+};
+
+StatePivot::StatePivot(std::size_t constraints, std::size_t candidates) : workspace_(std::make_unique<Workspace>()) {
+  const auto m = static_cast<Eigen::Index>(constraints), n = static_cast<Eigen::Index>(candidates);
+  workspace_->jacobian.resize(m, n);
+  workspace_->block.resize(m, m);
+  workspace_->lu = Eigen::FullPivLU<Matrix>(m, n);
+  workspace_->blockLu = Eigen::FullPivLU<Matrix>(m, m);
+  workspace_->dummy.resize(candidates);
+  workspace_->best.reserve(candidates);
 }
 
-}  // namespace
+StatePivot::~StatePivot() = default;
+StatePivot::StatePivot(StatePivot&&) noexcept = default;
+StatePivot& StatePivot::operator=(StatePivot&&) noexcept = default;
 
-std::vector<std::size_t> chooseStates(const double* values, const double* weights, std::size_t constraints, std::size_t candidates,
-                                      const std::vector<std::size_t>& current) {
-  Matrix jacobian = Eigen::Map<const Matrix>(values, static_cast<Eigen::Index>(constraints), static_cast<Eigen::Index>(candidates));
-  if (!jacobian.allFinite()) return current;
-  for (std::size_t j = 0; j < candidates; ++j) {
-    jacobian.col(static_cast<Eigen::Index>(j)) *= weights[j];
+void StatePivot::choose(const double* values, const double* weights, const std::vector<std::size_t>& current,
+                        std::vector<std::size_t>& chosen) {
+  Workspace& w = *workspace_;
+  const Eigen::Index m = w.jacobian.rows(), n = w.jacobian.cols();
+  chosen = current;
+  w.jacobian = Eigen::Map<const Matrix>(values, m, n);
+  if (!w.jacobian.allFinite()) return;
+  for (Eigen::Index j = 0; j < n; ++j) w.jacobian.col(j) *= weights[j];
+  w.lu.compute(w.jacobian);
+  if (w.lu.rank() < m) return;  // singular: no better choice to make
+  std::fill(w.dummy.begin(), w.dummy.end(), 0);
+  for (Eigen::Index k = 0; k < m; ++k) w.dummy[static_cast<std::size_t>(w.lu.permutationQ().indices()[k])] = 1;
+  w.best.clear();
+  for (std::size_t j = 0; j < w.dummy.size(); ++j) {
+    if (!w.dummy[j]) w.best.push_back(j);
   }
-  const Eigen::FullPivLU<Matrix> lu(jacobian);
-  if (lu.rank() < static_cast<Eigen::Index>(constraints)) return current;  // singular: no better choice to make
-  std::vector<char> dummy(candidates, 0);
-  for (std::size_t k = 0; k < constraints; ++k) dummy[static_cast<std::size_t>(lu.permutationQ().indices()[static_cast<Eigen::Index>(k)])] = 1;
-  std::vector<std::size_t> best;
-  for (std::size_t j = 0; j < candidates; ++j) {
-    if (!dummy[j]) best.push_back(j);
+  if (w.best == current) return;
+  if (current.size() != w.best.size()) {
+    chosen = w.best;
+    return;
   }
-  if (best == current || current.size() != best.size()) return best;
-  const double now = dummyDeterminant(jacobian, current);
-  return std::isfinite(now) && now >= StateSelection::kSwitchRatio * dummyDeterminant(jacobian, best) ? current : best;
+  const double now = w.dummyDeterminant(current);
+  if (!std::isfinite(now) || now < StateSelection::kSwitchRatio * w.dummyDeterminant(w.best)) chosen = w.best;
 }
 
 StateSelection::StateSelection(const Model& model) : model_(model) {
   const StateSetInfo* sets = model.stateSets();
-  std::size_t largest = 0;
+  std::size_t largest = 0, widest = 0;
   for (std::size_t k = 0; k < model.stateSetCount(); ++k) {
     const StateSetInfo& set = sets[k];
     largest = std::max(largest, set.candidates * set.constraints);
-    values_.resize(std::max(values_.size(), set.candidates));
-    selected_.emplace_back();
+    widest = std::max(widest, set.candidates);
+    sets_.push_back({StatePivot(set.constraints, set.candidates), {}, {}});
+    sets_.back().selected.reserve(set.candidates);
+    sets_.back().chosen.reserve(set.candidates);
   }
   jacobian_.resize(largest);
-  derivatives_.resize(values_.size());
+  values_.resize(widest);
+  derivatives_.resize(widest);
 }
 
 bool StateSelection::update(double t, double* y, double* yp, double* p) {
-  const StateSetInfo* sets = model_.stateSets();
+  const StateSetInfo* info = model_.stateSets();
   bool switched = false;
-  for (std::size_t k = 0; k < selected_.size(); ++k) {
-    const StateSetInfo& set = sets[k];
+  for (std::size_t k = 0; k < sets_.size(); ++k) {
+    const StateSetInfo& set = info[k];
+    Set& state = sets_[k];
     const std::size_t states = set.candidates - set.constraints;
-    std::vector<std::size_t>& selected = selected_[k];
     // The selection in force: from A (the compiler's static choice before the first update).
-    selected.clear();
+    state.selected.clear();
     for (std::size_t i = 0; i < states; ++i) {
       for (std::size_t j = 0; j < set.candidates; ++j) {
-        if (p[set.firstSelection + i * set.candidates + j] != 0) selected.push_back(j);
+        if (p[set.firstSelection + i * set.candidates + j] != 0) state.selected.push_back(j);
       }
     }
-    std::sort(selected.begin(), selected.end());
+    std::sort(state.selected.begin(), state.selected.end());
     model_.stateSetJacobian(k, t, y, yp, p, jacobian_.data());
-    std::vector<std::size_t> chosen = chooseStates(jacobian_.data(), set.candidateWeights, set.constraints, set.candidates, selected);
-    if (chosen == selected && selected.size() == states) continue;
+    state.pivot.choose(jacobian_.data(), set.candidateWeights, state.selected, state.chosen);
+    if (state.chosen == state.selected && state.selected.size() == states) continue;
     model_.stateSetCandidates(k, t, y, yp, p, values_.data(), derivatives_.data());
     for (std::size_t i = 0; i < states; ++i) {
-      for (std::size_t j = 0; j < set.candidates; ++j) p[set.firstSelection + i * set.candidates + j] = j == chosen[i] ? 1.0 : 0.0;
-      y[set.stateSlots[i]] = values_[chosen[i]];
-      yp[set.stateSlots[i]] = derivatives_[chosen[i]];
+      for (std::size_t j = 0; j < set.candidates; ++j) p[set.firstSelection + i * set.candidates + j] = j == state.chosen[i] ? 1.0 : 0.0;
+      y[set.stateSlots[i]] = values_[state.chosen[i]];
+      yp[set.stateSlots[i]] = derivatives_[state.chosen[i]];
     }
-    selected = std::move(chosen);
     switched = true;
     ++switches_;
   }

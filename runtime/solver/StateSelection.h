@@ -17,17 +17,37 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "solver/Model.h"
 
 namespace vmt::runtime {
 
+// Steps 2-3 for one set, with its workspace allocated once (they run after every solver step).
+class StatePivot {
+ public:
+  StatePivot(std::size_t constraints, std::size_t candidates);
+  ~StatePivot();
+  StatePivot(StatePivot&&) noexcept;
+  StatePivot& operator=(StatePivot&&) noexcept;
+
+  // Given J (m x n, row-major), the candidates' weights and the currently selected columns
+  // (ascending), writes the columns to select into `chosen`: the current ones when they are good
+  // enough or J is singular.
+  void choose(const double* jacobian, const double* weights, const std::vector<std::size_t>& current,
+              std::vector<std::size_t>& chosen);
+
+ private:
+  struct Workspace;
+  std::unique_ptr<Workspace> workspace_;
+};
+
 class StateSelection {
  public:
   explicit StateSelection(const Model& model);
 
-  bool empty() const { return selected_.empty(); }
+  bool empty() const { return sets_.empty(); }
   // Steps 1-4 at (t, y, yp); true when a set switched (y, yp and p then hold the new states and
   // selection).
   bool update(double t, double* y, double* yp, double* p);
@@ -41,16 +61,14 @@ class StateSelection {
   static constexpr double kSwitchRatio = 0.5;
 
  private:
+  struct Set {
+    StatePivot pivot;
+    std::vector<std::size_t> selected, chosen;  // candidate columns, ascending
+  };
   const Model& model_;
-  std::vector<std::vector<std::size_t>> selected_;  // per set: the selected candidates, ascending
+  std::vector<Set> sets_;
   std::vector<double> jacobian_, values_, derivatives_;
   long switches_ = 0;
 };
-
-// Steps 2-3 for one set, exposed for tests: given J (m x n, row-major), the candidates' weights
-// and the currently selected columns, the columns to select (the current ones when they
-// are good enough or J is singular).
-std::vector<std::size_t> chooseStates(const double* jacobian, const double* weights, std::size_t constraints, std::size_t candidates,
-                                      const std::vector<std::size_t>& current);
 
 }  // namespace vmt::runtime

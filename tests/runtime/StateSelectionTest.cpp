@@ -9,6 +9,13 @@
 namespace vmt::runtime {
 namespace {
 
+std::vector<std::size_t> chooseStates(const double* jacobian, const double* weights, std::size_t constraints, std::size_t candidates,
+                                      const std::vector<std::size_t>& current) {
+  std::vector<std::size_t> chosen;
+  StatePivot(constraints, candidates).choose(jacobian, weights, current, chosen);
+  return chosen;
+}
+
 // The position-level set of the Cartesian pendulum: the constraint x^2 + y^2 = L^2 differentiated,
 // 2x der(x) + 2y der(y) = 0, has the Jacobian (2x, 2y) with respect to (der(x), der(y)). The state
 // is the coordinate whose partner the constraint determines well: y where |x| is large.
