@@ -345,8 +345,13 @@ void addFunctionDerivatives(flat::FlatModel& model) {
   for (std::size_t i = 0; i < model.functions.size(); ++i) visit(i);
 
   // Each round differentiates the newest functions: the originals, then their derivatives, ...
+  // The new functions join model.functions after each round, so that the pointers of `functions`
+  // stay valid within it (a caller sees the `derivative` its callees got earlier in the round).
   std::vector<std::size_t> round = order;
   for (int depth = 0; depth < kDepth && !round.empty(); ++depth) {
+    std::map<std::string, const flat::Function*> functions;
+    for (const flat::Function& f : model.functions) functions[f.name] = &f;
+    std::vector<flat::Function> created;
     std::vector<std::size_t> next;
     for (std::size_t i : round) {
       if (!model.functions[i].derivative.empty()) continue;
@@ -354,19 +359,19 @@ void addFunctionDerivatives(flat::FlatModel& model) {
         model.functions[i].noDerivative = "it calls itself";
         continue;
       }
-      std::map<std::string, const flat::Function*> functions;
-      for (const flat::Function& f : model.functions) functions[f.name] = &f;
       try {
         flat::Function derivative = BodyDifferentiator(model.functions[i], functions).run();
         if (byName.count(derivative.name)) throw NotDifferentiable{"a function named " + derivative.name + " exists"};
         model.functions[i].derivative = derivative.name;
-        byName[derivative.name] = model.functions.size();
-        next.push_back(model.functions.size());
-        model.functions.push_back(std::move(derivative));
+        const std::size_t index = model.functions.size() + created.size();
+        byName[derivative.name] = index;
+        next.push_back(index);
+        created.push_back(std::move(derivative));
       } catch (const NotDifferentiable& reason) {
         model.functions[i].noDerivative = reason.reason;
       }
     }
+    for (flat::Function& f : created) model.functions.push_back(std::move(f));
     round = std::move(next);
   }
 }
