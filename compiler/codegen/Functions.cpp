@@ -218,8 +218,7 @@ void FunctionWriter::defineExternal(const flat::Function& f) {
   const std::string cCall = cName + "(" + arguments + ")";
   definitions_.push_back(signature + " {\n  " +
                          (f.outputs.empty() ? cCall : "return " + (result == "double" ? "static_cast<double>(" + cCall + ")" : cCall)) + ";\n}\n");
-  libraries(f, e.annotation);
-  libraries(f, f.annotation);
+  libraries(f, {e.annotation, f.annotation});
 }
 
 // The directory a file:// or modelica:// URI names (MLS 13.5): modelica://A.B.C/d/e is
@@ -251,25 +250,27 @@ std::string FunctionWriter::directoryOfUri(const std::string& uri) const {
 // annotation(Library = "m" | {"a", "b"}, LibraryDirectory = "file:///dir" | "modelica://P/dir").
 // Without a LibraryDirectory, MLS 12.9.4's default modelica://TOP/Resources/Library (TOP: the
 // function's top-level package), with the platform subdirectory linux64 first when it exists.
-void FunctionWriter::libraries(const flat::Function& f, const ast::ModificationPtr& annotation) {
-  if (!annotation) return;
+void FunctionWriter::libraries(const flat::Function& f, std::initializer_list<ast::ModificationPtr> annotations) {
   bool hasLibrary = false, hasDirectory = false;
-  for (const auto& argument : annotation->arguments) {
-    if (!argument.modification || !argument.modification->binding) continue;
-    const Expr& value = *argument.modification->binding;
-    const std::string name = argument.path.str();
-    std::vector<std::string> texts;
-    if (value.kind == ExprKind::String) texts.push_back(value.text);
-    for (const auto& c : value.children)
-      if (value.kind == ExprKind::Array && c->kind == ExprKind::String) texts.push_back(c->text);
-    for (const auto& text : texts) {
-      if (name == "Library") {
-        hasLibrary = true;
-        addLinkFlag("-l" + text);
-      }
-      if (name == "LibraryDirectory") {
-        hasDirectory = true;
-        addLinkFlag("-L" + directoryOfUri(text));
+  for (const auto& annotation : annotations) {
+    if (!annotation) continue;
+    for (const auto& argument : annotation->arguments) {
+      if (!argument.modification || !argument.modification->binding) continue;
+      const Expr& value = *argument.modification->binding;
+      const std::string name = argument.path.str();
+      std::vector<std::string> texts;
+      if (value.kind == ExprKind::String) texts.push_back(value.text);
+      for (const auto& c : value.children)
+        if (value.kind == ExprKind::Array && c->kind == ExprKind::String) texts.push_back(c->text);
+      for (const auto& text : texts) {
+        if (name == "Library") {
+          hasLibrary = true;
+          addLinkFlag("-l" + text);
+        }
+        if (name == "LibraryDirectory") {
+          hasDirectory = true;
+          addLinkFlag("-L" + directoryOfUri(text));
+        }
       }
     }
   }

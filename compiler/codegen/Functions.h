@@ -14,6 +14,7 @@
 #pragma once
 
 #include <deque>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <string>
@@ -57,7 +58,9 @@ class FunctionWriter {
   std::string expression(const ast::Expr& e, const Scope& scope);
   void statements(const std::vector<ast::Statement>& list, const Scope& scope, const std::string& indent, std::string& out);
   void tupleAssignment(const ast::Statement& s, const Scope& scope, const std::string& indent, std::string& out);
-  void libraries(const flat::Function& f, const ast::ModificationPtr& annotation);
+  // The external declaration's and the function's annotations: a LibraryDirectory in either
+  // replaces the default directory.
+  void libraries(const flat::Function& f, std::initializer_list<ast::ModificationPtr> annotations);
   std::string directoryOfUri(const std::string& uri) const;
   void addLinkFlag(const std::string& flag);
 
