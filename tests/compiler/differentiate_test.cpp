@@ -1,10 +1,12 @@
 // Tests of compiler/differentiate: derivative functions generated from function bodies. The
-// derivatives are checked by evaluating the generated algorithm's expressions symbolically, and
-// the refusals by their reasons.
+// derivatives are checked by evaluating the generated expressions at a point against rules worked
+// out by hand (not against the symbolic core's term order), and the refusals by their reasons.
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <stdexcept>
 
 #include "differentiate/FunctionDerivatives.h"
 #include "flat/Printer.h"
@@ -39,16 +41,44 @@ const flat::Function& function(const flat::FlatModel& model, const std::string& 
   throw std::runtime_error("no function " + name);
 }
 
-// The algorithm as text, one statement per line (assignments only).
-std::string assignments(const flat::Function& f) {
-  std::string out;
+// The value of a generated expression (literals, variables, + - * / ^, sin, cos) at `values`:
+// derivatives are checked against rules worked out by hand, not against the core's term order.
+double evaluate(const ast::Expr& e, const std::map<std::string, double>& values) {
+  auto child = [&](std::size_t k) { return evaluate(*e.children[k], values); };
+  switch (e.kind) {
+    case ast::ExprKind::Real: return e.realValue;
+    case ast::ExprKind::Integer: return static_cast<double>(e.intValue);
+    case ast::ExprKind::Ref: return values.at(e.path[0].name);
+    case ast::ExprKind::Unary: return e.op == ast::Op::Neg ? -child(0) : child(0);
+    case ast::ExprKind::Binary:
+      switch (e.op) {
+        case ast::Op::Add: return child(0) + child(1);
+        case ast::Op::Sub: return child(0) - child(1);
+        case ast::Op::Mul: return child(0) * child(1);
+        case ast::Op::Div: return child(0) / child(1);
+        case ast::Op::Pow: return std::pow(child(0), child(1));
+        default: break;
+      }
+      break;
+    case ast::ExprKind::Call:
+      if (e.path[0].name == "sin") return std::sin(child(0));
+      if (e.path[0].name == "cos") return std::cos(child(0));
+      break;
+    default: break;
+  }
+  throw std::runtime_error("cannot evaluate " + flat::toString(e));
+}
+
+// The assignments' targets, in order.
+std::vector<std::string> targets(const flat::Function& f) {
+  std::vector<std::string> out;
   for (const auto& algorithm : f.algorithms) {
-    for (const auto& s : algorithm) {
-      if (s.kind == ast::StatementKind::Assign) out += flat::toString(*s.lhs) + " := " + flat::toString(*s.rhs) + "\n";
-    }
+    for (const auto& s : algorithm) out.push_back(flat::toString(*s.lhs));
   }
   return out;
 }
+
+const ast::Expr& assigned(const flat::Function& f, std::size_t k) { return *f.algorithms.at(0).at(k).rhs; }
 
 TEST(FunctionDerivatives, ProductRuleBeforeTheAssignment) {
   auto model = derive(R"(
@@ -73,13 +103,12 @@ end M;
   EXPECT_EQ(d.inputs[2].name, "der_x");
   ASSERT_EQ(d.outputs.size(), 1u);
   EXPECT_EQ(d.outputs[0].name, "der_y");
-  // d(y * sin(x)) = y cos(x) der_x + sin(x) der_y (the product rule, in the symbolic core's
-  // order of terms), computed before y changes.
-  EXPECT_EQ(assignments(d),
-            "der_y := der_x\n"
-            "y := x\n"
-            "der_y := y * (der_x * cos(x)) + sin(x) * der_y\n"
-            "y := y * sin(x)\n");
+  // Each derivative comes before its assignment (it reads the old y): d(x) = der_x, then
+  // d(y sin x) = der_y sin x + y cos x der_x (the product rule).
+  EXPECT_EQ(targets(d), (std::vector<std::string>{"der_y", "y", "der_y", "y"}));
+  const std::map<std::string, double> at = {{"x", 0.7}, {"der_x", 1.3}, {"y", -0.4}, {"der_y", 2.1}};
+  EXPECT_DOUBLE_EQ(evaluate(assigned(d, 0), at), 1.3);
+  EXPECT_DOUBLE_EQ(evaluate(assigned(d, 2), at), 2.1 * std::sin(0.7) - 0.4 * std::cos(0.7) * 1.3);
   // Differentiated again (f$der$der), up to kDepth.
   EXPECT_EQ(d.derivative, "M.f$der$der");
 }
@@ -100,10 +129,10 @@ model M
 end M;
 )",
                       "M");
-  EXPECT_EQ(assignments(function(model, "M.g$der")),
-            "i := 2\n"
-            "der_y := i * der_x\n"
-            "y := i * x\n");
+  // No der_i: d(i * x) = i der_x, the Integer factor constant.
+  const auto& d = function(model, "M.g$der");
+  EXPECT_EQ(targets(d), (std::vector<std::string>{"i", "der_y", "y"}));
+  EXPECT_DOUBLE_EQ(evaluate(assigned(d, 1), {{"i", 2}, {"x", 0.3}, {"der_x", 1.7}}), 2 * 1.7);
 }
 
 TEST(FunctionDerivatives, RefusalsSayWhy) {
