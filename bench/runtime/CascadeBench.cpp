@@ -31,14 +31,14 @@ class Cascade final : public vmt::runtime::Model {
   Experiment experiment() const override { return {0, 10, 0.01, 1e-6}; }
   std::size_t parameterCount() const override { return 0; }
   const ParameterInfo* parameterInfo() const override { return nullptr; }
-  void parameters(double*, const bool*) const override {}
+  void parameters(vmt::runtime::ModelData&, const bool*) const override {}
   std::size_t size() const override { return n_; }
   void differentialIds(double* id) const override { std::fill(id, id + n_, 1.0); }
-  void startValues(const double*, double* y, double* yp) const override {
+  void startValues(const vmt::runtime::ModelData&, double* y, double* yp) const override {
     std::fill(y, y + n_, 0.0);
     std::fill(yp, yp + n_, 0.0);
   }
-  int residual(double, const double* y, const double* yp, const double*, double* r) const override {
+  int residual(vmt::runtime::ModelData&, double, const double* y, const double* yp, double* r) const override {
     r[0] = yp[0] + y[0] - 1;
     for (std::size_t i = 1; i < n_; ++i) r[i] = yp[i] + y[i] - y[i - 1];
     return 0;
@@ -46,7 +46,7 @@ class Cascade final : public vmt::runtime::Model {
   const char* equationSource(std::size_t) const override { return "Cascade.mo:6"; }
   std::size_t outputCount() const override { return 0; }
   const OutputInfo* outputInfo() const override { return nullptr; }
-  void outputs(double, const double*, const double*, const double*, double*) const override {}
+  void outputs(vmt::runtime::ModelData&, double, const double*, const double*, double*) const override {}
 
  private:
   std::size_t n_;
@@ -68,11 +68,12 @@ double median(std::vector<double> values) {
 double residualSeconds(const Cascade& model) {
   const std::size_t n = model.size();
   std::vector<double> y(n, 0.5), yp(n, 0.1), r(n);
+  vmt::runtime::ModelData data(model.dataSizes());
   const int calls = static_cast<int>(std::max<std::size_t>(10, 20'000'000 / n));
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < calls; ++k) {
     y[static_cast<std::size_t>(k) % n] += 1e-12;  // keeps the calls from being hoisted
-    model.residual(0, y.data(), yp.data(), nullptr, r.data());
+    model.residual(data, 0, y.data(), yp.data(), r.data());
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / calls;
 }
@@ -107,7 +108,8 @@ int main(int argc, char** argv) {
     vmt::runtime::SimulationResult result;
     for (int k = 0; k < repeats; ++k) {
       DiscardingWriter writer;
-      result = vmt::runtime::Simulator(model, {}, options).run(writer);
+      vmt::runtime::ModelData data(model.dataSizes());
+      result = vmt::runtime::Simulator(model, data, options).run(writer);
       if (result.status != vmt::runtime::SimulationStatus::Completed) {
         std::fprintf(stderr, "N = %zu: %s\n", n, result.message.c_str());
         return 1;

@@ -25,6 +25,9 @@ add_library(vmtrt STATIC
   ProgressBar.cpp
   CommandLine.cpp
   ExternalError.cpp
+  ExternalObjectScope.cpp
+  ModelData.cpp
+  EventIteration.cpp
 )
 # Generated code includes "solver/Model.h".
 target_include_directories(vmtrt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

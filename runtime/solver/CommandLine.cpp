@@ -6,6 +6,7 @@
 #include "solver/JacobianCheck.h"
 
 #include "solver/CsvWriter.h"
+#include "solver/ExternalObjectScope.h"
 #include "solver/MatWriter.h"
 #include "solver/OutputSelection.h"
 #include "solver/ProgressBar.h"
@@ -52,28 +53,6 @@ class InterruptHandler {
   void (*previousTerminate_)(int);
 };
 
-// Destroys the model's external objects once when the run ends, however it ends (normally,
-// failed, interrupted, or by an exception); a destructor's error is reported and the others still run.
-class ExternalObjectScope {
- public:
-  explicit ExternalObjectScope(const Model& model) : model_(model) {}
-  ~ExternalObjectScope() {
-    for (;;) {
-      try {
-        model_.destructExternalObjects();
-        return;
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: error: destroying an external object: %s\n", model_.name(), e.what());
-      }
-    }
-  }
-  ExternalObjectScope(const ExternalObjectScope&) = delete;
-  ExternalObjectScope& operator=(const ExternalObjectScope&) = delete;
-
- private:
-  const Model& model_;
-};
-
 // Thrown for a bad command line (exit code 2).
 struct UsageError {
   std::string message;
@@ -116,9 +95,10 @@ double parseNumber(const std::string& text, const std::string& what) {
   return value;
 }
 
-std::vector<double> parameterValues(const Model& model, const std::vector<std::string>& assignments) {
+// Fills data.parameters: the values given on the command line, the model's for the others.
+void setParameters(const Model& model, ModelData& data, const std::vector<std::string>& assignments) {
   const std::size_t count = model.parameterCount();
-  std::vector<double> p(count, 0.0);
+  double* p = data.parameters;
   auto overridden = std::make_unique<bool[]>(count);  // std::vector<bool> has no data()
   const ParameterInfo* info = model.parameterInfo();
   for (const auto& assignment : assignments) {
@@ -131,8 +111,7 @@ std::vector<double> parameterValues(const Model& model, const std::vector<std::s
     p[i] = parseNumber(assignment.substr(equals + 1), "-p " + name);
     overridden[i] = true;
   }
-  model.parameters(p.data(), overridden.get());
-  return p;
+  model.parameters(data, overridden.get());
 }
 
 std::unique_ptr<ResultWriter> makeWriter(const std::string& path) {
@@ -211,13 +190,13 @@ int runModel(const Model& model, int argc, char** argv) {
     options.interval = interval > 0 ? interval : (options.stopTime - options.startTime) / 500;
     std::string invalid;
     if (!options.IsValid(&invalid)) throw UsageError{invalid};
-    std::vector<double> p = parameterValues(model, assignments);
-    const ExternalObjectScope externalObjects(model);
-    model.constructExternalObjects(p.data());
+    ModelData data(model.dataSizes());
+    setParameters(model, data, assignments);
+    const ExternalObjectScope externalObjects(model, data);
     if (checkOnly) {
-      const JacobianCheckResult check = checkJacobian(model, p.data(), options.startTime);
+      const JacobianCheckResult check = checkJacobian(model, data, options.startTime);
       std::printf("%s: Jacobian check %s: %s\n", program.c_str(), check.passed ? "passed" : "FAILED", check.report.c_str());
-      const JacobianCheckResult initial = checkInitialJacobian(model, p.data(), options.startTime);
+      const JacobianCheckResult initial = checkInitialJacobian(model, data, options.startTime);
       std::printf("%s: initialization Jacobian check %s: %s\n", program.c_str(), initial.passed ? "passed" : "FAILED",
                   initial.report.c_str());
       return check.passed && initial.passed ? 0 : 1;
@@ -229,9 +208,9 @@ int runModel(const Model& model, int argc, char** argv) {
       throw UsageError{"--vars '" + pattern + "': " + e.what()};
     }
     auto writer = makeWriter(resultPath);
-    writer->begin(*selection, p.data(), options.startTime, options.stopTime);
+    writer->begin(*selection, data.parameters, options.startTime, options.stopTime);
 
-    Simulator simulator(model, std::move(p), options);
+    Simulator simulator(model, data, options);
     SimulationResult result;
     {
       const InterruptHandler interrupts;

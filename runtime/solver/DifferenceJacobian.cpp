@@ -15,9 +15,9 @@
 
 namespace vmt::runtime {
 
-DifferenceJacobian::DifferenceJacobian(Storage storage, const Model& model, const double* p, double t,
+DifferenceJacobian::DifferenceJacobian(Storage storage, const Model& model, ModelData& data, double t,
                                        const double* y, const double* yp, long* residualEvaluations)
-    : storage_(storage), model_(model), p_(p), residualEvaluations_(residualEvaluations), size_(model.size()) {
+    : storage_(storage), model_(model), data_(data), residualEvaluations_(residualEvaluations), size_(model.size()) {
   std::vector<std::vector<std::int64_t>> columns(size_);
   for (std::size_t j = 0; j < size_; ++j) {
     if (storage == Storage::Dense)
@@ -58,7 +58,7 @@ void DifferenceJacobian::probe(double t, const double* y, const double* yp, bool
                            std::vector<std::vector<std::int64_t>>& columns) {
   std::vector<double> base(size_), perturbed(size_), yWork(y, y + size_), ypWork(yp, yp + size_);
   ++*residualEvaluations_;
-  if (model_.residual(t, y, yp, p_, base.data()) != 0) {
+  if (model_.residual(data_, t, y, yp, base.data()) != 0) {
     if (!required) return;
     throw SolverError("the residual fails at the start values (probing the Jacobian sparsity)");
   }
@@ -67,7 +67,7 @@ void DifferenceJacobian::probe(double t, const double* y, const double* yp, bool
     yWork[j] += delta;
     ypWork[j] += 0.7310585786300049 * delta;
     ++*residualEvaluations_;
-    const int flag = model_.residual(t, yWork.data(), ypWork.data(), p_, perturbed.data());
+    const int flag = model_.residual(data_, t, yWork.data(), ypWork.data(), perturbed.data());
     yWork[j] = y[j];
     ypWork[j] = yp[j];
     if (flag != 0) {
@@ -162,7 +162,7 @@ int DifferenceJacobian::differenceColumns(std::size_t c, bool robust, Point& poi
     point.ypWork[j] += point.cj * increment;
   }
   ++*residualEvaluations_;
-  const int flag = model_.residual(point.t, point.yWork, point.ypWork, p_, point.perturbed);
+  const int flag = model_.residual(data_, point.t, point.yWork, point.ypWork, point.perturbed);
   for (std::size_t k = colorStart_[c]; k < colorStart_[c + 1]; ++k) {
     const std::size_t j = colorColumns_[k];
     if (!retry_[j]) continue;

@@ -39,7 +39,7 @@ class DifferenceJacobian {
 
   // Sparse: probes the pattern at (t, y, yp); throws SolverError if the residual fails at the start
   // values. Dense: every entry, no probing.
-  DifferenceJacobian(Storage storage, const Model& model, const double* p, double t, const double* y,
+  DifferenceJacobian(Storage storage, const Model& model, ModelData& data, double t, const double* y,
                      const double* yp, long* residualEvaluations);
 
   std::size_t nonZeros() const { return rows_.size(); }
@@ -63,7 +63,7 @@ class DifferenceJacobian {
 
   Storage storage_;
   const Model& model_;
-  const double* p_;
+  ModelData& data_;
   long* residualEvaluations_;
   std::size_t size_;
   // CSC pattern: rows_[columnStart_[j] .. columnStart_[j+1]) are the rows of column j, sorted.

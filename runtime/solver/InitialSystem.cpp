@@ -61,9 +61,9 @@ constexpr double kAcceptedScaledResidual = 1e-6;
 
 }  // namespace
 
-InitialSystem::InitialSystem(const Model& model, const double* p, double t0, SUNContext context, bool differenceJacobian,
+InitialSystem::InitialSystem(const Model& model, ModelData& data, double t0, SUNContext context, bool differenceJacobian,
                              std::size_t denseLimit)
-    : model_(model), p_(p), t0_(t0), context_(context), y_(model.size()), yp_(model.size()) {
+    : model_(model), data_(data), t0_(t0), context_(context), y_(model.size()), yp_(model.size()) {
   std::vector<double> id(model.size());
   model.differentialIds(id.data());
   for (std::size_t i = 0; i < id.size(); ++i)
@@ -87,9 +87,9 @@ void InitialSystem::unpack(const double* z) {
 int InitialSystem::evaluate(const double* z, double* g) {
   unpack(z);
   ++evaluations_;
-  const int flag = model_.residual(t0_, y_.data(), yp_.data(), p_, g);
+  const int flag = model_.residual(data_, t0_, y_.data(), yp_.data(), g);
   if (flag != 0) return flag;
-  model_.initialConditions(t0_, y_.data(), yp_.data(), p_, g + model_.size());
+  model_.initialConditions(data_, t0_, y_.data(), yp_.data(), g + model_.size());
   for (std::size_t i = 0; i < size(); ++i)
     if (!std::isfinite(g[i])) return 1;  // KINSOL's line search backs off
   return 0;
@@ -97,7 +97,7 @@ int InitialSystem::evaluate(const double* z, double* g) {
 
 int InitialSystem::evaluateJacobian(const double* z, SUNMatrix jacobian) {
   unpack(z);
-  const int flag = model_.initialJacobian(t0_, y_.data(), yp_.data(), p_, jacobianValues_.data());
+  const int flag = model_.initialJacobian(data_, t0_, y_.data(), yp_.data(), jacobianValues_.data());
   if (flag != 0) return flag;
   copyCompressedColumns(size(), model_.initialJacobianColumnStarts(), model_.initialJacobianRows(), jacobianValues_.data(), jacobian);
   return 0;
@@ -106,7 +106,7 @@ int InitialSystem::evaluateJacobian(const double* z, SUNMatrix jacobian) {
 void InitialSystem::computeScales(const double* z) {
   const std::size_t n = size();
   const std::size_t m = model_.size();
-  const std::vector<double> nominal = nominalMagnitudes(model_, p_);
+  const std::vector<double> nominal = nominalMagnitudes(model_, data_);
   std::vector<double> columnNominal(n);
   for (std::size_t j = 0; j < m; ++j) columnNominal[j] = nominal[j];
   for (std::size_t k = 0; k < states_.size(); ++k) columnNominal[m + k] = 1.0;  // derivatives have no nominal
@@ -116,7 +116,7 @@ void InitialSystem::computeScales(const double* z) {
   if (evaluate(z, g.data()) != 0) return;  // KINSOL reports the failure; unscaled rows meanwhile
   if (analytic_) {
     unpack(z);
-    if (model_.initialJacobian(t0_, y_.data(), yp_.data(), p_, jacobianValues_.data()) == 0)
+    if (model_.initialJacobian(data_, t0_, y_.data(), yp_.data(), jacobianValues_.data()) == 0)
       raiseToLargestEntries(n, model_.initialJacobianColumnStarts(), model_.initialJacobianRows(), jacobianValues_.data(), columnNominal,
                             largest);
   } else {

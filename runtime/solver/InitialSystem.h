@@ -31,7 +31,7 @@ namespace vmt::runtime {
 
 class InitialSystem {
  public:
-  InitialSystem(const Model& model, const double* p, double t0, SUNContext context, bool differenceJacobian,
+  InitialSystem(const Model& model, ModelData& data, double t0, SUNContext context, bool differenceJacobian,
                 std::size_t denseLimit);
 
   // y, yp: the start values in, consistent values out (y' of algebraic entries untouched).
@@ -55,7 +55,7 @@ class InitialSystem {
   std::string report(const std::string& error);
 
   const Model& model_;
-  const double* p_;
+  ModelData& data_;
   double t0_;
   SUNContext context_;
   bool analytic_;  // the model's Jacobian, not differences

@@ -15,12 +15,12 @@ namespace {
 
 // The start values, each entry of y moved by a small, entry-dependent amount relative to its
 // nominal (a nanometre stays a nanometre), each of y' relative to 1.
-void checkPoint(const Model& model, const double* p, const std::vector<double>& nominal, std::vector<double>& y,
+void checkPoint(const Model& model, const ModelData& data, const std::vector<double>& nominal, std::vector<double>& y,
                 std::vector<double>& yp) {
   const std::size_t n = model.size();
   y.assign(n, 0.0);
   yp.assign(n, 0.0);
-  model.startValues(p, y.data(), yp.data());
+  model.startValues(data, y.data(), yp.data());
   for (std::size_t k = 0; k < n; ++k) {
     const double fraction = 0.5 + 0.5 * std::fmod(0.6180339887498949 * static_cast<double>(k + 1), 1.0);
     y[k] += 1e-2 * fraction * (1e-2 * nominal[k] + std::fabs(y[k]));
@@ -105,25 +105,25 @@ JacobianCheckResult unevaluable() {
 
 }  // namespace
 
-JacobianCheckResult checkJacobian(const Model& model, const double* p, double t) {
+JacobianCheckResult checkJacobian(const Model& model, ModelData& data, double t) {
   if (!model.hasJacobian()) {
     JacobianCheckResult result;
     result.report = "the model has no analytic Jacobian (the runtime differences its residual): nothing to check";
     return result;
   }
   const std::size_t n = model.size();
-  const std::vector<double> nominal = nominalMagnitudes(model, p);
+  const std::vector<double> nominal = nominalMagnitudes(model, data);
   std::vector<double> y, yp;
-  checkPoint(model, p, nominal, y, yp);
+  checkPoint(model, data, nominal, y, yp);
   const double cj = 1.0;
   std::vector<double> values(model.jacobianNonZeros());
-  if (model.jacobian(t, y.data(), yp.data(), p, cj, values.data()) != 0) return unevaluable();
+  if (model.jacobian(data, t, y.data(), yp.data(), cj, values.data()) != 0) return unevaluable();
   std::vector<double> yWork(y), ypWork(yp);
   const Differenced residual{n, n, [&](std::size_t j) { return std::fabs(y[j]) + nominal[j]; },
                              [&](std::size_t j, double h, double* out) {
                                yWork[j] = y[j] + h;
                                ypWork[j] = yp[j] + cj * h;
-                               const int flag = model.residual(t, yWork.data(), ypWork.data(), p, out);
+                               const int flag = model.residual(data, t, yWork.data(), ypWork.data(), out);
                                yWork[j] = y[j];
                                ypWork[j] = yp[j];
                                return flag;
@@ -132,7 +132,7 @@ JacobianCheckResult checkJacobian(const Model& model, const double* p, double t)
   return compare(residual, model.jacobianColumnStarts(), model.jacobianRows(), values);
 }
 
-JacobianCheckResult checkInitialJacobian(const Model& model, const double* p, double t) {
+JacobianCheckResult checkInitialJacobian(const Model& model, ModelData& data, double t) {
   if (model.initialConditionCount() == 0) {
     JacobianCheckResult result;
     result.report = "the model has no initialization system (its states keep their start values): nothing to check";
@@ -149,11 +149,11 @@ JacobianCheckResult checkInitialJacobian(const Model& model, const double* p, do
   std::vector<std::size_t> states;
   for (std::size_t i = 0; i < n; ++i)
     if (id[i] != 0) states.push_back(i);
-  const std::vector<double> nominal = nominalMagnitudes(model, p);
+  const std::vector<double> nominal = nominalMagnitudes(model, data);
   std::vector<double> y, yp;
-  checkPoint(model, p, nominal, y, yp);
+  checkPoint(model, data, nominal, y, yp);
   std::vector<double> values(model.initialJacobianNonZeros());
-  if (model.initialJacobian(t, y.data(), yp.data(), p, values.data()) != 0) return unevaluable();
+  if (model.initialJacobian(data, t, y.data(), yp.data(), values.data()) != 0) return unevaluable();
   // Unknown j < n is y_j, unknown n + k the derivative of the k-th state.
   auto entry = [&](std::size_t j) -> double& { return j < n ? y[j] : yp[states[j - n]]; };
   const std::size_t size = n + states.size();
@@ -161,8 +161,8 @@ JacobianCheckResult checkInitialJacobian(const Model& model, const double* p, do
                            [&](std::size_t j, double h, double* out) {
                              const double kept = entry(j);
                              entry(j) = kept + h;
-                             int flag = model.residual(t, y.data(), yp.data(), p, out);
-                             if (flag == 0) model.initialConditions(t, y.data(), yp.data(), p, out + n);
+                             int flag = model.residual(data, t, y.data(), yp.data(), out);
+                             if (flag == 0) model.initialConditions(data, t, y.data(), yp.data(), out + n);
                              entry(j) = kept;
                              return flag;
                            },

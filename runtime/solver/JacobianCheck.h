@@ -28,7 +28,7 @@ struct JacobianCheckResult {
   std::string report;       // one line per failing entry (at most 10), or a summary
 };
 
-JacobianCheckResult checkJacobian(const Model& model, const double* p, double t);
-JacobianCheckResult checkInitialJacobian(const Model& model, const double* p, double t);
+JacobianCheckResult checkJacobian(const Model& model, ModelData& data, double t);
+JacobianCheckResult checkInitialJacobian(const Model& model, ModelData& data, double t);
 
 }  // namespace vmt::runtime

@@ -2,8 +2,9 @@
 //
 // vmtc generates one class implementing Model per simulated model; the runtime (IDA driver,
 // result writers, command line) only ever sees this interface. Following MuJoCo's split of a
-// constant mjModel from a mutable mjData, a Model is immutable: every call takes the parameter
-// vector and the solver vectors, and nothing allocates.
+// constant mjModel from a mutable mjData, a Model is immutable: every call that needs an
+// instance's values takes its ModelData (parameters, scratch, discrete values, held relations,
+// external objects; ModelData.h) and the solver vectors, and nothing allocates.
 //
 // The DAE is F(t, y, y', p) = 0 with N = size() unknowns. Entries flagged differential (id = 1)
 // are states whose y' is their time derivative; algebraic entries (id = 0) have no derivative in
@@ -12,6 +13,8 @@
 
 #include <cstddef>
 #include <limits>
+
+#include "solver/ModelData.h"
 
 namespace vmt::runtime {
 
@@ -45,17 +48,33 @@ struct ParameterInfo {
   const char* unit;
 };
 
-struct EventOutcome {
-  bool changed = false;     // a discrete variable, a held relation or (by reinit) a state changed
-  bool terminate = false;   // terminate() was called
-  const char* message = "";  // terminate()'s message
-  bool converged = true;    // false: the event iteration did not settle within kMaxEventIterations
-};
-constexpr int kMaxEventIterations = 100;
-
 // Initial: at the start (initial() is true); Ordinary: a time or state event; Terminal: at the
 // end of a successful run (terminal() is true).
 enum class EventKind { Initial, Ordinary, Terminal };
+
+// A when-condition (MLS 8.3.5): the clause and branch (0 for `when`, 1.. for each `elsewhen`) it
+// opens, and whether it contains initial() or sample(), so that it may fire at the initial event.
+// The conditions of a model are numbered clause by clause, branch by branch.
+struct WhenConditionInfo {
+  std::size_t clause;
+  std::size_t branch;
+  bool activeAtStart;
+};
+
+// What the operators of when-conditions say at the evaluation: sample() may be due (not at the
+// terminal event), initial() or terminal() is true.
+struct ConditionContext {
+  bool samplesActive;
+  bool initialActive;
+  bool terminalActive;
+};
+
+// What the branches that fire did besides assigning discrete variables.
+struct BranchActions {
+  bool reinitialized = false;  // reinit() wrote a state
+  bool terminate = false;      // terminate() was called, with this message:
+  const char* message = "";
+};
 
 struct AssertionInfo {
   const char* message;
@@ -95,24 +114,31 @@ class Model {
   virtual const char* name() const = 0;
   virtual Experiment experiment() const = 0;
 
-  // Parameters: p has parameterCount() entries. parameters() fills every entry in dependency order
-  // (so p2 = 2 * p1 follows an override of p1); `overridden[i]` true means p[i] already holds a
-  // value given by the user, which is kept.
+  // The sizes of an instance's ModelData. The default: parameters only.
+  virtual ModelDataSizes dataSizes() const {
+    ModelDataSizes sizes;
+    sizes.parameters = parameterCount();
+    return sizes;
+  }
+
+  // Parameters: data.parameters (p) has parameterCount() entries. parameters() fills every entry in
+  // dependency order (so p2 = 2 * p1 follows an override of p1); `overridden[i]` true means p[i]
+  // already holds a value given by the user, which is kept.
   virtual std::size_t parameterCount() const = 0;
   virtual const ParameterInfo* parameterInfo() const = 0;
-  virtual void parameters(double* p, const bool* overridden) const = 0;
+  virtual void parameters(ModelData& data, const bool* overridden) const = 0;
 
   // The DAE.
   virtual std::size_t size() const = 0;
   virtual void differentialIds(double* id) const = 0;
   // Nominal magnitudes of y (the `nominal` attributes): the absolute tolerance of y_i is
   // rtol * |nominal_i|, as OpenModelica does. False when the model gives none (all 1).
-  virtual bool nominalValues(const double* /*p*/, double* /*nominal*/) const { return false; }
+  virtual bool nominalValues(const ModelData& /*data*/, double* /*nominal*/) const { return false; }
   // Start values of y and guesses of y' (the runtime then makes them consistent with IDACalcIC).
-  virtual void startValues(const double* p, double* y, double* yp) const = 0;
+  virtual void startValues(const ModelData& data, double* y, double* yp) const = 0;
   // r = F(t, y, y', p); returns 0, > 0 for a recoverable failure (IDA retries with a smaller
   // step), < 0 for a fatal one.
-  virtual int residual(double t, const double* y, const double* yp, const double* p, double* r) const = 0;
+  virtual int residual(ModelData& data, double t, const double* y, const double* yp, double* r) const = 0;
   // The iteration matrix J = dF/dy + cj dF/dy' in compressed sparse columns: the rows of column j
   // are jacobianRows()[jacobianColumnStarts()[j] .. jacobianColumnStarts()[j + 1]), and jacobian()
   // fills `values` in that order. Without it (hasJacobian() false) the runtime differences F.
@@ -120,7 +146,7 @@ class Model {
   virtual std::size_t jacobianNonZeros() const { return 0; }
   virtual const int* jacobianColumnStarts() const { return nullptr; }
   virtual const int* jacobianRows() const { return nullptr; }
-  virtual int jacobian(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/, double /*cj*/,
+  virtual int jacobian(ModelData& /*data*/, double /*t*/, const double* /*y*/, const double* /*yp*/, double /*cj*/,
                        double* /*values*/) const {
     return -1;
   }
@@ -135,7 +161,7 @@ class Model {
   // the solver's consistent initialization keeps. Otherwise one condition per state, and the
   // runtime solves residual() and initialConditions() together for y and the states' y'.
   virtual std::size_t initialConditionCount() const { return 0; }
-  virtual void initialConditions(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+  virtual void initialConditions(ModelData& /*data*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
                                  double* /*r*/) const {}
   // Source of initial condition i ("file.mo:12 (initial equation)"), for failure reports.
   virtual const char* initialConditionSource(std::size_t /*i*/) const { return ""; }
@@ -148,7 +174,7 @@ class Model {
   virtual std::size_t initialJacobianNonZeros() const { return 0; }
   virtual const int* initialJacobianColumnStarts() const { return nullptr; }
   virtual const int* initialJacobianRows() const { return nullptr; }
-  virtual int initialJacobian(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+  virtual int initialJacobian(ModelData& /*data*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
                               double* /*values*/) const {
     return -1;
   }
@@ -157,77 +183,72 @@ class Model {
   // (`expected`).
   virtual std::size_t redundantStartCount() const { return 0; }
   virtual const char* redundantStartSource(std::size_t /*i*/) const { return ""; }
-  virtual void redundantStarts(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+  virtual void redundantStarts(ModelData& /*data*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
                                double* /*actual*/, double* /*expected*/) const {}
 
   // Results: every model variable by its flat name.
   virtual std::size_t outputCount() const = 0;
   virtual const OutputInfo* outputInfo() const = 0;
   // Fills out[k] for every output k that is not an alias.
-  virtual void outputs(double t, const double* y, const double* yp, const double* p, double* out) const = 0;
+  virtual void outputs(ModelData& data, double t, const double* y, const double* yp, double* out) const = 0;
 
   // ---- Events (MLS 8.5, 8.6) ----------------------------------------------------------------
-  // Between events the model holds still, in itself: its discrete variables, the values of the
-  // relations that generate state events, and the values of its when-conditions. Only the three
-  // calls below change them, never the solver's iterations, so the residual stays smooth.
+  // Between events the instance holds still: its discrete variables, the values of the relations
+  // that generate state events and of its when-conditions (ModelData). The event iteration is the
+  // runtime's (EventIteration.h); the model gives only its own pieces below.
 
   // Sets the discrete variables to their start values; called once before initialization.
-  virtual void initializeDiscrete(const double* /*p*/) const {}
+  virtual void initializeDiscrete(ModelData& /*data*/) const {}
   // The first time event (a sample() instant) after t, or at t when `inclusive`; +infinity when none.
-  virtual double nextTimeEvent(double /*t*/, bool /*inclusive*/, const double* /*p*/) const {
+  virtual double nextTimeEvent(const ModelData& /*data*/, double /*t*/, bool /*inclusive*/) const {
     return std::numeric_limits<double>::infinity();
   }
-  // Zero-crossing functions, one per held relation: the relation can change its value only where
-  // its function changes sign (IDARootInit).
-  virtual std::size_t zeroCrossingCount() const { return 0; }
-  virtual void zeroCrossings(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+  // Zero-crossing functions, one per held relation (dataSizes().relations of them): the relation
+  // can change its value only where its function changes sign (IDARootInit). relations() gives
+  // each one's kind.
+  virtual void zeroCrossings(ModelData& /*data*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
                              double* /*g*/) const {}
-  // Recomputes the held relations from the zero-crossing functions at (t, y, yp); `crossed` (or
-  // null) gives IDA's root directions for functions that are exactly zero. True when one changed.
-  virtual bool updateRelations(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
-                               const int* /*crossed*/) const {
-    return false;
-  }
-  // Handles an event at t: the initial event (when-equations with initial() or a sample() due
-  // now fire, the others only take the values of their conditions), a time event or the zero
-  // crossings in `crossed`, or the terminal event. Iterates until relations and discrete
-  // variables no longer change; reinit() writes into y. The solver must restart when the outcome
-  // says `changed`.
-  virtual EventOutcome event(double /*t*/, double* /*y*/, const double* /*yp*/, const double* /*p*/,
-                             const int* /*crossed*/, EventKind /*kind*/) const {
+  virtual const Relation* relations() const { return nullptr; }
+  // The when-clauses: whenClauseCount() of them, with dataSizes().conditions conditions described by
+  // whenConditions(), whose values conditions() computes into c (held relations read from data).
+  virtual std::size_t whenClauseCount() const { return 0; }
+  virtual const WhenConditionInfo* whenConditions() const { return nullptr; }
+  virtual void conditions(ModelData& /*data*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
+                          const ConditionContext& /*context*/, double* /*c*/) const {}
+  // The bodies of the branches that fire (fired[clause] = branch, or -1): each discrete variable's
+  // new value into next (data.discretes keeps the values before the event, pre()), then reinit()
+  // writes y and terminate() is reported.
+  virtual BranchActions fireWhenBranches(ModelData& /*data*/, double /*t*/, double* /*y*/, const double* /*yp*/,
+                                         const int* /*fired*/, double* /*next*/) const {
     return {};
   }
-  // Ends an event once the solver has consistent values again: conditions with sample() or
-  // initial() go back to false, so that the next sample instant rises again.
-  virtual void finishEvent(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/) const {}
 
   // ---- Dynamic state selection ---------------------------------------------------------------
   virtual std::size_t stateSetCount() const { return 0; }
   virtual const StateSetInfo* stateSets() const { return nullptr; }
   // jacobian (constraints x candidates, row-major): d constraint / d der(x) at (t, y, yp).
-  virtual void stateSetJacobian(std::size_t /*set*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
-                                const double* /*p*/, double* /*jacobian*/) const {}
+  virtual void stateSetJacobian(ModelData& /*data*/, std::size_t /*set*/, double /*t*/, const double* /*y*/,
+                                const double* /*yp*/, double* /*jacobian*/) const {}
   // The candidates x and their derivatives der(x) at (t, y, yp).
-  virtual void stateSetCandidates(std::size_t /*set*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
-                                  const double* /*p*/, double* /*x*/, double* /*dx*/) const {}
+  virtual void stateSetCandidates(ModelData& /*data*/, std::size_t /*set*/, double /*t*/, const double* /*y*/,
+                                  const double* /*yp*/, double* /*x*/, double* /*dx*/) const {}
 
   // ---- Assertions (MLS 8.3.7), checked at every output point and after every solver step -----
   virtual std::size_t assertionCount() const { return 0; }
   virtual const AssertionInfo* assertionInfo() const { return nullptr; }
   // holds[i]: whether the condition of assertion i is true at (t, y, yp).
-  virtual void checkAssertions(double /*t*/, const double* /*y*/, const double* /*yp*/, const double* /*p*/,
+  virtual void checkAssertions(ModelData& /*data*/, double /*t*/, const double* /*y*/, const double* /*yp*/,
                                bool* /*holds*/) const {}
 
   // ---- External objects (MLS 12.9.7) -----------------------------------------------------------
-  // Handles made by the constructors of ExternalObject classes, held in the model like its discrete
-  // variables. constructExternalObjects(p) calls every constructor once, in declaration order,
-  // after the parameters are known; destructExternalObjects() calls the destructor of every
-  // object constructed and not yet destroyed, last first, forgetting each handle before its call,
-  // so a second call (after a destructor threw) goes on with the others and destroys none twice.
-  // runModel calls both around the run, whatever its outcome.
-  virtual std::size_t externalObjectCount() const { return 0; }
-  virtual void constructExternalObjects(const double* /*p*/) const {}
-  virtual void destructExternalObjects() const {}
+  // Handles made by the constructors of ExternalObject classes, one set per instance in
+  // data.objects (dataSizes().externalObjects). constructExternalObjects calls every constructor
+  // once, in declaration order, after the parameters are known; destructExternalObjects calls the
+  // destructor of every object constructed and not yet destroyed, last first, forgetting each
+  // handle before its call, so a second call (after a destructor threw) goes on with the others
+  // and destroys none twice. ExternalObjects (Instance.h) calls both around a run, whatever its outcome.
+  virtual void constructExternalObjects(ModelData& /*data*/) const {}
+  virtual void destructExternalObjects(ModelData& /*data*/) const {}
 };
 
 }  // namespace vmt::runtime

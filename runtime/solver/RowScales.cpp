@@ -6,9 +6,9 @@
 
 namespace vmt::runtime {
 
-std::vector<double> nominalMagnitudes(const Model& model, const double* p) {
+std::vector<double> nominalMagnitudes(const Model& model, const ModelData& data) {
   std::vector<double> nominal(model.size(), 1.0);
-  if (model.nominalValues(p, nominal.data()))
+  if (model.nominalValues(data, nominal.data()))
     for (double& value : nominal) value = value != 0 && std::isfinite(value) ? std::fabs(value) : 1.0;
   return nominal;
 }

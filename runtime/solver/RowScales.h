@@ -14,7 +14,7 @@
 namespace vmt::runtime {
 
 // |nominal| of each y (Model::nominalValues), 1 where the model gives none or 0 (as the tolerances).
-std::vector<double> nominalMagnitudes(const Model& model, const double* p);
+std::vector<double> nominalMagnitudes(const Model& model, const ModelData& data);
 
 // Raises largest[i] to |J_ij| nominal[j] for every entry of the CSC Jacobian (rows of column j in
 // rows[starts[j] .. starts[j + 1])).

@@ -5,6 +5,7 @@
 #include "solver/CscMatrix.h"
 #include "solver/ExternalError.h"
 #include "solver/DifferenceJacobian.h"
+#include "solver/EventIteration.h"
 #include "solver/InitialSystem.h"
 #include "solver/RowScales.h"
 #include "solver/StateSelection.h"
@@ -49,7 +50,7 @@ class AssertionFailure : public std::runtime_error {
 // What IDA's callbacks see through user_data.
 struct CallbackData {
   const Model* model;
-  const double* p;
+  ModelData* data;
   long residualEvaluations = 0;
   DifferenceJacobian* jacobian = nullptr;
   std::vector<double> jacobianValues;  // the analytic Jacobian's values, in the model's CSC order
@@ -61,14 +62,14 @@ struct CallbackData {
 int residualCallback(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) try {
   auto* data = static_cast<CallbackData*>(user);
   ++data->residualEvaluations;
-  return data->model->residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, N_VGetArrayPointer(r));
+  return data->model->residual(*data->data, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
 } catch (...) {
   return holdCallbackError();
 }
 
 int rootCallback(double t, N_Vector y, N_Vector yp, double* g, void* user) try {
   auto* data = static_cast<CallbackData*>(user);
-  data->model->zeroCrossings(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, g);
+  data->model->zeroCrossings(*data->data, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
   return 0;
 } catch (...) {
   return holdCallbackError();
@@ -88,7 +89,7 @@ int analyticJacobianCallback(double t, double cj, N_Vector y, N_Vector yp, N_Vec
                              N_Vector, N_Vector) try {
   auto* data = static_cast<CallbackData*>(user);
   const Model& model = *data->model;
-  const int flag = model.jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), data->p, cj, data->jacobianValues.data());
+  const int flag = model.jacobian(*data->data, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj, data->jacobianValues.data());
   if (flag != 0) return flag;
   copyCompressedColumns(model.size(), model.jacobianColumnStarts(), model.jacobianRows(), data->jacobianValues.data(), J);
   return 0;
@@ -102,16 +103,15 @@ constexpr double kZeroTime = 1e-12;
 
 class SimulationRun {
  public:
-  SimulationRun(const Model& model, std::vector<double>& p, const SimulationOptions& options,
-                ResultWriter& writer)
-      : model_(model), p_(p), options_(options), writer_(writer), session_(model.size()),
-        outputs_(model.outputCount()), roots_(model.zeroCrossingCount()), trends_(roots_.size()),
+  SimulationRun(const Model& model, ModelData& data, const SimulationOptions& options, ResultWriter& writer)
+      : model_(model), data_(data), options_(options), writer_(writer), session_(model.size()),
+        outputs_(model.outputCount()), events_(model), roots_(data.sizes().relations), trends_(roots_.size()),
         crossingsAt_(roots_.size()), crossingsAhead_(roots_.size()),
         assertionHolds_(std::make_unique<bool[]>(model.assertionCount() + 1)),
         assertionWarned_(model.assertionCount(), false), stateSelection_(model) {
-    data_.model = &model;
-    data_.p = p.data();
-    data_.ida = session_.ida();
+    callbacks_.model = &model;
+    callbacks_.data = &data;
+    callbacks_.ida = session_.ida();
     const double span = (options.stopTime - options.startTime) / options.interval;
     lastOutput_ = std::max(1L, static_cast<long>(std::ceil(span - 1e-6)));
   }
@@ -153,14 +153,15 @@ class SimulationRun {
   bool selectStates(double time);
 
   const Model& model_;
-  std::vector<double>& p_;  // the selection matrices of dynamic state sets change during the run
+  ModelData& data_;  // the selection matrices of dynamic state sets (parameters) change during the run
   const SimulationOptions& options_;
   ResultWriter& writer_;
   IdaSession session_;
-  CallbackData data_;
+  CallbackData callbacks_;
   std::unique_ptr<DifferenceJacobian> jacobian_;
   SimulationStatistics segments_;  // IDA's counters of the segments before the last restart
   std::vector<double> outputs_;
+  EventIteration events_;
   std::vector<int> roots_;  // IDAGetRootInfo's directions at a state event
   std::vector<int> trends_;  // directions of the functions that are exactly zero after an event
   std::vector<double> crossingsAt_, crossingsAhead_;
@@ -175,7 +176,7 @@ class SimulationRun {
 
 void SimulationRun::setUp(SimulationStatistics& statistics) {
   const std::size_t n = model_.size();
-  model_.initializeDiscrete(p_.data());
+  events_.start(data_);
   if (n == 0) {  // outputs depend on time, parameters and discrete variables only: IDA has nothing to do
     statistics.linearSolver = "none (no unknowns)";
     return;
@@ -183,19 +184,19 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
   void* ida = session_.ida();
   double* y = N_VGetArrayPointer(session_.y);
   double* yp = N_VGetArrayPointer(session_.yp);
-  model_.startValues(p_.data(), y, yp);
+  model_.startValues(data_, y, yp);
   // States chosen for the start values; their own start values follow from the selection.
-  if (!stateSelection_.empty() && stateSelection_.update(options_.startTime, y, yp, p_.data())) model_.startValues(p_.data(), y, yp);
+  if (!stateSelection_.empty() && stateSelection_.update(data_, options_.startTime, y, yp)) model_.startValues(data_, y, yp);
   model_.differentialIds(N_VGetArrayPointer(session_.id));
 
   session_.check(IDAInit(ida, residualCallback, options_.startTime, session_.y, session_.yp), "IDAInit");
-  session_.check(IDASetUserData(ida, &data_), "IDASetUserData");
+  session_.check(IDASetUserData(ida, &callbacks_), "IDASetUserData");
   const auto& atol = options_.absoluteTolerance;
   double* tolerances = N_VGetArrayPointer(session_.weights);
   if (atol.size() == n && n != 1) {
     std::copy(atol.begin(), atol.end(), tolerances);
     session_.check(IDASVtolerances(ida, options_.relativeTolerance, session_.weights), "IDASVtolerances");
-  } else if (atol.empty() && model_.nominalValues(p_.data(), tolerances)) {
+  } else if (atol.empty() && model_.nominalValues(data_, tolerances)) {
     // A nominal of 0 would make the tolerance 0: such an entry keeps the default nominal 1.
     for (std::size_t i = 0; i < n; ++i)
       tolerances[i] = options_.relativeTolerance * (tolerances[i] != 0 ? std::fabs(tolerances[i]) : 1.0);
@@ -221,12 +222,12 @@ void SimulationRun::setUp(SimulationStatistics& statistics) {
   std::size_t nonZeros = model_.jacobianNonZeros();
   std::string jacobianKind = "analytic Jacobian";
   if (analytic) {
-    data_.jacobianValues.assign(nonZeros, 0.0);
+    callbacks_.jacobianValues.assign(nonZeros, 0.0);
   } else {
     jacobian_ = std::make_unique<DifferenceJacobian>(
-        dense ? DifferenceJacobian::Storage::Dense : DifferenceJacobian::Storage::Sparse, model_, p_.data(),
-        options_.startTime, y, yp, &data_.residualEvaluations);
-    data_.jacobian = jacobian_.get();
+        dense ? DifferenceJacobian::Storage::Dense : DifferenceJacobian::Storage::Sparse, model_, data_,
+        options_.startTime, y, yp, &callbacks_.residualEvaluations);
+    callbacks_.jacobian = jacobian_.get();
     nonZeros = jacobian_->nonZeros();
     jacobianKind = "difference Jacobian, " + std::to_string(jacobian_->colors()) + " colors";
   }
@@ -278,25 +279,25 @@ void SimulationRun::calculateConsistentValues() {
 // agree with them (a relation that flips changes the equations that were solved).
 void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std::string>& warnings) {
   if (model_.size() == 0) {
-    model_.updateRelations(options_.startTime, nullptr, nullptr, p_.data(), nullptr);
+    events_.updateRelations(data_, options_.startTime, nullptr, nullptr, nullptr);
     initialEvent(statistics);
     return;
   }
   void* ida = session_.ida();
   double* y = N_VGetArrayPointer(session_.y);
   double* yp = N_VGetArrayPointer(session_.yp);
-  model_.updateRelations(options_.startTime, y, yp, p_.data(), nullptr);
+  events_.updateRelations(data_, options_.startTime, y, yp, nullptr);
   for (int round = 0;; ++round) {
     std::string failure;
     if (model_.initialConditionCount() > 0) {
       const auto start = Clock::now();
-      InitialSystem system(model_, p_.data(), options_.startTime, session_.context(), options_.differenceJacobian,
+      InitialSystem system(model_, data_, options_.startTime, session_.context(), options_.differenceJacobian,
                            options_.denseLimit);
-      failure = system.solve(y, yp, &data_.residualEvaluations);
+      failure = system.solve(y, yp, &callbacks_.residualEvaluations);
       statistics.initializationSolver = system.linearSolver();
       statistics.initializationSystemSeconds += secondsSince(start);
       if (failure.empty()) session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
-      else model_.startValues(p_.data(), y, yp);
+      else model_.startValues(data_, y, yp);
     }
     if (model_.initialConditionCount() == 0 || !failure.empty()) {
       // IDACalcIC: the states keep their values, the rest follows (the fallback when the
@@ -308,7 +309,7 @@ void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std
       }
       calculateConsistentValues();
     }
-    if (!model_.updateRelations(options_.startTime, y, yp, p_.data(), nullptr)) break;
+    if (!events_.updateRelations(data_, options_.startTime, y, yp, nullptr)) break;
     if (round == kMaxEventIterations) throw SolverError("the relations of the initial state do not settle");
     session_.check(IDAReInit(ida, options_.startTime, session_.y, session_.yp), "IDAReInit");
   }
@@ -319,7 +320,7 @@ void SimulationRun::initialize(SimulationStatistics& statistics, std::vector<std
 
 bool SimulationRun::selectStates(double time) {
   if (stateSelection_.empty() ||
-      !stateSelection_.update(time, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp), p_.data()))
+      !stateSelection_.update(data_, time, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp)))
     return false;
   collect(segments_);
   session_.check(IDAReInit(session_.ida(), time, session_.y, session_.yp), "IDAReInit");
@@ -340,13 +341,12 @@ void SimulationRun::initialEvent(SimulationStatistics& statistics) {
 // bisection to the resolution of double precision.
 SimulationStatus SimulationRun::tabulate(double& time, const std::atomic<bool>* stop, SimulationStatistics& statistics,
                                          std::vector<std::string>& warnings) {
-  const double* p = p_.data();
-  double event = model_.nextTimeEvent(time, false, p);
+  double event = model_.nextTimeEvent(data_, time, false);
   std::vector<double>& before = crossingsAt_;
   std::vector<double>& after = crossingsAhead_;
   auto crosses = [&](double a, double b) {
-    model_.zeroCrossings(a, nullptr, nullptr, p, before.data());
-    model_.zeroCrossings(b, nullptr, nullptr, p, after.data());
+    model_.zeroCrossings(data_, a, nullptr, nullptr, before.data());
+    model_.zeroCrossings(data_, b, nullptr, nullptr, after.data());
     bool any = false;
     for (std::size_t k = 0; k < roots_.size(); ++k) {
       const bool changed = (before[k] < 0 && after[k] >= 0) || (before[k] > 0 && after[k] <= 0);
@@ -383,7 +383,7 @@ SimulationStatus SimulationRun::tabulate(double& time, const std::atomic<bool>* 
         terminated_ = true;
         terminateMessage_ = outcome.message;
       }
-      if (time == event) event = model_.nextTimeEvent(time, false, p);
+      if (time == event) event = model_.nextTimeEvent(data_, time, false);
     }
     if (stop != nullptr && stop->load() && next <= lastOutput_) return SimulationStatus::Interrupted;
   }
@@ -391,7 +391,7 @@ SimulationStatus SimulationRun::tabulate(double& time, const std::atomic<bool>* 
 }
 
 void SimulationRun::emit(double time, N_Vector y, N_Vector yp, SimulationStatistics& statistics) {
-  model_.outputs(time, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), p_.data(), outputs_.data());
+  model_.outputs(data_, time, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), outputs_.data());
   writer_.write(time, outputs_.data());
   ++statistics.outputPoints;
   if (secondsSince(lastFlush_) >= 1.0) {
@@ -412,7 +412,7 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
   // Time events: integration stops exactly at each one (IDA's stop time). State events: IDA's
   // root finding stops at the zero crossing. Either way the model runs its event iteration and
   // the solver restarts from consistent values; the point before and after is in the results.
-  double event = model_.nextTimeEvent(time, false, p_.data());
+  double event = model_.nextTimeEvent(data_, time, false);
   session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
   for (long next = 1; next <= lastOutput_;) {
     const auto start = Clock::now();
@@ -442,7 +442,7 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
         terminateMessage_ = outcome.message;
         return SimulationStatus::Completed;
       }
-      if (timeEvent) event = model_.nextTimeEvent(time, false, p_.data());
+      if (timeEvent) event = model_.nextTimeEvent(data_, time, false);
       session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
     }
     if (selectStates(time)) session_.check(IDASetStopTime(ida, std::min(event, options_.stopTime)), "IDASetStopTime");
@@ -462,7 +462,7 @@ EventOutcome SimulationRun::handleEvent(double time, const int* crossed, EventKi
   const int* directions = crossed;
   for (int round = 0;; ++round) {
     const EventOutcome step =
-        model_.event(time, y, N_VGetArrayPointer(session_.yp), p_.data(), directions, round == 0 ? kind : EventKind::Ordinary);
+        events_.iterate(data_, time, y, N_VGetArrayPointer(session_.yp), directions, round == 0 ? kind : EventKind::Ordinary);
     if (!step.converged)
       throw SolverError("the event iteration at t = " + format("%.10g", time) + " does not settle within " +
                         std::to_string(kMaxEventIterations) + " iterations");
@@ -475,8 +475,8 @@ EventOutcome SimulationRun::handleEvent(double time, const int* crossed, EventKi
       // event, from the trend of the function (a reinit may have reversed it): the next
       // crossing must find it on the right side. A flip changes the equations: restart.
       if (!zeroTrends(time) ||
-          !model_.updateRelations(time, y, N_VGetArrayPointer(session_.yp), p_.data(), trends_.data())) {
-        model_.finishEvent(time, y, N_VGetArrayPointer(session_.yp), p_.data());
+          !events_.updateRelations(data_, time, y, N_VGetArrayPointer(session_.yp), trends_.data())) {
+        events_.finish(data_, time, y, N_VGetArrayPointer(session_.yp));
         break;
       }
       directions = trends_.data();
@@ -503,7 +503,7 @@ void SimulationRun::checkRedundantStarts() {
   const std::size_t count = model_.redundantStartCount();
   if (count == 0) return;
   std::vector<double> actual(count), expected(count);
-  model_.redundantStarts(options_.startTime, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp), p_.data(),
+  model_.redundantStarts(data_, options_.startTime, N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.yp),
                          actual.data(), expected.data());
   for (std::size_t i = 0; i < count; ++i) {
     const double tolerance = 10 * options_.relativeTolerance * (1 + std::fabs(expected[i]));
@@ -522,12 +522,12 @@ bool SimulationRun::zeroTrends(double time) {
   if (roots_.empty()) return false;
   const double* y = N_VGetArrayPointer(session_.y);
   const double* yp = N_VGetArrayPointer(session_.yp);
-  model_.zeroCrossings(time, y, yp, p_.data(), crossingsAt_.data());
+  model_.zeroCrossings(data_, time, y, yp, crossingsAt_.data());
   // A first-order step along the derivatives, small against the time scale of the run.
   const double delta = 1e-8 * std::max(std::abs(time), options_.stopTime - options_.startTime);
   double* ahead = N_VGetArrayPointer(session_.yOut);
   for (std::size_t i = 0; i < model_.size(); ++i) ahead[i] = y[i] + delta * yp[i];
-  model_.zeroCrossings(time + delta, ahead, yp, p_.data(), crossingsAhead_.data());
+  model_.zeroCrossings(data_, time + delta, ahead, yp, crossingsAhead_.data());
   // Zero: exactly, or reached within kZeroTime at the function's present rate, far below the
   // time resolution of IDA's root finding, so only rounding separates it from its root.
   const double zeroTime = kZeroTime * std::max(1.0, std::abs(time));
@@ -544,7 +544,7 @@ bool SimulationRun::zeroTrends(double time) {
 void SimulationRun::checkAssertions(double time, N_Vector y, N_Vector yp, std::vector<std::string>& warnings) {
   const std::size_t count = model_.assertionCount();
   if (count == 0) return;
-  model_.checkAssertions(time, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), p_.data(), assertionHolds_.get());
+  model_.checkAssertions(data_, time, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), assertionHolds_.get());
   const AssertionInfo* info = model_.assertionInfo();
   for (std::size_t i = 0; i < count; ++i) {
     if (assertionHolds_[i]) continue;
@@ -561,11 +561,11 @@ std::string SimulationRun::initializationReport(const std::string& error) const 
   // not satisfy (or, if the residual itself fails there, the failure alone).
   const std::size_t n = model_.size();
   std::vector<double> z(2 * n), r(n);
-  model_.startValues(p_.data(), z.data(), z.data() + n);
+  model_.startValues(data_, z.data(), z.data() + n);
   std::string report = "initialization failed at t = " + format("%g", options_.startTime) + ": " + error;
-  auto evaluate = [&](const double* at, double* out) { return model_.residual(options_.startTime, at, at + n, p_.data(), out); };
+  auto evaluate = [&](const double* at, double* out) { return model_.residual(data_, options_.startTime, at, at + n, out); };
   if (evaluate(z.data(), r.data()) != 0) return report + "\n  the residual fails at the start values";
-  std::vector<double> nominal = nominalMagnitudes(model_, p_.data());
+  std::vector<double> nominal = nominalMagnitudes(model_, data_);
   nominal.resize(2 * n, 1.0);  // derivatives have no nominal
   std::vector<double> largest(n, 0.0);
   raiseToLargestDifferences(z, r, nominal, evaluate, largest);
@@ -590,8 +590,8 @@ std::string SimulationRun::unknownName(std::size_t i, double time, const double*
   std::vector<double> before(outputs_.size()), after(outputs_.size()), moved(y, y + n);
   const double delta = 1.0 + std::fabs(y[i]);
   moved[i] += delta;
-  model_.outputs(time, y, yp, p_.data(), before.data());
-  model_.outputs(time, moved.data(), yp, p_.data(), after.data());
+  model_.outputs(data_, time, y, yp, before.data());
+  model_.outputs(data_, time, moved.data(), yp, after.data());
   const OutputInfo* info = model_.outputInfo();
   for (std::size_t k = 0; k < outputs_.size(); ++k)
     if (info[k].aliasOf < 0 && before[k] == y[i] && after[k] == moved[i]) return info[k].name;
@@ -635,7 +635,7 @@ void SimulationRun::collect(SimulationStatistics& statistics) const {
   statistics.jacobianEvaluations = segments_.jacobianEvaluations + jacobians;
   statistics.errorTestFailures = segments_.errorTestFailures + errorTests;
   statistics.nonlinearConvergenceFailures = segments_.nonlinearConvergenceFailures + convergence;
-  statistics.residualEvaluations = data_.residualEvaluations;
+  statistics.residualEvaluations = callbacks_.residualEvaluations;
   statistics.stateSetSwitches = stateSelection_.switches();
 }
 
@@ -656,10 +656,10 @@ bool SimulationOptions::IsValid(std::string* error) const {
   return true;
 }
 
-Simulator::Simulator(const Model& model, std::vector<double> parameters, SimulationOptions options)
-    : model_(model), parameters_(std::move(parameters)), options_(std::move(options)) {
-  if (parameters_.size() != model.parameterCount())
-    throw std::invalid_argument("Simulator: " + std::to_string(parameters_.size()) + " parameter values for " +
+Simulator::Simulator(const Model& model, ModelData& data, SimulationOptions options)
+    : model_(model), data_(data), options_(std::move(options)) {
+  if (data.sizes().parameters != model.parameterCount())
+    throw std::invalid_argument("Simulator: the model data has " + std::to_string(data.sizes().parameters) + " parameter values for " +
                                 std::to_string(model.parameterCount()) + " parameters");
 }
 
@@ -675,7 +675,7 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
   result.time = options_.startTime;
   auto& statistics = result.statistics;
   const auto start = Clock::now();
-  SimulationRun run(model_, parameters_, options_, writer);
+  SimulationRun run(model_, data_, options_, writer);
   try {
     run.setUp(statistics);
     run.initialize(statistics, result.warnings);

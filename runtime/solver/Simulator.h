@@ -1,9 +1,10 @@
 // Simulates a Model with SUNDIALS IDA, from the start time to the stop time, writing every output
 // point to a ResultWriter.
 //
-// The Model is constant (MuJoCo's mjModel); the Simulator holds everything mutable (IDA's state,
-// the parameter values, the output buffer), allocated in run() before the first step, so that the
-// step loop allocates nothing. run() does, in order:
+// The Model is constant (MuJoCo's mjModel) and the instance's values are in its ModelData (with
+// the parameters, Model::parameters already applied, and the external objects constructed); the
+// run holds the rest that is mutable (IDA's state, the output buffer), allocated in run() before
+// the first step, so that the step loop allocates nothing. run() does, in order:
 //   1. IDA set-up: IDAInit, tolerances, IDASetId from Model::differentialIds, IDASetSuppressAlg
 //      (algebraic unknowns out of the error test, as idaSlCrank_dns does for index-2 mechanics;
 //      an option, on by default), max step, IDASetStopTime(stop) so the model is never evaluated
@@ -24,6 +25,7 @@
 #pragma once
 
 #include "solver/Model.h"
+#include "solver/ModelData.h"
 #include "solver/ResultWriter.h"
 
 #include <atomic>
@@ -86,8 +88,8 @@ struct SimulationResult {
 
 class Simulator {
  public:
-  // `parameters` holds Model::parameterCount() values (Model::parameters already applied).
-  Simulator(const Model& model, std::vector<double> parameters, SimulationOptions options);
+  // `data` is the instance's (ModelData(model.dataSizes())), used by one run at a time.
+  Simulator(const Model& model, ModelData& data, SimulationOptions options);
 
   // Called after every step with the time reached and the step count.
   using StepCallback = std::function<void(double time, long steps)>;
@@ -99,7 +101,7 @@ class Simulator {
 
  private:
   const Model& model_;
-  std::vector<double> parameters_;
+  ModelData& data_;
   SimulationOptions options_;
 };
 

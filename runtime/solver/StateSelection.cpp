@@ -82,7 +82,8 @@ StateSelection::StateSelection(const Model& model) : model_(model) {
   derivatives_.resize(widest);
 }
 
-bool StateSelection::update(double t, double* y, double* yp, double* p) {
+bool StateSelection::update(ModelData& data, double t, double* y, double* yp) {
+  double* p = data.parameters;
   const StateSetInfo* info = model_.stateSets();
   bool switched = false;
   for (std::size_t k = 0; k < sets_.size(); ++k) {
@@ -97,10 +98,10 @@ bool StateSelection::update(double t, double* y, double* yp, double* p) {
       }
     }
     std::sort(state.selected.begin(), state.selected.end());
-    model_.stateSetJacobian(k, t, y, yp, p, jacobian_.data());
+    model_.stateSetJacobian(data, k, t, y, yp, jacobian_.data());
     state.pivot.choose(jacobian_.data(), set.candidateWeights, state.selected, state.chosen);
     if (state.chosen == state.selected && state.selected.size() == states) continue;
-    model_.stateSetCandidates(k, t, y, yp, p, values_.data(), derivatives_.data());
+    model_.stateSetCandidates(data, k, t, y, yp, values_.data(), derivatives_.data());
     for (std::size_t i = 0; i < states; ++i) {
       for (std::size_t j = 0; j < set.candidates; ++j) p[set.firstSelection + i * set.candidates + j] = j == state.chosen[i] ? 1.0 : 0.0;
       y[set.stateSlots[i]] = values_[state.chosen[i]];

@@ -50,7 +50,7 @@ class StateSelection {
   bool empty() const { return sets_.empty(); }
   // Steps 1-4 at (t, y, yp); true when a set switched (y, yp and p then hold the new states and
   // selection).
-  bool update(double t, double* y, double* yp, double* p);
+  bool update(ModelData& data, double t, double* y, double* yp);
   long switches() const { return switches_; }
 
   // The error test controls the states only; a dummy computed through a block whose determinant

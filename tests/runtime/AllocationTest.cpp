@@ -33,14 +33,14 @@ namespace {
 
 long allocationsInStepLoop(ResultWriter& writer, std::size_t denseLimit) {
   const LinearDecay model;
-  std::vector<double> p(model.parameterCount());
-  const auto overridden = std::make_unique<bool[]>(p.size());
-  model.parameters(p.data(), overridden.get());
-  writer.begin(OutputSelection(model, ""), p.data(), 0, 1);
+  ModelData data(model.dataSizes());
+  const auto overridden = std::make_unique<bool[]>(model.parameterCount());
+  model.parameters(data, overridden.get());
+  writer.begin(OutputSelection(model, ""), data.parameters, 0, 1);
   SimulationOptions options;
   options.interval = 0.001;
   options.denseLimit = denseLimit;
-  Simulator simulator(model, p, options);
+  Simulator simulator(model, data, options);
   allocations = 0;
   const SimulationResult result = simulator.run(writer, nullptr, [](double, long) { counting = true; });
   counting = false;

@@ -146,14 +146,16 @@ class ObjectsModel final : public Model {
     static const ParameterInfo info[] = {{"failAt", "", "s"}};
     return info;
   }
-  void parameters(double* p, const bool* overridden) const override {
+  void parameters(ModelData& data, const bool* overridden) const override {
+    double* p = data.parameters;
     if (!overridden[0]) p[0] = 0;
   }
   std::size_t size() const override { return 1; }
   void differentialIds(double* id) const override { id[0] = 1; }
-  void startValues(const double*, double* y, double* yp) const override { y[0] = 1, yp[0] = -1; }
-  int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
-    if (objects_[0] == nullptr || objects_[1] == nullptr) vmt_external_error("residual before construction");
+  void startValues(const ModelData&, double* y, double* yp) const override { y[0] = 1, yp[0] = -1; }
+  int residual(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+    const double* p = data.parameters;
+    if (data.objects[0] == nullptr || data.objects[1] == nullptr) vmt_external_error("residual before construction");
     if (p[0] > 0 && t >= p[0]) vmt_external_error("the rate table ends here");
     r[0] = yp[0] + y[0];
     return 0;
@@ -164,18 +166,23 @@ class ObjectsModel final : public Model {
     static const OutputInfo info[] = {{"x", "", "", -1, false}};
     return info;
   }
-  void outputs(double, const double* y, const double*, const double*, double* out) const override { out[0] = y[0]; }
-  std::size_t externalObjectCount() const override { return 2; }
-  void constructExternalObjects(const double*) const override {
+  void outputs(ModelData&, double, const double* y, const double*, double* out) const override { out[0] = y[0]; }
+  ModelDataSizes dataSizes() const override {
+    ModelDataSizes sizes;
+    sizes.parameters = 1;
+    sizes.externalObjects = 2;
+    return sizes;
+  }
+  void constructExternalObjects(ModelData& data) const override {
     for (int k = 0; k < 2; ++k) {
-      objects_[k] = &objects_[k];
+      data.objects[k] = &data.objects[k];
       events_ += "c" + std::to_string(k) + " ";
     }
   }
-  void destructExternalObjects() const override {
+  void destructExternalObjects(ModelData& data) const override {
     for (int k = 2; k-- > 0;) {
-      if (objects_[k] == nullptr) continue;
-      objects_[k] = nullptr;
+      if (data.objects[k] == nullptr) continue;
+      data.objects[k] = nullptr;
       events_ += "d" + std::to_string(k) + " ";
       if (k == failingDestructor_) vmt_external_error("cannot close the table");
     }
@@ -184,7 +191,6 @@ class ObjectsModel final : public Model {
  private:
   std::string& events_;
   int failingDestructor_;
-  mutable void* objects_[2] = {};
 };
 
 TEST(RunModel, ExternalObjectsAreConstructedOnceAndDestroyedLastFirst) {

@@ -30,7 +30,8 @@ class Recorder final : public ResultWriter {
 // Closed form (TestModels.h): p = pS, x = x0 asinh(A pS / K).
 void expectSteadyState(const AwkwardSteadyState& model, SimulationOptions options, const std::string& solver) {
   Recorder recorder;
-  const SimulationResult result = Simulator(model, {}, options).run(recorder);
+  ModelData data(model.dataSizes());
+  const SimulationResult result = Simulator(model, data, options).run(recorder);
   ASSERT_EQ(result.status, SimulationStatus::Completed) << result.message;
   EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
   EXPECT_EQ(result.statistics.initializationSolver, solver);
@@ -58,27 +59,33 @@ TEST(InitialSystem, AwkwardUnitsWithDifferenceQuotients) {
 }
 
 TEST(JacobianCheck, InitialJacobianPasses) {
-  const JacobianCheckResult check = checkInitialJacobian(AwkwardSteadyState(), nullptr, 0);
+  const AwkwardSteadyState model;
+  ModelData data(model.dataSizes());
+  const JacobianCheckResult check = checkInitialJacobian(model, data, 0);
   EXPECT_TRUE(check.passed) << check.report;
   EXPECT_EQ(check.entries, 9u);
 }
 
 TEST(JacobianCheck, WrongInitialJacobianNamesTheRow) {
-  const JacobianCheckResult check = checkInitialJacobian(AwkwardSteadyState(true, 2), nullptr, 0);
+  const AwkwardSteadyState model(true, 2);
+  ModelData data(model.dataSizes());
+  const JacobianCheckResult check = checkInitialJacobian(model, data, 0);
   EXPECT_FALSE(check.passed);
   EXPECT_EQ(check.report.rfind("row 1 (Awkward.mo:2), column 1: analytic ", 0), 0u) << check.report;
 }
 
 TEST(JacobianCheck, NothingToCheckWithoutInitialJacobian) {
-  const JacobianCheckResult missing = checkInitialJacobian(AwkwardSteadyState(false), nullptr, 0);
+  const AwkwardSteadyState withoutJacobian(false);
+  ModelData empty(withoutJacobian.dataSizes());
+  const JacobianCheckResult missing = checkInitialJacobian(withoutJacobian, empty, 0);
   EXPECT_TRUE(missing.passed);
   EXPECT_EQ(missing.report,
             "the model has no analytic Jacobian of its initialization system (the runtime differences it): nothing to check");
   const LinearDecay decay;
-  std::vector<double> p(decay.parameterCount());
-  const std::unique_ptr<bool[]> overridden = std::make_unique<bool[]>(p.size());
-  decay.parameters(p.data(), overridden.get());
-  const JacobianCheckResult none = checkInitialJacobian(decay, p.data(), 0);
+  ModelData data(decay.dataSizes());
+  const std::unique_ptr<bool[]> overridden = std::make_unique<bool[]>(decay.parameterCount());
+  decay.parameters(data, overridden.get());
+  const JacobianCheckResult none = checkInitialJacobian(decay, data, 0);
   EXPECT_TRUE(none.passed);
   EXPECT_EQ(none.report, "the model has no initialization system (its states keep their start values): nothing to check");
 }

@@ -13,18 +13,19 @@
 int main(int argc, char** argv) {
   if (argc != 2) return 2;
   const vmt::runtime::test::LinearDecay model;
-  std::vector<double> p(model.parameterCount());
+  vmt::runtime::ModelData data(model.dataSizes());
   const bool overridden[3] = {false, false, false};
-  model.parameters(p.data(), overridden);
+  model.parameters(data, overridden);
+  const double* p = data.parameters;
   const vmt::runtime::OutputSelection selection(model, "");
   vmt::runtime::MatWriter writer(argv[1]);
-  writer.begin(selection, p.data(), 0, 1);
+  writer.begin(selection, p, 0, 1);
   std::vector<double> outputs(model.outputCount());
   for (int k = 0; k < 15; ++k) {
     if (k == 10) writer.flush();
     const double t = 0.1 * k, x = std::exp(-p[0] * t);
     const double y[2] = {x, 2 * x}, yp[2] = {-p[0] * x, 0};
-    model.outputs(t, y, yp, p.data(), outputs.data());
+    model.outputs(data, t, y, yp, outputs.data());
     writer.write(t, outputs.data());
   }
   std::_Exit(0);

@@ -22,15 +22,15 @@ class AliasTable final : public Model {
     static const ParameterInfo info[] = {{"k", "gain", ""}};
     return info;
   }
-  void parameters(double*, const bool*) const override {}
+  void parameters(ModelData&, const bool*) const override {}
   std::size_t size() const override { return 0; }
   void differentialIds(double*) const override {}
-  void startValues(const double*, double*, double*) const override {}
-  int residual(double, const double*, const double*, const double*, double*) const override { return 0; }
+  void startValues(const ModelData&, double*, double*) const override {}
+  int residual(ModelData&, double, const double*, const double*, double*) const override { return 0; }
   const char* equationSource(std::size_t) const override { return ""; }
   std::size_t outputCount() const override { return outputs_.size(); }
   const OutputInfo* outputInfo() const override { return outputs_.data(); }
-  void outputs(double, const double*, const double*, const double*, double*) const override {}
+  void outputs(ModelData&, double, const double*, const double*, double*) const override {}
 
  private:
   std::vector<OutputInfo> outputs_;

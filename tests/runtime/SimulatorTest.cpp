@@ -33,11 +33,11 @@ class RecordingWriter final : public ResultWriter {
 // With the model's default parameters.
 SimulationResult simulate(const Model& model, const SimulationOptions& options, RecordingWriter& writer,
                           const std::atomic<bool>* stop = nullptr, const Simulator::StepCallback& onStep = {}) {
-  std::vector<double> p(model.parameterCount());
-  const auto overridden = std::make_unique<bool[]>(p.size());
-  model.parameters(p.data(), overridden.get());
+  ModelData data(model.dataSizes());
+  const auto overridden = std::make_unique<bool[]>(model.parameterCount());
+  model.parameters(data, overridden.get());
   writer.width = model.outputCount();
-  return Simulator(model, p, options).run(writer, stop, onStep);
+  return Simulator(model, data, options).run(writer, stop, onStep);
 }
 
 // SUNDIALS examples/ida/serial/idaRoberts_dns.out (LLNL/sundials, rtol 1e-4, atol 1e-8 1e-6 1e-6,

@@ -21,18 +21,20 @@ class Robertson final : public Model {
     static const ParameterInfo info[] = {{"k1", "", "1/s"}, {"k2", "", "1/s"}, {"k3", "", "1/s"}};
     return info;
   }
-  void parameters(double* p, const bool* overridden) const override {
+  void parameters(ModelData& data, const bool* overridden) const override {
+    double* p = data.parameters;
     const double defaults[] = {0.04, 1e4, 3e7};
     for (int i = 0; i < 3; ++i)
       if (!overridden[i]) p[i] = defaults[i];
   }
   std::size_t size() const override { return 3; }
   void differentialIds(double* id) const override { id[0] = id[1] = 1, id[2] = 0; }
-  void startValues(const double*, double* y, double* yp) const override {
+  void startValues(const ModelData&, double* y, double* yp) const override {
     y[0] = 1, y[1] = 0, y[2] = 0;
     yp[0] = yp[1] = yp[2] = 0;
   }
-  int residual(double, const double* y, const double* yp, const double* p, double* r) const override {
+  int residual(ModelData& data, double, const double* y, const double* yp, double* r) const override {
+    const double* p = data.parameters;
     r[0] = yp[0] - (-p[0] * y[0] + p[1] * y[1] * y[2]);
     r[1] = yp[1] - (p[0] * y[0] - p[1] * y[1] * y[2] - p[2] * y[1] * y[1]);
     r[2] = y[0] + y[1] + y[2] - 1;
@@ -47,7 +49,7 @@ class Robertson final : public Model {
     static const OutputInfo info[] = {{"y1", "", "", -1, false}, {"y2", "", "", -1, false}, {"y3", "", "", -1, false}};
     return info;
   }
-  void outputs(double, const double* y, const double*, const double*, double* out) const override {
+  void outputs(ModelData&, double, const double* y, const double*, double* out) const override {
     out[0] = y[0], out[1] = y[1], out[2] = y[2];
   }
 };
@@ -64,18 +66,21 @@ class LinearDecay final : public Model {
         {"a", "decay rate", "1/s"}, {"x0", "initial value", ""}, {"tau", "time constant", "s"}};
     return info;
   }
-  void parameters(double* p, const bool* overridden) const override {
+  void parameters(ModelData& data, const bool* overridden) const override {
+    double* p = data.parameters;
     if (!overridden[0]) p[0] = 2;
     if (!overridden[1]) p[1] = 1;
     if (!overridden[2]) p[2] = 1 / p[0];
   }
   std::size_t size() const override { return 2; }
   void differentialIds(double* id) const override { id[0] = 1, id[1] = 0; }
-  void startValues(const double* p, double* y, double* yp) const override {
+  void startValues(const ModelData& data, double* y, double* yp) const override {
+    const double* p = data.parameters;
     y[0] = p[1], y[1] = 0;  // y deliberately inconsistent: IDACalcIC must fix it
     yp[0] = yp[1] = 0;
   }
-  int residual(double, const double* y, const double* yp, const double* p, double* r) const override {
+  int residual(ModelData& data, double, const double* y, const double* yp, double* r) const override {
+    const double* p = data.parameters;
     r[0] = yp[0] + p[0] * y[0];
     r[1] = y[1] - 2 * y[0];
     return 0;
@@ -90,7 +95,7 @@ class LinearDecay final : public Model {
                                       {"minusY", "negated alias of y", "m", 1, true}};
     return info;
   }
-  void outputs(double, const double* y, const double* yp, const double*, double* out) const override {
+  void outputs(ModelData&, double, const double* y, const double* yp, double* out) const override {
     out[0] = y[0], out[1] = y[1], out[2] = yp[0];
   }
 };
@@ -102,11 +107,11 @@ class FailingModel final : public Model {
   Experiment experiment() const override { return {0, 1, 0.01, 1e-6}; }
   std::size_t parameterCount() const override { return 0; }
   const ParameterInfo* parameterInfo() const override { return nullptr; }
-  void parameters(double*, const bool*) const override {}
+  void parameters(ModelData&, const bool*) const override {}
   std::size_t size() const override { return 1; }
   void differentialIds(double* id) const override { id[0] = 1; }
-  void startValues(const double*, double* y, double* yp) const override { y[0] = 1, yp[0] = -1; }
-  int residual(double t, const double* y, const double* yp, const double*, double* r) const override {
+  void startValues(const ModelData&, double* y, double* yp) const override { y[0] = 1, yp[0] = -1; }
+  int residual(ModelData&, double t, const double* y, const double* yp, double* r) const override {
     if (t > 0.5) return -1;
     r[0] = yp[0] + y[0];
     return 0;
@@ -117,7 +122,7 @@ class FailingModel final : public Model {
     static const OutputInfo info[] = {{"x", "", "", -1, false}};
     return info;
   }
-  void outputs(double, const double* y, const double*, const double*, double* out) const override { out[0] = y[0]; }
+  void outputs(ModelData&, double, const double* y, const double*, double* out) const override { out[0] = y[0]; }
 };
 
 // x' = -x, 0 = z^2 + 1: no real z satisfies the second equation, so initialization must fail and
@@ -128,11 +133,11 @@ class InconsistentModel final : public Model {
   Experiment experiment() const override { return {0, 1, 0.1, 1e-6}; }
   std::size_t parameterCount() const override { return 0; }
   const ParameterInfo* parameterInfo() const override { return nullptr; }
-  void parameters(double*, const bool*) const override {}
+  void parameters(ModelData&, const bool*) const override {}
   std::size_t size() const override { return 2; }
   void differentialIds(double* id) const override { id[0] = 1, id[1] = 0; }
-  void startValues(const double*, double* y, double* yp) const override { y[0] = 1, y[1] = 0, yp[0] = yp[1] = 0; }
-  int residual(double, const double* y, const double* yp, const double*, double* r) const override {
+  void startValues(const ModelData&, double* y, double* yp) const override { y[0] = 1, y[1] = 0, yp[0] = yp[1] = 0; }
+  int residual(ModelData&, double, const double* y, const double* yp, double* r) const override {
     r[0] = yp[0] + y[0];
     r[1] = y[1] * y[1] + 1;
     return 0;
@@ -143,7 +148,7 @@ class InconsistentModel final : public Model {
     static const OutputInfo info[] = {{"x", "", "", -1, false}, {"z", "", "", -1, false}};
     return info;
   }
-  void outputs(double, const double* y, const double*, const double*, double* out) const override {
+  void outputs(ModelData&, double, const double* y, const double*, double* out) const override {
     out[0] = y[0], out[1] = y[1];
   }
 };
@@ -158,20 +163,22 @@ class ExplicitModel final : public Model {
     static const ParameterInfo info[] = {{"w", "angular frequency", "rad/s"}};
     return info;
   }
-  void parameters(double* p, const bool* overridden) const override {
+  void parameters(ModelData& data, const bool* overridden) const override {
+    double* p = data.parameters;
     if (!overridden[0]) p[0] = 2;
   }
   std::size_t size() const override { return 0; }
   void differentialIds(double*) const override {}
-  void startValues(const double*, double*, double*) const override {}
-  int residual(double, const double*, const double*, const double*, double*) const override { return 0; }
+  void startValues(const ModelData&, double*, double*) const override {}
+  int residual(ModelData&, double, const double*, const double*, double*) const override { return 0; }
   const char* equationSource(std::size_t) const override { return "Explicit.mo"; }
   std::size_t outputCount() const override { return 1; }
   const OutputInfo* outputInfo() const override {
     static const OutputInfo info[] = {{"s", "", "", -1, false}};
     return info;
   }
-  void outputs(double t, const double*, const double*, const double* p, double* out) const override {
+  void outputs(ModelData& data, double t, const double*, const double*, double* out) const override {
+    const double* p = data.parameters;
     out[0] = std::sin(p[0] * t);
   }
 };
@@ -190,18 +197,18 @@ class AwkwardSteadyState final : public Model {
   Experiment experiment() const override { return {0, 1e-3, 1e-4, 1e-8}; }
   std::size_t parameterCount() const override { return 0; }
   const ParameterInfo* parameterInfo() const override { return nullptr; }
-  void parameters(double*, const bool*) const override {}
+  void parameters(ModelData&, const bool*) const override {}
   std::size_t size() const override { return 2; }
   void differentialIds(double* id) const override { id[0] = 1, id[1] = 0; }
-  bool nominalValues(const double*, double* nominal) const override {
+  bool nominalValues(const ModelData&, double* nominal) const override {
     nominal[0] = 1e7, nominal[1] = 1e-9;
     return true;
   }
-  void startValues(const double*, double* y, double* yp) const override {
+  void startValues(const ModelData&, double* y, double* yp) const override {
     y[0] = 9e6, y[1] = 0;
     yp[0] = yp[1] = 0;
   }
-  int residual(double, const double* y, const double* yp, const double*, double* r) const override {
+  int residual(ModelData&, double, const double* y, const double* yp, double* r) const override {
     r[0] = yp[0] - c * (pS - y[0]);
     r[1] = A * y[0] - K * std::sinh(y[1] / x0);
     return 0;
@@ -211,7 +218,7 @@ class AwkwardSteadyState final : public Model {
     return sources[i];
   }
   std::size_t initialConditionCount() const override { return 1; }
-  void initialConditions(double, const double*, const double* yp, const double*, double* r) const override { r[0] = yp[0]; }
+  void initialConditions(ModelData&, double, const double*, const double* yp, double* r) const override { r[0] = yp[0]; }
   const char* initialConditionSource(std::size_t) const override { return "Awkward.mo:3 (der(p) = 0)"; }
   // z = (p, x, p'); rows r0, r1, c0.
   bool hasInitialJacobian() const override { return analytic_; }
@@ -224,7 +231,7 @@ class AwkwardSteadyState final : public Model {
     static constexpr int rows[] = {0, 1, 1, 0, 2};
     return rows;
   }
-  int initialJacobian(double, const double* y, const double*, const double*, double* values) const override {
+  int initialJacobian(ModelData&, double, const double* y, const double*, double* values) const override {
     values[0] = c, values[1] = A;
     values[2] = -wrongEntry_ * K * std::cosh(y[1] / x0) / x0;
     values[3] = 1, values[4] = 1;
@@ -235,7 +242,7 @@ class AwkwardSteadyState final : public Model {
     static const OutputInfo info[] = {{"p", "", "Pa", -1, false}, {"x", "", "m", -1, false}};
     return info;
   }
-  void outputs(double, const double* y, const double*, const double*, double* out) const override { out[0] = y[0], out[1] = y[1]; }
+  void outputs(ModelData&, double, const double* y, const double*, double* out) const override { out[0] = y[0], out[1] = y[1]; }
 
  private:
   bool analytic_;

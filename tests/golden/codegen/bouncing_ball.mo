@@ -1,6 +1,7 @@
 // vmtc: --dump=cpp -m BouncingBall
 // The generated C++ of a model with a state event: one zero-crossing function (h - 0), the held
-// relation z_[0] in the condition, reinit of the state v from pre(v), and the discrete counter d_[0].
+// relation data.relations[0] in the condition, reinit of the state v from pre(v), and the discrete
+// counter data.discretes[0].
 model BouncingBall
   parameter Real e = 0.8;
   Real h(start = 1, fixed = true);
@@ -24,12 +25,14 @@ end BouncingBall;
 // #include <vector>
 //
 // #include "solver/Model.h"
+// #include "solver/ModelData.h"
 // #include "solver/CommandLine.h"
 // #include "solver/NameTable.h"
 // #include "solver/Sampling.h"
 //
 // namespace {
 //
+// using vmt::runtime::ModelData;
 // using vmt::runtime::OutputInfo;
 // using vmt::runtime::ParameterInfo;
 //
@@ -47,8 +50,8 @@ end BouncingBall;
 // };
 //
 // const char* const kEquationSources[] = {
-//     "codegen/bouncing_ball.mo:10",
 //     "codegen/bouncing_ball.mo:11",
+//     "codegen/bouncing_ball.mo:12",
 // };
 //
 // class GeneratedModel final : public vmt::runtime::Model {
@@ -67,7 +70,18 @@ end BouncingBall;
 //     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
 //     return table.parameters();
 //   }
-//   void parameters(double* p, const bool* overridden) const override {
+//   vmt::runtime::ModelDataSizes dataSizes() const override {
+//     vmt::runtime::ModelDataSizes sizes;
+//     sizes.parameters = 4;
+//     sizes.work = 0;
+//     sizes.discretes = 1;
+//     sizes.relations = 1;
+//     sizes.conditions = 1;
+//     sizes.externalObjects = 0;
+//     return sizes;
+//   }
+//   void parameters(ModelData& data, const bool* overridden) const override {
+//     double* p = data.parameters;
 //     if (!overridden[0]) p[0] = 0.8;  // e
 //     if (!overridden[1]) p[1] = 1.0;  // h.start
 //     if (!overridden[2]) p[2] = 0.0;  // v.start
@@ -79,7 +93,8 @@ end BouncingBall;
 //     id[0] = 1.0;
 //     id[1] = 1.0;
 //   }
-//   void startValues(const double* p, double* y, double* yp) const override {
+//   void startValues(const ModelData& data, double* y, double* yp) const override {
+//     const double* p = data.parameters;
 //     (void)p;
 //     y[0] = p[1];  // h
 //     y[1] = p[2];  // v
@@ -87,103 +102,79 @@ end BouncingBall;
 //   }
 //   std::size_t initialConditionCount() const override { return 0; }
 //   const char* initialConditionSource(std::size_t i) const override { return (void)i, ""; }
-//   void initialConditions(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)r;
+//   void initialConditions(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)r;
 //   }
 //   std::size_t redundantStartCount() const override { return 0; }
 //   const char* redundantStartSource(std::size_t i) const override { return (void)i, ""; }
-//   void redundantStarts(double t, const double* y, const double* yp, const double* p, double* actual, double* expected) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)actual; (void)expected;
+//   void redundantStarts(ModelData& data, double t, const double* y, const double* yp, double* actual, double* expected) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)actual; (void)expected;
 //   }
-//   void initializeDiscrete(const double* p) const override {
+//   void initializeDiscrete(ModelData& data) const override {
+//     const double* p = data.parameters;
 //     (void)p;
-//     d_[0] = p[3];  // impacts
-//     for (double& z : z_) z = 0.0;
-//     for (double& c : c_) c = 0.0;
+//     data.discretes[0] = p[3];  // impacts
 //   }
-//   double nextTimeEvent(double t, bool inclusive, const double* p) const override {
-//     (void)t; (void)inclusive; (void)p;
-//     double next = std::numeric_limits<double>::infinity();
-//     return next;
-//   }
-//   std::size_t zeroCrossingCount() const override { return 1; }
-//   void zeroCrossings(double t, const double* y, const double* yp, const double* p, double* g) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)g;
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   void zeroCrossings(ModelData& data, double t, const double* y, const double* yp, double* g) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     g[0] = y[0] - 0.0;  // h < 0.0
 //   }
-//   bool updateRelations(double t, const double* y, const double* yp, const double* p, const int* crossed) const override {
+//   const vmt::runtime::Relation* relations() const override {
 //     static constexpr vmt::runtime::Relation kRelations[] = {vmt::runtime::Relation::Less, };
-//     double g[1];
-//     zeroCrossings(t, y, yp, p, g);
-//     bool changed = false;
-//     for (std::size_t k = 0; k < 1; ++k) {
-//       const double value = vmt::runtime::relationValue(kRelations[k], g[k], crossed ? crossed[k] : 0);
-//       changed = changed || value != z_[k];
-//       z_[k] = value;
+//     return kRelations;
+//   }
+//   std::size_t whenClauseCount() const override { return 1; }
+//   const vmt::runtime::WhenConditionInfo* whenConditions() const override {
+//     static constexpr vmt::runtime::WhenConditionInfo kConditions[] = {{0, 0, false}, };
+//     return kConditions;
+//   }
+//   void conditions(ModelData& data, double t, const double* y, const double* yp, const vmt::runtime::ConditionContext& context,
+//                   double* c) const override {
+//     (void)context;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
+//     c[0] = data.relations[0];  // h < 0.0
+//   }
+//   vmt::runtime::BranchActions fireWhenBranches(ModelData& data, double t, double* y, const double* yp, const int* fired,
+//                                              double* next) const override {
+//     vmt::runtime::BranchActions actions;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
+//     if (fired[0] == 0) {
+//       const double t21 = 1.0 + data.discretes[0];
+//       next[0] = t21;  // impacts
 //     }
-//     return changed;
-//   }
-//   void conditions(double t, const double* y, const double* yp, const double* p, double* c, bool samplesActive,
-//                   bool initialActive, bool terminalActive) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive; (void)terminalActive;
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
-//     c[0] = z_[0];  // h < 0.0
-//   }
-//   vmt::runtime::EventOutcome event(double t, double* y, const double* yp, const double* p, const int* crossed,
-//                                  vmt::runtime::EventKind kind) const override {
-//     vmt::runtime::EventOutcome outcome;
-//     for (int iteration = 0; iteration < vmt::runtime::kMaxEventIterations; ++iteration) {
-//       bool changed = updateRelations(t, y, yp, p, crossed);
-//       double c[1] = {};
-//       // The terminal event is no sample instant: the one at the stop time has been handled.
-//       conditions(t, y, yp, p, c, kind != vmt::runtime::EventKind::Terminal, kind == vmt::runtime::EventKind::Initial,
-//                  kind == vmt::runtime::EventKind::Terminal);
-//       const bool atStart = kind == vmt::runtime::EventKind::Initial && iteration == 0;
-//       int fired[1] = {};
-//       fired[0] = ((c[0] != 0.0 && !atStart && c_[0] == 0.0)) ? 0 : -1;
-//       for (std::size_t j = 0; j < 1; ++j) c_[j] = c[j];
-//       double next[1];
-//       for (std::size_t k = 0; k < 1; ++k) next[k] = d_[k];
-//       double* w = work_;
-//       locals(t, y, yp, p, w);
-//       if (fired[0] == 0) {
-//         const double t21 = 1.0 + d_[0];
-//         next[0] = t21;  // impacts
-//       }
-//       if (fired[0] == 0) {
-//         const double t16 = y[1];
-//         const double t17 = p[0] * t16;
-//         const double t18 = -t17;
-//         const double reinit0 = t18;  // reinit(v, ...)
-//         y[1] = reinit0;
-//         changed = true;
-//       }
-//       for (std::size_t k = 0; k < 1; ++k) {
-//         changed = changed || next[k] != d_[k];
-//         d_[k] = next[k];
-//       }
-//       outcome.changed = outcome.changed || changed;
-//       if (!changed) return outcome;
+//     if (fired[0] == 0) {
+//       const double t16 = y[1];
+//       const double t17 = p[0] * t16;
+//       const double t18 = -t17;
+//       const double reinit0 = t18;  // reinit(v, ...)
+//       y[1] = reinit0;
+//       actions.reinitialized = true;
 //     }
-//     outcome.converged = false;
-//     return outcome;
-//   }
-//   void finishEvent(double t, const double* y, const double* yp, const double* p) const override {
-//     double c[1] = {};
-//     conditions(t, y, yp, p, c, false, false, false);
-//     for (std::size_t j = 0; j < 1; ++j) c_[j] = c[j];
+//     return actions;
 //   }
 //   std::size_t assertionCount() const override { return 0; }
 //   const vmt::runtime::AssertionInfo* assertionInfo() const override { return nullptr; }
-//   void checkAssertions(double t, const double* y, const double* yp, const double* p, bool* holds) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)holds;
+//   void checkAssertions(ModelData& data, double t, const double* y, const double* yp, bool* holds) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)holds;
 //   }
-//   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   int residual(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     const double t9 = yp[0] - y[1];
 //     r[0] = t9;  // der(h) = v
 //     const double t13 = yp[1] - (-9.81);
@@ -210,10 +201,13 @@ end BouncingBall;
 //     }();
 //     return kRows.data();
 //   }
-//   int jacobian(double t, const double* y, const double* yp, const double* p, double cj, double* values) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)cj; (void)values;
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   int jacobian(ModelData& data, double t, const double* y, const double* yp, double cj, double* values) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)cj; (void)values;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     values[0] = 0.0 + cj * 1.0;  // d r0 / d y0
 //     values[1] = (-1.0);  // d r0 / d y1
 //     values[2] = 0.0 + cj * 1.0;  // d r1 / d y1
@@ -222,29 +216,33 @@ end BouncingBall;
 //   const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }
 //   std::size_t outputCount() const override { return 3; }
 //   const OutputInfo* outputInfo() const override { return kOutputs; }
-//   void outputs(double t, const double* y, const double* yp, const double* p, double* out) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   void outputs(ModelData& data, double t, const double* y, const double* yp, double* out) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     out[0] = y[0];  // h
 //     out[1] = y[1];  // v
-//     out[2] = d_[0];  // impacts
+//     out[2] = data.discretes[0];  // impacts
 //   }
 //
 //  private:
 //   // The explicitly solved unknowns, in BLT order.
-//   void locals(double t, const double* y, const double* yp, const double* p, double* w) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)w;
+//   void locals(ModelData& data, double t, const double* y, const double* yp) const {
+//     (void)t; (void)y; (void)yp;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
 //   }
-//   mutable double work_[1] = {};
-//   mutable double d_[1] = {};
-//   mutable double z_[1] = {};
-//   mutable double c_[1] = {};
 // };
-//
-// const GeneratedModel kModel;
 //
 // }  // namespace
 //
-// int main(int argc, char** argv) { return vmt::runtime::runModel(kModel, argc, argv); }
+// int main(int argc, char** argv) {
+//   static const GeneratedModel model;
+//   return vmt::runtime::runModel(model, argc, argv);
+// }
 // exit: 0
 // endResult

@@ -42,12 +42,14 @@ end ExternalObjectUse;
 // #include <vector>
 //
 // #include "solver/Model.h"
+// #include "solver/ModelData.h"
 // #include "solver/CommandLine.h"
 // #include "solver/NameTable.h"
 // #include "solver/Sampling.h"
 //
 // namespace {
 //
+// using vmt::runtime::ModelData;
 // using vmt::runtime::OutputInfo;
 // using vmt::runtime::ParameterInfo;
 //
@@ -102,23 +104,34 @@ end ExternalObjectUse;
 //     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
 //     return table.parameters();
 //   }
-//   void parameters(double* p, const bool* overridden) const override {
+//   vmt::runtime::ModelDataSizes dataSizes() const override {
+//     vmt::runtime::ModelDataSizes sizes;
+//     sizes.parameters = 3;
+//     sizes.work = 1;
+//     sizes.discretes = 0;
+//     sizes.relations = 0;
+//     sizes.conditions = 0;
+//     sizes.externalObjects = 2;
+//     return sizes;
+//   }
+//   void parameters(ModelData& data, const bool* overridden) const override {
+//     double* p = data.parameters;
 //     if (!overridden[1]) p[1] = 2.0;  // gain
 //     if (!overridden[2]) p[2] = 1.0;  // x.start
 //   }
-//   std::size_t externalObjectCount() const override { return 2; }
-//   void constructExternalObjects(const double* p) const override {
+//   void constructExternalObjects(ModelData& data) const override {
+//     const double* p = data.parameters;
 //     (void)p;
-//     objects_[0] = fn_ExternalObjectUse_dTable_dconstructor("data.txt", (3.0 * p[1]));  // t
-//     objects_[1] = fn_ExternalObjectUse_dTable_dconstructor("other.txt", 1.0);  // u
+//     data.objects[0] = fn_ExternalObjectUse_dTable_dconstructor("data.txt", (3.0 * p[1]));  // t
+//     data.objects[1] = fn_ExternalObjectUse_dTable_dconstructor("other.txt", 1.0);  // u
 //   }
-//   void destructExternalObjects() const override {
-//     if (void* object = objects_[1]) {  // u
-//       objects_[1] = nullptr;
+//   void destructExternalObjects(ModelData& data) const override {
+//     if (void* object = data.objects[1]) {  // u
+//       data.objects[1] = nullptr;
 //       fn_ExternalObjectUse_dTable_ddestructor(object);
 //     }
-//     if (void* object = objects_[0]) {  // t
-//       objects_[0] = nullptr;
+//     if (void* object = data.objects[0]) {  // t
+//       data.objects[0] = nullptr;
 //       fn_ExternalObjectUse_dTable_ddestructor(object);
 //     }
 //   }
@@ -127,58 +140,34 @@ end ExternalObjectUse;
 //   void differentialIds(double* id) const override {
 //     id[0] = 1.0;
 //   }
-//   void startValues(const double* p, double* y, double* yp) const override {
+//   void startValues(const ModelData& data, double* y, double* yp) const override {
+//     const double* p = data.parameters;
 //     (void)p;
 //     y[0] = p[2];  // x
 //     for (std::size_t i = 0; i < 1; ++i) yp[i] = 0.0;
 //   }
 //   std::size_t initialConditionCount() const override { return 0; }
 //   const char* initialConditionSource(std::size_t i) const override { return (void)i, ""; }
-//   void initialConditions(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)r;
+//   void initialConditions(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)r;
 //   }
 //   std::size_t redundantStartCount() const override { return 0; }
 //   const char* redundantStartSource(std::size_t i) const override { return (void)i, ""; }
-//   void redundantStarts(double t, const double* y, const double* yp, const double* p, double* actual, double* expected) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)actual; (void)expected;
-//   }
-//   void initializeDiscrete(const double* p) const override {
-//     (void)p;
-//     for (double& z : z_) z = 0.0;
-//     for (double& c : c_) c = 0.0;
-//   }
-//   double nextTimeEvent(double t, bool inclusive, const double* p) const override {
-//     (void)t; (void)inclusive; (void)p;
-//     double next = std::numeric_limits<double>::infinity();
-//     return next;
-//   }
-//   std::size_t zeroCrossingCount() const override { return 0; }
-//   void zeroCrossings(double t, const double* y, const double* yp, const double* p, double* g) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)g;
-//   }
-//   bool updateRelations(double t, const double* y, const double* yp, const double* p, const int* crossed) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)crossed;
-//     return false;
-//   }
-//   void conditions(double t, const double* y, const double* yp, const double* p, double* c, bool samplesActive,
-//                   bool initialActive, bool terminalActive) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive; (void)terminalActive;
-//   }
-//   vmt::runtime::EventOutcome event(double t, double* y, const double* yp, const double* p, const int* crossed,
-//                                  vmt::runtime::EventKind kind) const override {
-//     vmt::runtime::EventOutcome outcome;
-//     (void)t; (void)y; (void)yp; (void)p; (void)crossed; (void)kind;
-//     return outcome;
+//   void redundantStarts(ModelData& data, double t, const double* y, const double* yp, double* actual, double* expected) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)actual; (void)expected;
 //   }
 //   std::size_t assertionCount() const override { return 0; }
 //   const vmt::runtime::AssertionInfo* assertionInfo() const override { return nullptr; }
-//   void checkAssertions(double t, const double* y, const double* yp, const double* p, bool* holds) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)holds;
+//   void checkAssertions(ModelData& data, double t, const double* y, const double* yp, bool* holds) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)holds;
 //   }
-//   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
-//     const double t14 = fn_ExternalObjectUse_dlookup(objects_[0], y[0]);
+//   int residual(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
+//     const double t14 = fn_ExternalObjectUse_dlookup(data.objects[0], y[0]);
 //     const double t17 = t14 + yp[0];
 //     r[0] = t17;  // der(x) = -ExternalObjectUse.lookup(t, x)
 //     return 0;
@@ -187,31 +176,34 @@ end ExternalObjectUse;
 //   const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }
 //   std::size_t outputCount() const override { return 2; }
 //   const OutputInfo* outputInfo() const override { return kOutputs; }
-//   void outputs(double t, const double* y, const double* yp, const double* p, double* out) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   void outputs(ModelData& data, double t, const double* y, const double* yp, double* out) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     out[0] = y[0];  // x
 //     out[1] = w[0];  // y
 //   }
 //
 //  private:
 //   // The explicitly solved unknowns, in BLT order.
-//   void locals(double t, const double* y, const double* yp, const double* p, double* w) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)w;
-//     const double t10 = fn_ExternalObjectUse_dlookup(objects_[1], t);
+//   void locals(ModelData& data, double t, const double* y, const double* yp) const {
+//     (void)t; (void)y; (void)yp;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     const double t10 = fn_ExternalObjectUse_dlookup(data.objects[1], t);
 //     w[0] = t10;  // y from y = ExternalObjectUse.lookup(u, time)
 //   }
-//   mutable double work_[1] = {};
-//   mutable double d_[1] = {};
-//   mutable double z_[1] = {};
-//   mutable double c_[1] = {};
-//   mutable void* objects_[2] = {};
 // };
-//
-// const GeneratedModel kModel;
 //
 // }  // namespace
 //
-// int main(int argc, char** argv) { return vmt::runtime::runModel(kModel, argc, argv); }
+// int main(int argc, char** argv) {
+//   static const GeneratedModel model;
+//   return vmt::runtime::runModel(model, argc, argv);
+// }
 // exit: 0
 // endResult

@@ -47,12 +47,14 @@ end ExternalObjectArgument;
 // #include <vector>
 //
 // #include "solver/Model.h"
+// #include "solver/ModelData.h"
 // #include "solver/CommandLine.h"
 // #include "solver/NameTable.h"
 // #include "solver/Sampling.h"
 //
 // namespace {
 //
+// using vmt::runtime::ModelData;
 // using vmt::runtime::OutputInfo;
 // using vmt::runtime::ParameterInfo;
 //
@@ -111,23 +113,33 @@ end ExternalObjectArgument;
 //   const ParameterInfo* parameterInfo() const override {
 //     return nullptr;
 //   }
-//   void parameters(double* p, const bool* overridden) const override {
-//     (void)p;
+//   vmt::runtime::ModelDataSizes dataSizes() const override {
+//     vmt::runtime::ModelDataSizes sizes;
+//     sizes.parameters = 0;
+//     sizes.work = 1;
+//     sizes.discretes = 0;
+//     sizes.relations = 0;
+//     sizes.conditions = 0;
+//     sizes.externalObjects = 2;
+//     return sizes;
+//   }
+//   void parameters(ModelData& data, const bool* overridden) const override {
+//     (void)data;
 //     (void)overridden;
 //   }
-//   std::size_t externalObjectCount() const override { return 2; }
-//   void constructExternalObjects(const double* p) const override {
+//   void constructExternalObjects(ModelData& data) const override {
+//     const double* p = data.parameters;
 //     (void)p;
-//     objects_[0] = fn_ExternalObjectArgument_dStock_dconstructor(100.0);  // stock
-//     objects_[1] = fn_ExternalObjectArgument_dCutter_dconstructor(objects_[0], 10.0);  // cutter
+//     data.objects[0] = fn_ExternalObjectArgument_dStock_dconstructor(100.0);  // stock
+//     data.objects[1] = fn_ExternalObjectArgument_dCutter_dconstructor(data.objects[0], 10.0);  // cutter
 //   }
-//   void destructExternalObjects() const override {
-//     if (void* object = objects_[1]) {  // cutter
-//       objects_[1] = nullptr;
+//   void destructExternalObjects(ModelData& data) const override {
+//     if (void* object = data.objects[1]) {  // cutter
+//       data.objects[1] = nullptr;
 //       fn_ExternalObjectArgument_dCutter_ddestructor(object);
 //     }
-//     if (void* object = objects_[0]) {  // stock
-//       objects_[0] = nullptr;
+//     if (void* object = data.objects[0]) {  // stock
+//       data.objects[0] = nullptr;
 //       fn_ExternalObjectArgument_dStock_ddestructor(object);
 //     }
 //   }
@@ -135,56 +147,32 @@ end ExternalObjectArgument;
 //   bool suppressAlgebraicErrors() const override { return true; }
 //   void differentialIds(double* id) const override {
 //   }
-//   void startValues(const double* p, double* y, double* yp) const override {
+//   void startValues(const ModelData& data, double* y, double* yp) const override {
+//     const double* p = data.parameters;
 //     (void)p;
 //     for (std::size_t i = 0; i < 0; ++i) yp[i] = 0.0;
 //   }
 //   std::size_t initialConditionCount() const override { return 0; }
 //   const char* initialConditionSource(std::size_t i) const override { return (void)i, ""; }
-//   void initialConditions(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)r;
+//   void initialConditions(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)r;
 //   }
 //   std::size_t redundantStartCount() const override { return 0; }
 //   const char* redundantStartSource(std::size_t i) const override { return (void)i, ""; }
-//   void redundantStarts(double t, const double* y, const double* yp, const double* p, double* actual, double* expected) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)actual; (void)expected;
-//   }
-//   void initializeDiscrete(const double* p) const override {
-//     (void)p;
-//     for (double& z : z_) z = 0.0;
-//     for (double& c : c_) c = 0.0;
-//   }
-//   double nextTimeEvent(double t, bool inclusive, const double* p) const override {
-//     (void)t; (void)inclusive; (void)p;
-//     double next = std::numeric_limits<double>::infinity();
-//     return next;
-//   }
-//   std::size_t zeroCrossingCount() const override { return 0; }
-//   void zeroCrossings(double t, const double* y, const double* yp, const double* p, double* g) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)g;
-//   }
-//   bool updateRelations(double t, const double* y, const double* yp, const double* p, const int* crossed) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)crossed;
-//     return false;
-//   }
-//   void conditions(double t, const double* y, const double* yp, const double* p, double* c, bool samplesActive,
-//                   bool initialActive, bool terminalActive) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive; (void)terminalActive;
-//   }
-//   vmt::runtime::EventOutcome event(double t, double* y, const double* yp, const double* p, const int* crossed,
-//                                  vmt::runtime::EventKind kind) const override {
-//     vmt::runtime::EventOutcome outcome;
-//     (void)t; (void)y; (void)yp; (void)p; (void)crossed; (void)kind;
-//     return outcome;
+//   void redundantStarts(ModelData& data, double t, const double* y, const double* yp, double* actual, double* expected) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)actual; (void)expected;
 //   }
 //   std::size_t assertionCount() const override { return 0; }
 //   const vmt::runtime::AssertionInfo* assertionInfo() const override { return nullptr; }
-//   void checkAssertions(double t, const double* y, const double* yp, const double* p, bool* holds) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)holds;
+//   void checkAssertions(ModelData& data, double t, const double* y, const double* yp, bool* holds) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)holds;
 //   }
-//   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   int residual(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     return 0;
 //   }
 //   bool hasJacobian() const override { return true; }
@@ -204,37 +192,40 @@ end ExternalObjectArgument;
 //     }();
 //     return kRows.data();
 //   }
-//   int jacobian(double t, const double* y, const double* yp, const double* p, double cj, double* values) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)cj; (void)values;
+//   int jacobian(ModelData& data, double t, const double* y, const double* yp, double cj, double* values) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)cj; (void)values;
 //     return 0;
 //   }
 //   const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }
 //   std::size_t outputCount() const override { return 1; }
 //   const OutputInfo* outputInfo() const override { return kOutputs; }
-//   void outputs(double t, const double* y, const double* yp, const double* p, double* out) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   void outputs(ModelData& data, double t, const double* y, const double* yp, double* out) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     out[0] = w[0];  // f
 //   }
 //
 //  private:
 //   // The explicitly solved unknowns, in BLT order.
-//   void locals(double t, const double* y, const double* yp, const double* p, double* w) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)w;
-//     const double t6 = fn_ExternalObjectArgument_dforce(objects_[1], t);
+//   void locals(ModelData& data, double t, const double* y, const double* yp) const {
+//     (void)t; (void)y; (void)yp;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     const double t6 = fn_ExternalObjectArgument_dforce(data.objects[1], t);
 //     w[0] = t6;  // f from f = ExternalObjectArgument.force(cutter, time)
 //   }
-//   mutable double work_[1] = {};
-//   mutable double d_[1] = {};
-//   mutable double z_[1] = {};
-//   mutable double c_[1] = {};
-//   mutable void* objects_[2] = {};
 // };
-//
-// const GeneratedModel kModel;
 //
 // }  // namespace
 //
-// int main(int argc, char** argv) { return vmt::runtime::runModel(kModel, argc, argv); }
+// int main(int argc, char** argv) {
+//   static const GeneratedModel model;
+//   return vmt::runtime::runModel(model, argc, argv);
+// }
 // exit: 0
 // endResult

@@ -18,12 +18,14 @@ end IfEvent;
 // #include <vector>
 //
 // #include "solver/Model.h"
+// #include "solver/ModelData.h"
 // #include "solver/CommandLine.h"
 // #include "solver/NameTable.h"
 // #include "solver/Sampling.h"
 //
 // namespace {
 //
+// using vmt::runtime::ModelData;
 // using vmt::runtime::OutputInfo;
 // using vmt::runtime::ParameterInfo;
 //
@@ -56,7 +58,18 @@ end IfEvent;
 //     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
 //     return table.parameters();
 //   }
-//   void parameters(double* p, const bool* overridden) const override {
+//   vmt::runtime::ModelDataSizes dataSizes() const override {
+//     vmt::runtime::ModelDataSizes sizes;
+//     sizes.parameters = 1;
+//     sizes.work = 1;
+//     sizes.discretes = 0;
+//     sizes.relations = 1;
+//     sizes.conditions = 0;
+//     sizes.externalObjects = 0;
+//     return sizes;
+//   }
+//   void parameters(ModelData& data, const bool* overridden) const override {
+//     double* p = data.parameters;
 //     if (!overridden[0]) p[0] = 0.0;  // x.start
 //   }
 //   std::size_t size() const override { return 1; }
@@ -64,94 +77,46 @@ end IfEvent;
 //   void differentialIds(double* id) const override {
 //     id[0] = 1.0;
 //   }
-//   void startValues(const double* p, double* y, double* yp) const override {
+//   void startValues(const ModelData& data, double* y, double* yp) const override {
+//     const double* p = data.parameters;
 //     (void)p;
 //     y[0] = p[0];  // x
 //     for (std::size_t i = 0; i < 1; ++i) yp[i] = 0.0;
 //   }
 //   std::size_t initialConditionCount() const override { return 0; }
 //   const char* initialConditionSource(std::size_t i) const override { return (void)i, ""; }
-//   void initialConditions(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)r;
+//   void initialConditions(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)r;
 //   }
 //   std::size_t redundantStartCount() const override { return 0; }
 //   const char* redundantStartSource(std::size_t i) const override { return (void)i, ""; }
-//   void redundantStarts(double t, const double* y, const double* yp, const double* p, double* actual, double* expected) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)actual; (void)expected;
+//   void redundantStarts(ModelData& data, double t, const double* y, const double* yp, double* actual, double* expected) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)actual; (void)expected;
 //   }
-//   void initializeDiscrete(const double* p) const override {
+//   void zeroCrossings(ModelData& data, double t, const double* y, const double* yp, double* g) const override {
+//     const double* p = data.parameters;
 //     (void)p;
-//     for (double& z : z_) z = 0.0;
-//     for (double& c : c_) c = 0.0;
-//   }
-//   double nextTimeEvent(double t, bool inclusive, const double* p) const override {
-//     (void)t; (void)inclusive; (void)p;
-//     double next = std::numeric_limits<double>::infinity();
-//     return next;
-//   }
-//   std::size_t zeroCrossingCount() const override { return 1; }
-//   void zeroCrossings(double t, const double* y, const double* yp, const double* p, double* g) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)g;
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     g[0] = y[0] - 1.0;  // x < 1.0
 //   }
-//   bool updateRelations(double t, const double* y, const double* yp, const double* p, const int* crossed) const override {
+//   const vmt::runtime::Relation* relations() const override {
 //     static constexpr vmt::runtime::Relation kRelations[] = {vmt::runtime::Relation::Less, };
-//     double g[1];
-//     zeroCrossings(t, y, yp, p, g);
-//     bool changed = false;
-//     for (std::size_t k = 0; k < 1; ++k) {
-//       const double value = vmt::runtime::relationValue(kRelations[k], g[k], crossed ? crossed[k] : 0);
-//       changed = changed || value != z_[k];
-//       z_[k] = value;
-//     }
-//     return changed;
-//   }
-//   void conditions(double t, const double* y, const double* yp, const double* p, double* c, bool samplesActive,
-//                   bool initialActive, bool terminalActive) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive; (void)terminalActive;
-//   }
-//   vmt::runtime::EventOutcome event(double t, double* y, const double* yp, const double* p, const int* crossed,
-//                                  vmt::runtime::EventKind kind) const override {
-//     vmt::runtime::EventOutcome outcome;
-//     for (int iteration = 0; iteration < vmt::runtime::kMaxEventIterations; ++iteration) {
-//       bool changed = updateRelations(t, y, yp, p, crossed);
-//       double c[1] = {};
-//       // The terminal event is no sample instant: the one at the stop time has been handled.
-//       conditions(t, y, yp, p, c, kind != vmt::runtime::EventKind::Terminal, kind == vmt::runtime::EventKind::Initial,
-//                  kind == vmt::runtime::EventKind::Terminal);
-//       const bool atStart = kind == vmt::runtime::EventKind::Initial && iteration == 0;
-//       int fired[1] = {};
-//       for (std::size_t j = 0; j < 0; ++j) c_[j] = c[j];
-//       double next[1];
-//       for (std::size_t k = 0; k < 0; ++k) next[k] = d_[k];
-//       double* w = work_;
-//       locals(t, y, yp, p, w);
-//       for (std::size_t k = 0; k < 0; ++k) {
-//         changed = changed || next[k] != d_[k];
-//         d_[k] = next[k];
-//       }
-//       outcome.changed = outcome.changed || changed;
-//       if (!changed) return outcome;
-//     }
-//     outcome.converged = false;
-//     return outcome;
-//   }
-//   void finishEvent(double t, const double* y, const double* yp, const double* p) const override {
-//     double c[1] = {};
-//     conditions(t, y, yp, p, c, false, false, false);
-//     for (std::size_t j = 0; j < 0; ++j) c_[j] = c[j];
+//     return kRelations;
 //   }
 //   std::size_t assertionCount() const override { return 0; }
 //   const vmt::runtime::AssertionInfo* assertionInfo() const override { return nullptr; }
-//   void checkAssertions(double t, const double* y, const double* yp, const double* p, bool* holds) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)holds;
+//   void checkAssertions(ModelData& data, double t, const double* y, const double* yp, bool* holds) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)holds;
 //   }
-//   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
-//     const double t5 = (z_[0] != 0.0) ? 1.0 : 0.0;
+//   int residual(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
+//     const double t5 = (data.relations[0] != 0.0) ? 1.0 : 0.0;
 //     const double t7 = yp[0] - t5;
 //     r[0] = t7;  // der(x) = if x < 1 then 1 else 0
 //     return 0;
@@ -174,42 +139,49 @@ end IfEvent;
 //     }();
 //     return kRows.data();
 //   }
-//   int jacobian(double t, const double* y, const double* yp, const double* p, double cj, double* values) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)cj; (void)values;
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   int jacobian(ModelData& data, double t, const double* y, const double* yp, double cj, double* values) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)cj; (void)values;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     values[0] = 0.0 + cj * 1.0;  // d r0 / d y0
 //     return 0;
 //   }
 //   const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }
 //   std::size_t outputCount() const override { return 2; }
 //   const OutputInfo* outputInfo() const override { return kOutputs; }
-//   void outputs(double t, const double* y, const double* yp, const double* p, double* out) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   void outputs(ModelData& data, double t, const double* y, const double* yp, double* out) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     out[0] = y[0];  // x
 //     out[1] = w[0];  // y
 //   }
 //
 //  private:
 //   // The explicitly solved unknowns, in BLT order.
-//   void locals(double t, const double* y, const double* yp, const double* p, double* w) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)w;
+//   void locals(ModelData& data, double t, const double* y, const double* yp) const {
+//     (void)t; (void)y; (void)yp;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
 //     const double t9 = (y[0] > 0.5 ? 1.0 : 0.0);
 //     const double t10 = (t9 != 0.0) ? y[0] : 0.0;
 //     const double t11 = t10;
 //     w[0] = t11;  // y from y = noEvent(if x > 0.5 then x else 0)
 //   }
-//   mutable double work_[1] = {};
-//   mutable double d_[1] = {};
-//   mutable double z_[1] = {};
-//   mutable double c_[1] = {};
 // };
-//
-// const GeneratedModel kModel;
 //
 // }  // namespace
 //
-// int main(int argc, char** argv) { return vmt::runtime::runModel(kModel, argc, argv); }
+// int main(int argc, char** argv) {
+//   static const GeneratedModel model;
+//   return vmt::runtime::runModel(model, argc, argv);
+// }
 // exit: 0
 // endResult

@@ -27,12 +27,14 @@ end InitialJacobian;
 // #include <vector>
 //
 // #include "solver/Model.h"
+// #include "solver/ModelData.h"
 // #include "solver/CommandLine.h"
 // #include "solver/NameTable.h"
 // #include "solver/Sampling.h"
 //
 // namespace {
 //
+// using vmt::runtime::ModelData;
 // using vmt::runtime::OutputInfo;
 // using vmt::runtime::ParameterInfo;
 //
@@ -75,7 +77,18 @@ end InitialJacobian;
 //     static const vmt::runtime::NameTable table(kParameterNames, std::size(kParameterNames));
 //     return table.parameters();
 //   }
-//   void parameters(double* p, const bool* overridden) const override {
+//   vmt::runtime::ModelDataSizes dataSizes() const override {
+//     vmt::runtime::ModelDataSizes sizes;
+//     sizes.parameters = 4;
+//     sizes.work = 1;
+//     sizes.discretes = 0;
+//     sizes.relations = 0;
+//     sizes.conditions = 0;
+//     sizes.externalObjects = 0;
+//     return sizes;
+//   }
+//   void parameters(ModelData& data, const bool* overridden) const override {
+//     double* p = data.parameters;
 //     if (!overridden[0]) p[0] = 2.0;  // m
 //     if (!overridden[1]) p[1] = 100.0;  // k
 //     if (!overridden[2]) p[2] = 5.0;  // k3
@@ -87,7 +100,8 @@ end InitialJacobian;
 //     id[0] = 1.0;
 //     id[1] = 1.0;
 //   }
-//   void startValues(const double* p, double* y, double* yp) const override {
+//   void startValues(const ModelData& data, double* y, double* yp) const override {
+//     const double* p = data.parameters;
 //     (void)p;
 //     y[0] = 0.0;  // x
 //     y[1] = 0.0;  // v
@@ -95,55 +109,33 @@ end InitialJacobian;
 //   }
 //   std::size_t initialConditionCount() const override { return 2; }
 //   const char* initialConditionSource(std::size_t i) const override { return kInitialConditionSources[i]; }
-//   void initialConditions(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)r;
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   void initialConditions(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)r;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     r[0] = yp[0];  // der(x) = 0
 //     const double t33 = w[0] - p[3];
 //     r[1] = t33;  // f = 3.0 (fixed start value)
 //   }
 //   std::size_t redundantStartCount() const override { return 0; }
 //   const char* redundantStartSource(std::size_t i) const override { return (void)i, ""; }
-//   void redundantStarts(double t, const double* y, const double* yp, const double* p, double* actual, double* expected) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)actual; (void)expected;
-//   }
-//   void initializeDiscrete(const double* p) const override {
-//     (void)p;
-//     for (double& z : z_) z = 0.0;
-//     for (double& c : c_) c = 0.0;
-//   }
-//   double nextTimeEvent(double t, bool inclusive, const double* p) const override {
-//     (void)t; (void)inclusive; (void)p;
-//     double next = std::numeric_limits<double>::infinity();
-//     return next;
-//   }
-//   std::size_t zeroCrossingCount() const override { return 0; }
-//   void zeroCrossings(double t, const double* y, const double* yp, const double* p, double* g) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)g;
-//   }
-//   bool updateRelations(double t, const double* y, const double* yp, const double* p, const int* crossed) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)crossed;
-//     return false;
-//   }
-//   void conditions(double t, const double* y, const double* yp, const double* p, double* c, bool samplesActive,
-//                   bool initialActive, bool terminalActive) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)c; (void)samplesActive; (void)initialActive; (void)terminalActive;
-//   }
-//   vmt::runtime::EventOutcome event(double t, double* y, const double* yp, const double* p, const int* crossed,
-//                                  vmt::runtime::EventKind kind) const override {
-//     vmt::runtime::EventOutcome outcome;
-//     (void)t; (void)y; (void)yp; (void)p; (void)crossed; (void)kind;
-//     return outcome;
+//   void redundantStarts(ModelData& data, double t, const double* y, const double* yp, double* actual, double* expected) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)actual; (void)expected;
 //   }
 //   std::size_t assertionCount() const override { return 0; }
 //   const vmt::runtime::AssertionInfo* assertionInfo() const override { return nullptr; }
-//   void checkAssertions(double t, const double* y, const double* yp, const double* p, bool* holds) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)holds;
+//   void checkAssertions(ModelData& data, double t, const double* y, const double* yp, bool* holds) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)holds;
 //   }
-//   int residual(double t, const double* y, const double* yp, const double* p, double* r) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   int residual(ModelData& data, double t, const double* y, const double* yp, double* r) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     const double t17 = yp[0] - y[1];
 //     r[0] = t17;  // der(x) = v
 //     const double t21 = p[0] * yp[1];
@@ -172,10 +164,13 @@ end InitialJacobian;
 //     }();
 //     return kRows.data();
 //   }
-//   int jacobian(double t, const double* y, const double* yp, const double* p, double cj, double* values) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)cj; (void)values;
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   int jacobian(ModelData& data, double t, const double* y, const double* yp, double cj, double* values) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)cj; (void)values;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     values[0] = 0.0 + cj * 1.0;  // d r0 / d y0
 //     const double t24 = std::pow(y[0], 2.0);
 //     const double t25 = 3.0 * t24;
@@ -209,10 +204,13 @@ end InitialJacobian;
 //     }();
 //     return kRows.data();
 //   }
-//   int initialJacobian(double t, const double* y, const double* yp, const double* p, double* values) const override {
-//     (void)t; (void)y; (void)yp; (void)p; (void)values;
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   int initialJacobian(ModelData& data, double t, const double* y, const double* yp, double* values) const override {
+//     (void)data; (void)t; (void)y; (void)yp; (void)values;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     const double t24 = std::pow(y[0], 2.0);
 //     const double t25 = 3.0 * t24;
 //     const double t26 = p[2] * t25;
@@ -228,9 +226,12 @@ end InitialJacobian;
 //   const char* equationSource(std::size_t i) const override { return kEquationSources[i]; }
 //   std::size_t outputCount() const override { return 3; }
 //   const OutputInfo* outputInfo() const override { return kOutputs; }
-//   void outputs(double t, const double* y, const double* yp, const double* p, double* out) const override {
-//     double* w = work_;
-//     locals(t, y, yp, p, w);
+//   void outputs(ModelData& data, double t, const double* y, const double* yp, double* out) const override {
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
+//     locals(data, t, y, yp);
 //     out[0] = y[0];  // x
 //     out[1] = y[1];  // v
 //     out[2] = w[0];  // f
@@ -238,24 +239,25 @@ end InitialJacobian;
 //
 //  private:
 //   // The explicitly solved unknowns, in BLT order.
-//   void locals(double t, const double* y, const double* yp, const double* p, double* w) const {
-//     (void)t; (void)y; (void)yp; (void)p; (void)w;
+//   void locals(ModelData& data, double t, const double* y, const double* yp) const {
+//     (void)t; (void)y; (void)yp;
+//     const double* p = data.parameters;
+//     (void)p;
+//     double* w = data.work;
+//     (void)w;
 //     const double t8 = p[1] * y[0];
 //     const double t10 = std::pow(y[0], 3.0);
 //     const double t11 = p[2] * t10;
 //     const double t12 = t8 + t11;
 //     w[0] = t12;  // f from f = k * x + k3 * x ^ 3
 //   }
-//   mutable double work_[1] = {};
-//   mutable double d_[1] = {};
-//   mutable double z_[1] = {};
-//   mutable double c_[1] = {};
 // };
-//
-// const GeneratedModel kModel;
 //
 // }  // namespace
 //
-// int main(int argc, char** argv) { return vmt::runtime::runModel(kModel, argc, argv); }
+// int main(int argc, char** argv) {
+//   static const GeneratedModel model;
+//   return vmt::runtime::runModel(model, argc, argv);
+// }
 // exit: 0
 // endResult
