@@ -42,7 +42,7 @@ target_compile_definitions(vmtc PRIVATE
   VMT_CXX="${CMAKE_CXX_COMPILER}"
   VMT_RUNTIME_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/runtime"
   VMT_RUNTIME_LIBRARY="$<TARGET_FILE:vmtrt>"
-  VMT_RUNTIME_LINK="$<TARGET_FILE:vmtrt>${VMT_SUNDIALS_LINK} -lm"
+  VMT_RUNTIME_LINK="$<TARGET_FILE:vmtrt>${VMT_SUNDIALS_LINK} -lm -pthread"
   # Searched for the Library annotations of external functions: libvmtmachining (the machining
   # engine's C API, library/VMT/Machining.mo) and every other library the build puts there.
   VMT_BUILD_LIBRARY_DIR="$<TARGET_FILE_DIR:vmtmachining>")

@@ -307,6 +307,10 @@ int main(int argc, char** argv) {
   forward("-p,--parameter", "-p", "name=value: change a parameter without recompiling (repeatable)");
   forward("-r,--result", "-r", "result file: out.mat (MAT v4) or out.csv");
   forward("--vars", "--vars", "regular expression selecting the variables written");
+  forward("--sweep", "--sweep", "CSV table of parameter sets, one run per row in one process (a header of parameter names)");
+  forward("--jobs", "--jobs", "runs of a sweep at a time (default: the number of cores)");
+  forward("--summary", "--summary", "the sweep's summary CSV (default: the result file's name with _summary.csv)");
+  forward("--summary-vars", "--summary-vars", "regular expression choosing the variables whose final, min and max the summary lists");
   bool quiet = false, differenceJacobian = false, checkJacobian = false;
   simulate->add_flag("--quiet", quiet, "no progress bar and statistics");
   simulate->add_flag("--difference-jacobian", differenceJacobian, "difference the residual instead of the analytic Jacobian");

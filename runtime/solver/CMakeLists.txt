@@ -7,6 +7,7 @@
 find_package(SUNDIALS 6 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 
 add_library(vmtrt STATIC
   IdaSession.cpp
@@ -28,12 +29,14 @@ add_library(vmtrt STATIC
   ExternalObjectScope.cpp
   ModelData.cpp
   EventIteration.cpp
+  Sweep.cpp
+  SummaryWriter.cpp
 )
 # Generated code includes "solver/Model.h".
 target_include_directories(vmtrt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # SUNDIALS stays out of the public headers, so every dependency is private.
 target_link_libraries(vmtrt PRIVATE
   SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunlinsolklu SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-  SUNDIALS::sunmatrixsparse CLI11::CLI11 Eigen3::Eigen)
+  SUNDIALS::sunmatrixsparse CLI11::CLI11 Eigen3::Eigen Threads::Threads)
 
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../bench/runtime ${CMAKE_BINARY_DIR}/bench/runtime)

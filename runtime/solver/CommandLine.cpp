@@ -11,18 +11,24 @@
 #include "solver/OutputSelection.h"
 #include "solver/ProgressBar.h"
 #include "solver/Simulator.h"
+#include "solver/SummaryWriter.h"
+#include "solver/Sweep.h"
 
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 namespace vmt::runtime {
@@ -95,41 +101,64 @@ double parseNumber(const std::string& text, const std::string& what) {
   return value;
 }
 
-// Fills data.parameters: the values given on the command line, the model's for the others.
-void setParameters(const Model& model, ModelData& data, const std::vector<std::string>& assignments) {
-  const std::size_t count = model.parameterCount();
-  double* p = data.parameters;
-  auto overridden = std::make_unique<bool[]>(count);  // std::vector<bool> has no data()
+// Parameter values given by the user: (parameter index, value), applied in order.
+using Overrides = std::vector<std::pair<std::size_t, double>>;
+
+std::size_t parameterIndex(const Model& model, const std::string& name, const std::string& what) {
   const ParameterInfo* info = model.parameterInfo();
+  for (std::size_t i = 0; i < model.parameterCount(); ++i)
+    if (name == info[i].name) return i;
+  throw UsageError{what + ": unknown parameter '" + name + "'" + closeNames(model, name)};
+}
+
+Overrides parseAssignments(const Model& model, const std::vector<std::string>& assignments) {
+  Overrides overrides;
   for (const auto& assignment : assignments) {
     const auto equals = assignment.find('=');
     if (equals == std::string::npos) throw UsageError{"-p " + assignment + ": expected name=value"};
     const std::string name = assignment.substr(0, equals);
-    std::size_t i = 0;
-    while (i < count && name != info[i].name) ++i;
-    if (i == count) throw UsageError{"-p: unknown parameter '" + name + "'" + closeNames(model, name)};
-    p[i] = parseNumber(assignment.substr(equals + 1), "-p " + name);
+    const std::size_t i = parameterIndex(model, name, "-p");
+    overrides.emplace_back(i, parseNumber(assignment.substr(equals + 1), "-p " + name));
+  }
+  return overrides;
+}
+
+// Fills data.parameters: the user's values, the model's for the others.
+void setParameters(const Model& model, ModelData& data, const Overrides& overrides) {
+  auto overridden = std::make_unique<bool[]>(model.parameterCount());  // std::vector<bool> has no data()
+  for (const auto& [i, value] : overrides) {
+    data.parameters[i] = value;
     overridden[i] = true;
   }
   model.parameters(data, overridden.get());
 }
 
+const char* statusName(SimulationStatus status) {
+  switch (status) {
+    case SimulationStatus::Completed: return "completed";
+    case SimulationStatus::Failed: return "failed";
+    case SimulationStatus::Interrupted: return "interrupted";
+  }
+  return "";
+}
+
+bool endsWith(const std::string& text, const std::string& suffix) {
+  return text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void checkResultPath(const std::string& path) {
+  if (!endsWith(path, ".mat") && !endsWith(path, ".csv")) throw UsageError{"-r " + path + ": the result file must end in .mat or .csv"};
+}
+
 std::unique_ptr<ResultWriter> makeWriter(const std::string& path) {
-  auto endsWith = [&](const char* suffix) {
-    const std::string s = suffix;
-    return path.size() > s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
-  };
-  if (endsWith(".mat")) return std::make_unique<MatWriter>(path);
-  if (endsWith(".csv")) return std::make_unique<CsvWriter>(path);
-  throw UsageError{"-r " + path + ": the result file must end in .mat or .csv"};
+  checkResultPath(path);
+  if (endsWith(path, ".mat")) return std::make_unique<MatWriter>(path);
+  return std::make_unique<CsvWriter>(path);
 }
 
 void printStatistics(const Model& model, const SimulationResult& result, const std::string& path) {
   const auto& s = result.statistics;
-  const char* status = result.status == SimulationStatus::Completed ? "completed"
-                       : result.status == SimulationStatus::Failed  ? "failed"
-                                                                     : "interrupted";
-  std::printf("%s: %s at t = %.10g\n", model.name(), status, result.time);
+  std::printf("%s: %s at t = %.10g\n", model.name(), statusName(result.status), result.time);
   std::printf("  output points              %ld -> %s\n", s.outputPoints, path.c_str());
   std::printf("  steps                      %ld\n", s.steps);
   std::printf("  residual evaluations       %ld (initialization %ld)\n", s.residualEvaluations,
@@ -147,11 +176,135 @@ void printStatistics(const Model& model, const SimulationResult& result, const s
               s.integrationSeconds, s.outputSeconds);
 }
 
+// What every run of the command line shares: the options and the result selections.
+struct RunSettings {
+  SimulationOptions options;
+  std::string pattern;         // --vars
+  std::string summaryPattern;  // --summary-vars
+};
+
+// The variables of the summary: none without --summary-vars.
+std::optional<OutputSelection> summarySelection(const Model& model, const RunSettings& settings) {
+  if (settings.summaryPattern.empty()) return std::nullopt;
+  return OutputSelection(model, settings.summaryPattern);
+}
+
+struct InstanceOutcome {
+  SimulationResult result;
+  std::vector<SummaryWriter::Statistic> statistics;  // of the variables --summary-vars chooses
+};
+
+// One instance from start to end: its ModelData with the parameters, its external objects for
+// the run, its result file.
+InstanceOutcome runInstance(const Model& model, const RunSettings& settings, const Overrides& overrides, const std::string& resultPath,
+                            const std::atomic<bool>* stop, const Simulator::StepCallback& onStep) {
+  ModelData data(model.dataSizes());
+  setParameters(model, data, overrides);
+  const ExternalObjectScope externalObjects(model, data);
+  const OutputSelection selection(model, settings.pattern);
+  const std::optional<OutputSelection> chosen = summarySelection(model, settings);
+  auto writer = makeWriter(resultPath);
+  SummaryWriter summary(*writer, chosen ? &*chosen : nullptr);
+  summary.begin(selection, data.parameters, settings.options.startTime, settings.options.stopTime);
+  Simulator simulator(model, data, settings.options);
+  InstanceOutcome outcome;
+  outcome.result = simulator.run(summary, stop, onStep);
+  outcome.statistics = summary.statistics();
+  return outcome;
+}
+
+void reportOutcome(const char* program, const SimulationResult& result) {
+  for (const std::string& warning : result.warnings) std::fprintf(stderr, "%s: warning: %s\n", program, warning.c_str());
+  if (result.status != SimulationStatus::Completed) std::fprintf(stderr, "%s: error: %s\n", program, result.message.c_str());
+  else if (!result.message.empty()) std::fprintf(stderr, "%s: %s\n", program, result.message.c_str());
+}
+
+std::string quotedCsv(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+// The summary CSV: one line per run of the table, in table order.
+void writeSummary(const std::string& path, const ParameterTable& table, const std::optional<OutputSelection>& chosen,
+                  const std::vector<InstanceOutcome>& outcomes, const std::vector<char>& started) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) throw UsageError{"--summary " + path + ": cannot be written"};
+  std::fprintf(file, "\"run\",\"status\",\"time\",\"steps\"");
+  for (const std::string& name : table.names) std::fprintf(file, ",%s", quotedCsv(name).c_str());
+  for (const auto& variable : chosen ? chosen->variables() : std::vector<OutputSelection::Signal>{}) {
+    for (const char* statistic : {"final", "min", "max"})
+      std::fprintf(file, ",%s", quotedCsv(std::string(statistic) + "(" + variable.name + ")").c_str());
+  }
+  std::fprintf(file, "\n");
+  for (std::size_t k = 0; k < table.rows.size(); ++k) {
+    const SimulationResult& result = outcomes[k].result;
+    std::fprintf(file, "%zu,\"%s\",%.17g,%ld", k + 1, started[k] ? statusName(result.status) : "not run", result.time,
+                 result.statistics.steps);
+    for (double value : table.rows[k]) std::fprintf(file, ",%.17g", value);
+    for (const auto& s : outcomes[k].statistics) std::fprintf(file, ",%.17g,%.17g,%.17g", s.final, s.min, s.max);
+    std::fprintf(file, "\n");
+  }
+  std::fclose(file);
+}
+
+// Runs every row of the table, `jobs` at a time; the -p values apply to every run, the table's
+// after them. Returns the exit code.
+int runSweep(const Model& model, const RunSettings& settings, const Overrides& fixed, const ParameterTable& table,
+             const std::string& resultPath, const std::string& summaryPath, unsigned jobs, bool quiet) {
+  std::vector<std::size_t> columns;
+  for (const std::string& name : table.names) columns.push_back(parameterIndex(model, name, "--sweep"));
+  const std::size_t rows = table.rows.size();
+  std::vector<InstanceOutcome> outcomes(rows);
+  std::vector<char> started(rows, 0);  // not vector<bool>: each thread writes its own entries
+  std::vector<std::string> failures(rows);  // an exception that ended a run before its simulation
+  std::atomic<std::size_t> next{0};
+  const auto start = std::chrono::steady_clock::now();
+  auto worker = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < rows && !interruptRequested.load();) {
+      started[k] = 1;  // each k is one thread's alone; read after join
+      Overrides overrides = fixed;
+      for (std::size_t j = 0; j < columns.size(); ++j) overrides.emplace_back(columns[j], table.rows[k][j]);
+      try {
+        outcomes[k] = runInstance(model, settings, overrides, sweepResultPath(resultPath, k + 1, rows), &interruptRequested, {});
+      } catch (const std::exception& e) {
+        outcomes[k].result.status = SimulationStatus::Failed;
+        failures[k] = e.what();
+      } catch (const UsageError& e) {
+        outcomes[k].result.status = SimulationStatus::Failed;
+        failures[k] = e.message;
+      }
+    }
+  };
+  {
+    const InterruptHandler interrupts;
+    std::vector<std::thread> pool;
+    for (unsigned j = 1; j < std::min<std::size_t>(jobs, rows); ++j) pool.emplace_back(worker);
+    worker();
+    for (std::thread& thread : pool) thread.join();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::size_t completed = 0;
+  for (std::size_t k = 0; k < rows; ++k) {
+    const std::string program = std::string(model.name()) + " run " + std::to_string(k + 1);
+    if (!failures[k].empty()) std::fprintf(stderr, "%s: error: %s\n", program.c_str(), failures[k].c_str());
+    else if (started[k]) reportOutcome(program.c_str(), outcomes[k].result);
+    completed += started[k] && outcomes[k].result.status == SimulationStatus::Completed;
+  }
+  writeSummary(summaryPath, table, summarySelection(model, settings), outcomes, started);
+  if (!quiet)
+    std::printf("%s: sweep of %zu runs on %u threads: %zu completed, %zu not; wall time %.3g s -> %s\n", model.name(), rows,
+                static_cast<unsigned>(std::min<std::size_t>(jobs, rows)), completed, rows - completed, seconds, summaryPath.c_str());
+  return completed == rows ? 0 : 1;
+}
+
 }  // namespace
 
 int runModel(const Model& model, int argc, char** argv) {
   const Experiment experiment = model.experiment();
-  SimulationOptions options;
+  RunSettings settings;
+  SimulationOptions& options = settings.options;
   options.startTime = experiment.startTime;
   options.stopTime = experiment.stopTime;
   options.relativeTolerance = experiment.tolerance;
@@ -159,8 +312,9 @@ int runModel(const Model& model, int argc, char** argv) {
   long intervals = 0;
   std::vector<std::string> assignments;
   std::string resultPath = std::string(model.name()) + "_res.mat";
-  std::string pattern;
   bool quiet = false;
+  std::string sweepPath, summaryPath;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
 
   CLI::App app{std::string("Simulates ") + model.name() + " with SUNDIALS IDA.", model.name()};
   app.add_option("--start-time", options.startTime, "Start time [s]")->capture_default_str();
@@ -170,14 +324,21 @@ int runModel(const Model& model, int argc, char** argv) {
   app.add_option("--tolerance", options.relativeTolerance, "Relative tolerance")->capture_default_str();
   app.add_option("--max-step", options.maxStep, "Maximum step [s] (0: none)");
   app.add_option("-p", assignments, "Parameter value name=value (repeatable)");
-  app.add_option("-r", resultPath, "Result file, .mat (MAT v4) or .csv")->capture_default_str();
-  app.add_option("--vars", pattern, "Regular expression (std::regex, whole name) selecting the names stored");
+  app.add_option("-r", resultPath, "Result file, .mat (MAT v4) or .csv; with --sweep, the row number goes before the extension")
+      ->capture_default_str();
+  app.add_option("--vars", settings.pattern, "Regular expression (std::regex, whole name) selecting the names stored");
   app.add_flag("--quiet", quiet, "No progress bar and no statistics");
   app.add_flag("--difference-jacobian", options.differenceJacobian,
                "Difference the residual instead of using the model's analytic Jacobians (also in the initialization system, there dense)");
   bool checkOnly = false;
   app.add_flag("--check-jacobian", checkOnly,
                "Compare the analytic Jacobians (of the DAE and of the initialization system) with central differences at the start values instead of simulating");
+  auto* sweepOption = app.add_option("--sweep", sweepPath,
+                                     "CSV table of parameter sets (a header of names, one row per run): one run per row, in this process");
+  app.add_option("--jobs", jobs, "Runs of a sweep at a time (default: the number of cores)")->check(CLI::PositiveNumber)->needs(sweepOption);
+  app.add_option("--summary", summaryPath, "The sweep's summary CSV (default: the result file's name with _summary.csv)")->needs(sweepOption);
+  app.add_option("--summary-vars", settings.summaryPattern,
+                 "Regular expression choosing the variables whose final, min and max go into the summary")->needs(sweepOption);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -190,10 +351,30 @@ int runModel(const Model& model, int argc, char** argv) {
     options.interval = interval > 0 ? interval : (options.stopTime - options.startTime) / 500;
     std::string invalid;
     if (!options.IsValid(&invalid)) throw UsageError{invalid};
-    ModelData data(model.dataSizes());
-    setParameters(model, data, assignments);
-    const ExternalObjectScope externalObjects(model, data);
+    const Overrides overrides = parseAssignments(model, assignments);
+    for (const auto& [option, pattern] : {std::pair{"--vars", &settings.pattern}, std::pair{"--summary-vars", &settings.summaryPattern}}) {
+      try {
+        const OutputSelection check(model, *pattern);
+      } catch (const std::regex_error& e) {
+        throw UsageError{std::string(option) + " '" + *pattern + "': " + e.what()};
+      }
+    }
+    checkResultPath(resultPath);
+    if (!sweepPath.empty()) {
+      if (checkOnly) throw UsageError{"--check-jacobian checks one instance: leave out --sweep"};
+      ParameterTable table;
+      try {
+        table = readParameterTable(sweepPath);
+      } catch (const ParameterTableError& e) {
+        throw UsageError{e.what()};
+      }
+      if (summaryPath.empty()) summaryPath = resultPath.substr(0, resultPath.rfind('.')) + "_summary.csv";  // checkResultPath: it has one
+      return runSweep(model, settings, overrides, table, resultPath, summaryPath, jobs, quiet);
+    }
     if (checkOnly) {
+      ModelData data(model.dataSizes());
+      setParameters(model, data, overrides);
+      const ExternalObjectScope externalObjects(model, data);
       const JacobianCheckResult check = checkJacobian(model, data, options.startTime);
       std::printf("%s: Jacobian check %s: %s\n", program.c_str(), check.passed ? "passed" : "FAILED", check.report.c_str());
       const JacobianCheckResult initial = checkInitialJacobian(model, data, options.startTime);
@@ -201,26 +382,14 @@ int runModel(const Model& model, int argc, char** argv) {
                   initial.report.c_str());
       return check.passed && initial.passed ? 0 : 1;
     }
-    std::unique_ptr<OutputSelection> selection;
-    try {
-      selection = std::make_unique<OutputSelection>(model, pattern);
-    } catch (const std::regex_error& e) {
-      throw UsageError{"--vars '" + pattern + "': " + e.what()};
-    }
-    auto writer = makeWriter(resultPath);
-    writer->begin(*selection, data.parameters, options.startTime, options.stopTime);
-
-    Simulator simulator(model, data, options);
     SimulationResult result;
     {
       const InterruptHandler interrupts;
       ProgressBar progress(options.startTime, options.stopTime, !quiet && isatty(STDERR_FILENO));
-      result = simulator.run(*writer, &interruptRequested, [&](double t, long steps) { progress.update(t, steps); });
+      result = runInstance(model, settings, overrides, resultPath, &interruptRequested,
+                           [&](double t, long steps) { progress.update(t, steps); }).result;
     }
-
-    for (const std::string& warning : result.warnings) std::fprintf(stderr, "%s: warning: %s\n", program.c_str(), warning.c_str());
-    if (result.status != SimulationStatus::Completed) std::fprintf(stderr, "%s: error: %s\n", program.c_str(), result.message.c_str());
-    else if (!result.message.empty()) std::fprintf(stderr, "%s: %s\n", program.c_str(), result.message.c_str());
+    reportOutcome(program.c_str(), result);
     if (!quiet) printStatistics(model, result, resultPath);
     return result.status == SimulationStatus::Completed ? 0 : 1;
   } catch (const UsageError& e) {

@@ -6,7 +6,8 @@
 namespace vmt::runtime {
 namespace {
 
-std::exception_ptr heldCallbackError;
+// Per thread: the runs of a sweep (Sweep.h) each hold their own.
+thread_local std::exception_ptr heldCallbackError;
 
 }  // namespace
 

@@ -10,7 +10,8 @@
 // SUNDIALS calls the model from C: the callbacks (Simulator.cpp, InitialSystem.cpp) catch the
 // exception with holdCallbackError(), return a fatal flag, and the runtime rethrows it with
 // rethrowHeldCallbackError() once IDA or KINSOL has returned (IdaSession::check is the one place
-// for IDA). A run is single-threaded, so one held error per process is enough.
+// for IDA). A run is single-threaded, so one held error per thread is enough (a sweep runs one
+// instance per thread).
 #pragma once
 
 #ifdef __cplusplus

@@ -430,7 +430,10 @@ SimulationStatus SimulationRun::integrate(double& time, const std::atomic<bool>*
     }
     statistics.outputSeconds += secondsSince(outputStart);
     checkAssertions(time, session_.y, session_.yp, warnings);
-    const bool timeEvent = flag == IDA_TSTOP_RETURN && time >= event;  // also one at the stop time
+    // Also one at the stop time, and one a root lands on exactly (FastAxisMove with A = 20, J = 400:
+    // a relation crosses at the sample instant 0.11): handled with the crossing, or the time event
+    // would be lost and its stop time left behind IDA's time.
+    const bool timeEvent = (flag == IDA_TSTOP_RETURN || flag == IDA_ROOT_RETURN) && time >= event;
     if (timeEvent || flag == IDA_ROOT_RETURN) {
       if (flag == IDA_ROOT_RETURN) session_.check(IDAGetRootInfo(ida, roots_.data()), "IDAGetRootInfo");
       const bool lastWritten = next > 1 && outputTime(next - 1) == time;

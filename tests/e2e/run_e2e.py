@@ -286,6 +286,53 @@ def fast_axis_move(vmtc, tmp):
     return len(data)
 
 
+def sweep(vmtc, tmp):
+    # Reference: separate runs. A sweep runs each row as an instance of its own, so its result files
+    # are byte for byte those of one run per row with the same -p values (Sweep.h). The row A = 20,
+    # J = 400 has a relation crossing exactly at a sample instant. Each move ends at L = 0.1 m
+    # (the setpoint's length), and the first row is the paper's move (peak error band as in
+    # fast_axis_move).
+    model = os.path.join(HERE, "../../examples/FastAxisMove/FastAxisMove.mo")
+    rows = [(10, 200), (20, 400), (5, 100)]
+    table = os.path.join(tmp, "table.csv")
+    with open(table, "w") as f:
+        f.write("A,J\n" + "".join(f"{a},{j}\n" for a, j in rows))
+    base = [vmtc, "simulate", model, "-m", "FastAxisMove", "--quiet", "--vars", "time|positionActual|followingError"]
+    run = subprocess.run(base + ["-r", os.path.join(tmp, "swept.csv"), "--sweep", table, "--jobs", "2",
+                                 "--summary-vars", "positionActual|followingError"], capture_output=True, text=True, timeout=600)
+    if run.returncode != 0:
+        sys.exit(f"sweep failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
+    for k, (a, j) in enumerate(rows, 1):
+        single = os.path.join(tmp, f"single_{k}.csv")
+        one = subprocess.run(base + ["-r", single, "-p", f"A={a}", "-p", f"J={j}"], capture_output=True, text=True, timeout=600)
+        if one.returncode != 0:
+            sys.exit(f"run {k} failed ({one.returncode}):\n{one.stderr}")
+        with open(single, "rb") as f, open(os.path.join(tmp, f"swept_{k}.csv"), "rb") as g:
+            if f.read() != g.read():
+                sys.exit(f"row {k} of the sweep differs from its separate run")
+    with open(os.path.join(tmp, "swept_summary.csv")) as f:
+        summary = list(csv.DictReader(f))
+    if [r["status"] for r in summary] != ["completed"] * len(rows):
+        sys.exit(f"summary statuses: {[r['status'] for r in summary]}")
+    for r in summary:
+        check(f"final position of run {r['run']}", float(r["final(positionActual)"]), 0.1, 1e-5)
+    peak = max(abs(float(summary[0]["min(followingError)"])), abs(float(summary[0]["max(followingError)"])))
+    if not 15e-6 <= peak <= 45e-6:
+        sys.exit(f"peak following error {peak * 1e6:.1f} um of run 1 is outside the 15..45 um band")
+    # A table naming no parameter of the model is refused before any run, with a suggestion.
+    with open(table, "w") as f:
+        f.write("A,Jerk\n10,200\n")
+    bad = subprocess.run(base + ["-r", os.path.join(tmp, "bad.csv"), "--sweep", table], capture_output=True, text=True, timeout=600)
+    if bad.returncode != 2 or "--sweep: unknown parameter 'Jerk'" not in bad.stderr or os.path.exists(os.path.join(tmp, "bad_1.csv")):
+        sys.exit(f"unknown column: exit {bad.returncode}, {bad.stderr!r}")
+    with open(table, "w") as f:
+        f.write("A,J\n10,2e\n")
+    bad = subprocess.run(base + ["-r", os.path.join(tmp, "bad.csv"), "--sweep", table], capture_output=True, text=True, timeout=600)
+    if bad.returncode != 2 or f"{table}:2:4: '2e' is not a number (the value of 'J')" not in bad.stderr:
+        sys.exit(f"malformed value: exit {bad.returncode}, {bad.stderr!r}")
+    return len(rows)
+
+
 def check_bouncing_ball(rows, h0):
     # Reference: free fall between impacts, h(t) = v_k (t - t_k) - g/2 (t - t_k)^2 after impact k at
     # t_k with rebound speed v_k = e^k sqrt(2 g h0); t_1 = sqrt(2 h0 / g), t_(k+1) = t_k + 2 v_k / g.
@@ -699,7 +746,7 @@ def machining_slot(vmtc, tmp):
     return len(rows)
 
 
-CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "pendulum_crossings": pendulum_crossings, "function_bodies": function_bodies, "linked_library": linked_library, "multiple_outputs": multiple_outputs, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move,
+CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "pendulum_crossings": pendulum_crossings, "function_bodies": function_bodies, "linked_library": linked_library, "multiple_outputs": multiple_outputs, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move, "sweep": sweep,
          "bouncing_ball": bouncing_ball, "start_override": start_override, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,

@@ -2,7 +2,7 @@
 # hand-written models of TestModels.h; check_mat.py reads the MAT files of a real run with scipy,
 # independently of the writer.
 add_executable(runtime_tests SimulatorTest.cpp CommandLineTest.cpp OutputSelectionTest.cpp StateSelectionTest.cpp
-               InitialSystemTest.cpp EventIterationTest.cpp)
+               InitialSystemTest.cpp EventIterationTest.cpp SweepTest.cpp)
 target_link_libraries(runtime_tests PRIVATE vmtrt GTest::gtest_main)
 gtest_discover_tests(runtime_tests)
 
