@@ -31,6 +31,7 @@ add_library(vmtfrontend STATIC
   structure/StructuralAnalysis.cpp
   codegen/Builtins.cpp
   codegen/CodeGen.cpp
+  codegen/Layout.cpp
   codegen/Functions.cpp
   codegen/LoopRolling.cpp
   ${BISON_ModelicaParser_OUTPUTS}

@@ -9,7 +9,9 @@
 
 #include "codegen/Builtins.h"
 #include "codegen/Functions.h"
+#include "codegen/Layout.h"
 #include "codegen/LoopRolling.h"
+#include "codegen/Unsupported.h"
 #include "flat/Printer.h"
 
 namespace vmt::codegen {
@@ -21,11 +23,6 @@ using symbolic::Op;
 
 namespace {
 
-struct Unsupported {
-  std::string message;
-};
-
-constexpr const char* kStringsOnlyInConstructors = " (Strings are supported as arguments of external object constructors only)";
 
 std::string literal(double v) {
   if (v != v) return "std::numeric_limits<double>::quiet_NaN()";
@@ -50,8 +47,9 @@ std::string quoted(const std::string& s) {
 
 class Generator {
  public:
-  Generator(const flat::FlatModel& model, structure::StructuralAnalysis& a, const std::function<std::string(const Span&)>& location)
-      : model_(model), a_(a), d_(a.dae), g_(a.dae.graph), r_(a.reduced), location_(location), functions_(model) {
+  Generator(const flat::FlatModel& model, structure::StructuralAnalysis& a, const SolverLayout& layout,
+            const std::function<std::string(const Span&)>& location)
+      : model_(model), a_(a), d_(a.dae), g_(a.dae.graph), r_(a.reduced), layout_(layout), location_(location), functions_(model) {
     // p[] holds the numeric parameters in DAE order; external objects (which lowering numbers
     // after them) and the selections of dynamic state sets (which index reduction adds after
     // those) are not in the same places in both.
@@ -62,7 +60,6 @@ class Generator {
   }
 
   GeneratedCode run() {
-    layout();
     collectCrossings();
     initialValues();
     // The class first: generating it decides which user functions are needed, which precede it.
@@ -94,14 +91,14 @@ class Generator {
     dataSizes(out);
     parameters(out);
     externalObjects(out);
-    out << "  std::size_t size() const override { return " << slots_ << "; }\n";
+    out << "  std::size_t size() const override { return " << layout_.slots << "; }\n";
     // The algebraic unknowns leave IDA's error test after index reduction (the dummy derivatives)
     // and without states (IDA's error estimate needs a differential unknown).
-    out << "  bool suppressAlgebraicErrors() const override { return " << (r_.differentiatedEquations > 0 || states_ == 0 ? "true" : "false")
+    out << "  bool suppressAlgebraicErrors() const override { return " << (r_.differentiatedEquations > 0 || layout_.states == 0 ? "true" : "false")
         << "; }\n";
     out << "  void differentialIds(double* id) const override {\n";
     RowWriter ids;
-    for (int i = 0; i < slots_; ++i) ids.add({{"id[" + std::to_string(i) + "] = " + (i < states_ ? "1.0;" : "0.0;")}, ""});
+    for (int i = 0; i < layout_.slots; ++i) ids.add({{"id[" + std::to_string(i) + "] = " + (i < layout_.states ? "1.0;" : "0.0;")}, ""});
     ids.write(out, "    ");
     out << "  }\n";
     nominalValues(out);
@@ -119,7 +116,9 @@ class Generator {
     stateSets(out);
     out << "\n private:\n";
     locals(out);
-    out << "};\n\n}  // namespace\n\n"
+    // Model.h's promise, checked by the C++ compiler: no data of its own beside Model's vtable.
+    out << "};\nstatic_assert(sizeof(GeneratedModel) == sizeof(vmt::runtime::Model), \"a Model holds only constants and code: \"\n"
+        << "              \"what an instance changes belongs in its ModelData\");\n\n}  // namespace\n\n"
         << "int main(int argc, char** argv) {\n  static const GeneratedModel model;\n  return vmt::runtime::runModel(model, argc, argv);\n}\n";
   }
 
@@ -138,8 +137,8 @@ class Generator {
 
   void dataSizes(std::ostream& out) const {
     out << "  vmt::runtime::ModelDataSizes dataSizes() const override {\n    vmt::runtime::ModelDataSizes sizes;\n"
-        << "    sizes.parameters = " << numericParameters() << ";\n    sizes.work = " << locals_.size() << ";\n"
-        << "    sizes.discretes = " << discretes_.size() << ";\n    sizes.relations = " << crossings_.size() << ";\n"
+        << "    sizes.parameters = " << numericParameters() << ";\n    sizes.work = " << layout_.locals.size() << ";\n"
+        << "    sizes.discretes = " << layout_.discretes.size() << ";\n    sizes.relations = " << crossings_.size() << ";\n"
         << "    sizes.conditions = " << conditionCount_ << ";\n    sizes.externalObjects = " << d_.externalObjects.size() << ";\n"
         << "    return sizes;\n  }\n";
   }
@@ -158,68 +157,14 @@ class Generator {
     }
   }
 
-  void layout() {
-    for (const dae::Variable& v : d_.variables) {
-      where_ = v.span;
-      if (v.isString) throw Unsupported{"the String variable '" + v.name + "'" + kStringsOnlyInConstructors};
-    }
-    ySlot_.assign(r_.nodes.size(), -1);
-    ypSlot_.assign(r_.nodes.size(), -1);
-    for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
-      if (!r_.isState[u]) continue;
-      ySlot_[u] = slots_;
-      ypSlot_[static_cast<std::size_t>(r_.nodes[u].derivative)] = slots_;
-      ++slots_;
-    }
-    states_ = slots_;
-    // Explicit blocks for algebraic unknowns become assignments computed before the residual rows
-    // (in BLT order, so each uses only what is already known); the solver never sees them.
-    localSlot_.assign(r_.nodes.size(), -1);
-    discreteSlot_.assign(r_.nodes.size(), -1);
-    for (const auto& block : a_.blt.blocks) {
-      int u = block.unknowns[0];
-      const dae::Equation& source = d_.equations[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(block.equations[0])].source)];
-      where_ = source.span;
-      if (source.inWhen) {
-        // A when-equation: its variable is discrete, updated by event().
-        if (block.equations.size() != 1 || source.assigned < 0 || r_.node(static_cast<std::uint32_t>(source.assigned), 0) != u)
-          throw Unsupported{"the when-equation " + source.text + " (only v = expression, solved for v outside algebraic loops)"};
-        discreteSlot_[static_cast<std::size_t>(u)] = static_cast<int>(discretes_.size());
-        discretes_.push_back({u, static_cast<std::uint32_t>(source.assigned), source.clause});
-        continue;
-      }
-      if (block.isExplicit && ypSlot_[static_cast<std::size_t>(u)] < 0) {
-        localSlot_[static_cast<std::size_t>(u)] = static_cast<int>(locals_.size());
-        locals_.push_back({u, block.solution, block.equations[0]});
-      } else if (!block.inner.empty()) {
-        // A torn loop: its inner assignments are explicit unknowns (a state derivative stays the
-        // solver's, with its equation as a row), its residual equations rows for the tear unknowns.
-        for (const auto& assignment : block.inner) {
-          if (ypSlot_[static_cast<std::size_t>(assignment.unknown)] >= 0) {
-            order_.push_back(assignment.equation);
-            continue;
-          }
-          localSlot_[static_cast<std::size_t>(assignment.unknown)] = static_cast<int>(locals_.size());
-          locals_.push_back({assignment.unknown, assignment.solution, assignment.equation});
-        }
-        for (int e : block.residualEquations) order_.push_back(e);
-      } else {
-        for (int e : block.equations) order_.push_back(e);
-      }
-    }
-    for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
-      if (!r_.isState[u] && ypSlot_[u] < 0 && localSlot_[u] < 0 && discreteSlot_[u] < 0) ySlot_[u] = slots_++;
-    }
-  }
-
   std::string variableToken(std::uint32_t v, std::uint32_t order) const {
     int u = r_.node(v, order);
-    if (u >= 0 && discreteSlot_[static_cast<std::size_t>(u)] >= 0)
-      return (context_ == Context::Event ? "next[" : "data.discretes[") + std::to_string(discreteSlot_[static_cast<std::size_t>(u)]) + "]";
-    if (u >= 0 && localSlot_[static_cast<std::size_t>(u)] >= 0) return "w[" + std::to_string(localSlot_[static_cast<std::size_t>(u)]) + "]";
-    if (u >= 0 && ySlot_[static_cast<std::size_t>(u)] >= 0) return "y[" + std::to_string(ySlot_[static_cast<std::size_t>(u)]) + "]";
-    if (u >= 0 && ypSlot_[static_cast<std::size_t>(u)] >= 0) return "yp[" + std::to_string(ypSlot_[static_cast<std::size_t>(u)]) + "]";
-    throw Unsupported{"internal: " + d_.variableName(v, order) + " has no place in the solver vector"};
+    if (u >= 0 && layout_.discreteSlot[static_cast<std::size_t>(u)] >= 0)
+      return (context_ == Context::Event ? "next[" : "data.discretes[") + std::to_string(layout_.discreteSlot[static_cast<std::size_t>(u)]) + "]";
+    if (u >= 0 && layout_.localSlot[static_cast<std::size_t>(u)] >= 0) return "w[" + std::to_string(layout_.localSlot[static_cast<std::size_t>(u)]) + "]";
+    if (u >= 0 && layout_.ySlot[static_cast<std::size_t>(u)] >= 0) return "y[" + std::to_string(layout_.ySlot[static_cast<std::size_t>(u)]) + "]";
+    if (u >= 0 && layout_.ypSlot[static_cast<std::size_t>(u)] >= 0) return "yp[" + std::to_string(layout_.ypSlot[static_cast<std::size_t>(u)]) + "]";
+    VMT_INTERNAL_ERROR(d_.variableName(v, order) + " has no place in the solver vector");
   }
 
   // C++ text of one node given the text of its children.
@@ -246,7 +191,7 @@ class Generator {
       case Op::Call: return call(n, c);
       default: break;
     }
-    throw Unsupported{"internal: unexpected node"};
+    VMT_INTERNAL_ERROR("a node of kind " + std::to_string(static_cast<int>(n.op)) + " in an expression");
   }
 
   std::string call(const Node& n, const std::vector<std::string>& c) const {
@@ -351,7 +296,7 @@ class Generator {
     const Node& arg = d_.graph.node(n.args[0]);
     if (arg.op != Op::Variable || arg.order != 0) return -1;
     int u = r_.node(arg.index, 0);
-    return u >= 0 ? discreteSlot_[static_cast<std::size_t>(u)] : -1;
+    return u >= 0 ? layout_.discreteSlot[static_cast<std::size_t>(u)] : -1;
   }
 
   // The relation `id` as one of the held, event-generating relations (data.relations[k]), or -1: relations are
@@ -473,13 +418,13 @@ class Generator {
       out << "};\n\n";
     }
     out << "const char* const kEquationSources[] = {\n";
-    for (int e : order_) {
+    for (int e : layout_.rows) {
       const auto& eq = r_.equations[static_cast<std::size_t>(e)];
       std::string source = location_(d_.equations[static_cast<std::size_t>(eq.source)].span);
       if (eq.differentiations > 0) source += " (differentiated " + std::to_string(eq.differentiations) + "x)";
       out << "    " << quoted(source) << ",\n";
     }
-    if (order_.empty()) out << "    \"\",\n";
+    if (layout_.rows.empty()) out << "    \"\",\n";
     out << "};\n\n";
   }
 
@@ -562,8 +507,8 @@ class Generator {
     for (const auto& c : init.conditions) {
       if (c.state >= 0) initialValue_.emplace(c.state, c.value);
     }
-    if (!init.startValuesOnly && init.conditions.size() != static_cast<std::size_t>(states_))
-      throw Unsupported{"internal: " + std::to_string(init.conditions.size()) + " initial conditions for " + std::to_string(states_) + " states"};
+    if (!init.startValuesOnly && init.conditions.size() != static_cast<std::size_t>(layout_.states))
+      VMT_INTERNAL_ERROR(std::to_string(init.conditions.size()) + " initial conditions for " + std::to_string(layout_.states) + " states");
   }
 
   void initialConditions(std::ostream& out) const {
@@ -606,7 +551,7 @@ class Generator {
     RowWriter rows;
     bool any = false;
     for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
-      const int slot = ySlot_[u];
+      const int slot = layout_.ySlot[u];
       if (slot < 0) continue;
       const auto& node = r_.nodes[u];
       const auto& var = d_.variables[node.variable];
@@ -627,7 +572,7 @@ class Generator {
     out << "  void startValues(const ModelData& data, double* y, double* yp) const override {\n" << readData(false);
     RowWriter rows;
     for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
-      int slot = ySlot_[u];
+      int slot = layout_.ySlot[u];
       if (slot < 0) continue;
       const auto& node = r_.nodes[u];
       const auto& var = d_.variables[node.variable];
@@ -640,7 +585,7 @@ class Generator {
       rows.add({{"y[" + std::to_string(slot) + "] = " + value + ";"}, d_.variableName(node.variable, node.order)});
     }
     rows.write(out, "    ");
-    out << "    for (std::size_t i = 0; i < " << slots_ << "; ++i) yp[i] = 0.0;\n  }\n";
+    out << "    for (std::size_t i = 0; i < " << layout_.slots << "; ++i) yp[i] = 0.0;\n  }\n";
   }
 
   struct Assignment {
@@ -708,25 +653,25 @@ class Generator {
   // The assignments of the explicit unknowns, in BLT order: all of them, or (with `roots`) only
   // those the expressions `roots` need, directly or through other explicit unknowns.
   std::vector<Assignment> localAssignments(const std::vector<NodeId>* roots) const {
-    std::vector<char> needed(locals_.size(), roots == nullptr);
+    std::vector<char> needed(layout_.locals.size(), roots == nullptr);
     std::vector<NodeId> pending = roots ? *roots : std::vector<NodeId>{};
     while (!pending.empty()) {
       const NodeId id = pending.back();
       pending.pop_back();
       d_.graph.variables(id, [&](std::uint32_t v, std::uint32_t order) {
         const int u = r_.node(v, order);
-        const int k = u >= 0 ? localSlot_[static_cast<std::size_t>(u)] : -1;
+        const int k = u >= 0 ? layout_.localSlot[static_cast<std::size_t>(u)] : -1;
         if (k < 0 || needed[static_cast<std::size_t>(k)]) return;
         needed[static_cast<std::size_t>(k)] = 1;
-        pending.push_back(locals_[static_cast<std::size_t>(k)].solution);
+        pending.push_back(layout_.locals[static_cast<std::size_t>(k)].solution);
       });
     }
     std::vector<Assignment> assignments;
-    for (std::size_t k = 0; k < locals_.size(); ++k) {
+    for (std::size_t k = 0; k < layout_.locals.size(); ++k) {
       if (!needed[k]) continue;
-      const auto& node = r_.nodes[static_cast<std::size_t>(locals_[k].node)];
-      const dae::Equation& source = d_.equations[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(locals_[k].equation)].source)];
-      assignments.push_back({"w[" + std::to_string(k) + "]", locals_[k].solution,
+      const auto& node = r_.nodes[static_cast<std::size_t>(layout_.locals[k].node)];
+      const dae::Equation& source = d_.equations[static_cast<std::size_t>(r_.equations[static_cast<std::size_t>(layout_.locals[k].equation)].source)];
+      assignments.push_back({"w[" + std::to_string(k) + "]", layout_.locals[k].solution,
                              d_.variableName(node.variable, node.order) + " from " + source.text, dae::kNoNode, source.span});
     }
     return assignments;
@@ -738,8 +683,8 @@ class Generator {
   // function lhs - rhs and a held value data.relations[k]. Also numbers the when-conditions.
   void collectCrossings() {
     std::vector<NodeId> roots;
-    for (int e : order_) roots.push_back(r_.equations[static_cast<std::size_t>(e)].residual);
-    for (const auto& local : locals_) roots.push_back(local.solution);
+    for (int e : layout_.rows) roots.push_back(r_.equations[static_cast<std::size_t>(e)].residual);
+    for (const auto& local : layout_.locals) roots.push_back(local.solution);
     for (const auto& clause : d_.whenClauses) {
       for (const auto& branch : clause.branches) {
         for (NodeId c : branch.conditions) roots.push_back(c);
@@ -753,7 +698,7 @@ class Generator {
       bool result = n.op == Op::Time;
       if (n.op == Op::Variable) {
         int u = r_.node(n.index, n.order);
-        result = u < 0 || discreteSlot_[static_cast<std::size_t>(u)] < 0;
+        result = u < 0 || layout_.discreteSlot[static_cast<std::size_t>(u)] < 0;
       }
       for (NodeId c : n.args) result = changes(c) || result;
       return continuous[id] = result;
@@ -798,10 +743,10 @@ class Generator {
   // when-conditions and the bodies of the branches that fire. A model without events keeps
   // Model's defaults.
   void events(std::ostream& out) {
-    if (!discretes_.empty()) {
+    if (!layout_.discretes.empty()) {
       out << "  void initializeDiscrete(ModelData& data) const override {\n" << readData(false);
-      for (std::size_t k = 0; k < discretes_.size(); ++k) {
-        const auto& var = d_.variables[discretes_[k].variable];
+      for (std::size_t k = 0; k < layout_.discretes.size(); ++k) {
+        const auto& var = d_.variables[layout_.discretes[k].variable];
         out << "    data.discretes[" << k << "] = " << parameterExpression(var.start).value_or("0.0") << ";  // " << var.name << '\n';
       }
       out << "  }\n";
@@ -887,8 +832,8 @@ class Generator {
         << "                                             double* next) const override {\n"
         << "    vmt::runtime::BranchActions actions;\n" << readData(true);
     context_ = Context::Event;
-    for (std::size_t k = 0; k < discretes_.size(); ++k) {
-      const auto& discrete = discretes_[k];
+    for (std::size_t k = 0; k < layout_.discretes.size(); ++k) {
+      const auto& discrete = layout_.discretes[k];
       const auto& clause = d_.whenClauses[static_cast<std::size_t>(discrete.clause)];
       for (std::size_t b = 0; b < clause.branches.size(); ++b) {
         where_ = clause.branches[b].span;
@@ -916,7 +861,7 @@ class Generator {
           if (u < 0 || !r_.isState[static_cast<std::size_t>(u)])
             throw Unsupported{"reinit of '" + d_.variables[v].name + "', which is not a state of the reduced system"};
           values.push_back({"const double reinit" + std::to_string(values.size()), value, "reinit(" + d_.variables[v].name + ", ...)"});
-          targets.push_back("y[" + std::to_string(ySlot_[static_cast<std::size_t>(u)]) + "]");
+          targets.push_back("y[" + std::to_string(layout_.ySlot[static_cast<std::size_t>(u)]) + "]");
         }
         statements(out, values, "      ");
         for (std::size_t k = 0; k < targets.size(); ++k) out << "      " << targets[k] << " = reinit" << k << ";\n";
@@ -968,8 +913,8 @@ class Generator {
     out << "  int residual(ModelData& data, double t, const double* y, const double* yp, double* r) const override {\n"
         << readData(true);
     std::vector<Assignment> assignments;
-    for (std::size_t k = 0; k < order_.size(); ++k) {
-      const auto& eq = r_.equations[static_cast<std::size_t>(order_[k])];
+    for (std::size_t k = 0; k < layout_.rows.size(); ++k) {
+      const auto& eq = r_.equations[static_cast<std::size_t>(layout_.rows[k])];
       const dae::Equation& source = d_.equations[static_cast<std::size_t>(eq.source)];
       assignments.push_back({"r[" + std::to_string(k) + "]", eq.residual, source.text, dae::kNoNode, source.span});
     }
@@ -985,8 +930,8 @@ class Generator {
     SolverSlots slots;
     for (std::size_t u = 0; u < r_.nodes.size(); ++u) {
       const auto& node = r_.nodes[u];
-      if (ySlot_[u] >= 0) slots.y[{node.variable, node.order}] = ySlot_[u];
-      if (ypSlot_[u] >= 0) slots.yp[{node.variable, node.order}] = ypSlot_[u];
+      if (layout_.ySlot[u] >= 0) slots.y[{node.variable, node.order}] = layout_.ySlot[u];
+      if (layout_.ypSlot[u] >= 0) slots.yp[{node.variable, node.order}] = layout_.ypSlot[u];
     }
     return slots;
   }
@@ -1005,9 +950,9 @@ class Generator {
   // generated derivatives read its value from w, as computed by locals().
   Expansion expandLocals() {
     Expansion expanded;
-    for (std::size_t k = 0; k < locals_.size(); ++k) {
-      const auto& node = r_.nodes[static_cast<std::size_t>(locals_[k].node)];
-      const NodeId value = expand(locals_[k].solution, expanded);
+    for (std::size_t k = 0; k < layout_.locals.size(); ++k) {
+      const auto& node = r_.nodes[static_cast<std::size_t>(layout_.locals[k].node)];
+      const NodeId value = expand(layout_.locals[k].solution, expanded);
       expanded[{node.variable, node.order}] = value;
       if (!isLeaf(value)) expandedLocal_.emplace(value, static_cast<int>(k));
     }
@@ -1092,9 +1037,9 @@ class Generator {
   void jacobian(std::ostream& out) {
     const SolverSlots slots = solverSlots();
     const auto expanded = expandLocals();
-    Columns columns(static_cast<std::size_t>(slots_));
-    for (std::size_t i = 0; i < order_.size(); ++i) {
-      const Partials d = partials(r_.equations[static_cast<std::size_t>(order_[i])].residual, slots, expanded);
+    Columns columns(static_cast<std::size_t>(layout_.slots));
+    for (std::size_t i = 0; i < layout_.rows.size(); ++i) {
+      const Partials d = partials(r_.equations[static_cast<std::size_t>(layout_.rows[i])].residual, slots, expanded);
       std::set<int> touched;
       for (const auto& entry : d.y) touched.insert(entry.first);
       for (const auto& entry : d.yp) touched.insert(entry.first);
@@ -1111,20 +1056,20 @@ class Generator {
   }
 
   // The Jacobian of the initialization system [F; C] by its unknowns (y, then the states' y':
-  // the states are the first slots, so y'_k is column slots_ + k): the residual rows and the
+  // the states are the first slots, so y'_k is column layout_.slots + k): the residual rows and the
   // initial conditions differentiated like jacobian() does.
   void initialJacobian(std::ostream& out) {
     const SolverSlots slots = solverSlots();
     const auto expanded = expandLocals();
-    Columns columns(static_cast<std::size_t>(slots_ + states_));
+    Columns columns(static_cast<std::size_t>(layout_.slots + layout_.states));
     auto add = [&](int row, NodeId residual) {
       const Partials d = partials(residual, slots, expanded);
       for (const auto& [slot, value] : d.y) columns[static_cast<std::size_t>(slot)].push_back({row, value, dae::kNoNode});
-      for (const auto& [slot, value] : d.yp) columns[static_cast<std::size_t>(slots_ + slot)].push_back({row, value, dae::kNoNode});
+      for (const auto& [slot, value] : d.yp) columns[static_cast<std::size_t>(layout_.slots + slot)].push_back({row, value, dae::kNoNode});
     };
-    for (std::size_t i = 0; i < order_.size(); ++i) add(static_cast<int>(i), r_.equations[static_cast<std::size_t>(order_[i])].residual);
+    for (std::size_t i = 0; i < layout_.rows.size(); ++i) add(static_cast<int>(i), r_.equations[static_cast<std::size_t>(layout_.rows[i])].residual);
     const auto& conditions = a_.initialization.conditions;
-    for (std::size_t i = 0; i < conditions.size(); ++i) add(slots_ + static_cast<int>(i), conditions[i].residual);
+    for (std::size_t i = 0; i < conditions.size(); ++i) add(layout_.slots + static_cast<int>(i), conditions[i].residual);
     writeJacobian(out,
                   {"hasInitialJacobian", "initialJacobianNonZeros", "initialJacobianColumnStarts", "initialJacobianRows", "initialJacobian",
                    "", "", "g", "z"},
@@ -1159,7 +1104,7 @@ class Generator {
       const auto& set = sets[k];
       tables += "    static constexpr std::size_t kSlots" + std::to_string(k) + "[] = {";
       for (std::size_t i = 0; i < set.states.size(); ++i)
-        tables += (i ? ", " : "") + std::to_string(ySlot_[static_cast<std::size_t>(r_.node(set.states[i], 0))]);
+        tables += (i ? ", " : "") + std::to_string(layout_.ySlot[static_cast<std::size_t>(r_.node(set.states[i], 0))]);
       std::string names, weights;
       for (std::size_t j = 0; j < set.candidates.size(); ++j) {
         const auto& x = r_.nodes[static_cast<std::size_t>(r_.nodes[static_cast<std::size_t>(set.candidates[j])].integral)];
@@ -1233,28 +1178,16 @@ class Generator {
   const dae::Dae& d_;
   symbolic::ExpressionGraph& g_;  // the same graph as d_.graph, for the Jacobian's new nodes
   const index_reduce::IndexReduction& r_;
+  const SolverLayout& layout_;
   const std::function<std::string(const Span&)>& location_;
   mutable FunctionWriter functions_;  // the user functions the generated code calls
-  std::vector<int> ySlot_, ypSlot_;
   std::vector<int> parameterSlot_;      // per DAE parameter: its index in p[], or -1 for an external object
   std::vector<std::uint32_t> numeric_;  // the DAE parameters in p[], in order
-  struct Local {
-    int node;
-    NodeId solution;
-    int equation;
-  };
-  struct Discrete {
-    int node;
-    std::uint32_t variable;
-    int clause;  // the WhenClause that assigns it
-  };
   // Which values a generated function reads: held relations and discrete values between events,
   // the new discrete values inside an event, when-conditions with their clocks, or relations
   // computed afresh (assertions).
   enum class Context { Continuous, Event, Conditions, Live };
   std::map<int, NodeId> initialValue_;  // per state node: its value from an initial equation
-  std::vector<int> discreteSlot_;       // per node: index into discretes_ (data.discretes), or -1
-  std::vector<Discrete> discretes_;     // variables of when-equations, in BLT order
   std::map<NodeId, int> crossingOf_;    // relation node -> index into crossings_ (data.relations)
   std::vector<NodeId> crossings_;       // the relations that generate state events
   std::size_t conditionCount_ = 0;      // when-condition entries (data.conditions)
@@ -1262,23 +1195,33 @@ class Generator {
   // index in w (the derivatives reuse the computed value instead of expanding it again).
   std::map<NodeId, int> expandedLocal_;
   mutable Context context_ = Context::Continuous;
-  std::vector<int> localSlot_;  // per node: index into locals_, or -1
-  std::vector<Local> locals_;   // explicitly solved algebraic unknowns, in BLT order
-  std::vector<int> order_;      // residual rows: the other equations in BLT order
-  int slots_ = 0;
-  int states_ = 0;
 };
+
+void reportUnsupported(DiagnosticSink& sink, const Unsupported& u, const Span& where) {
+  sink.error("U002", u.where.valid() ? u.where : where, "not supported by code generation yet: " + u.message,
+             "the model flattens and passes structural analysis (vmtc check); simulation of this feature comes later");
+}
 
 }  // namespace
 
+std::optional<SolverLayout> layout(const structure::StructuralAnalysis& analysis, DiagnosticSink& sink) {
+  try {
+    return layOut(analysis);
+  } catch (const Unsupported& u) {
+    reportUnsupported(sink, u, {});
+    return std::nullopt;
+  }
+}
+
 std::optional<GeneratedCode> generate(const flat::FlatModel& model, structure::StructuralAnalysis& analysis,
                                       const std::function<std::string(const Span&)>& location, DiagnosticSink& sink) {
-  Generator generator(model, analysis, location);
+  const std::optional<SolverLayout> solverLayout = layout(analysis, sink);
+  if (!solverLayout) return std::nullopt;
+  Generator generator(model, analysis, *solverLayout, location);
   try {
     return generator.run();
   } catch (const Unsupported& u) {
-    sink.error("U002", generator.where(), "not supported by code generation yet: " + u.message,
-               "the model flattens and passes structural analysis (vmtc check); simulation of this feature comes later");
+    reportUnsupported(sink, u, generator.where());
     return std::nullopt;
   }
 }

@@ -1,9 +1,7 @@
 // Code generation: the index-reduced system -> C++ source of a vmt::runtime::Model.
 //
-// Layout of the solver vector y: first every state (differential, y' = its derivative node), then
-// every other unknown node that is not the derivative of a state (algebraic: dummy derivatives
-// and variables without derivative). Residual rows are the equations of the reduced system in BLT
-// order. Each residual function evaluates every shared sub-expression once, as a numbered
+// Where each unknown goes (solver vector, explicit unknowns, discrete variables, residual rows) is
+// decided first, by Layout.h. Each residual function evaluates every shared sub-expression once, as a numbered
 // temporary in node order (the expression graph is topologically sorted by construction), so
 // differentiated equations do not blow up the source.
 //
@@ -15,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "codegen/Layout.h"
 #include "flat/FlatModel.h"
 #include "structure/StructuralAnalysis.h"
 
@@ -26,6 +25,9 @@ struct GeneratedCode {
   std::string source;
   std::vector<std::string> linkFlags;  // from the Library annotations of external functions
 };
+
+// The layout of the solver vector (Layout.h), or nullopt with U002 in `sink`.
+std::optional<SolverLayout> layout(const structure::StructuralAnalysis& analysis, DiagnosticSink& sink);
 
 // The analysis is not const: the Jacobian's derivatives are added to its expression graph.
 std::optional<GeneratedCode> generate(const flat::FlatModel& model, structure::StructuralAnalysis& analysis,

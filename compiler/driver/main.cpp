@@ -124,8 +124,15 @@ int runDump(const Options& options, const std::string& what) {
     vmt::flat::printModel(std::cout, *model);
     return report(sink, sources, 0);
   }
-  auto analysis = vmt::structure::analyze(*model, sink, what == "cpp" ? "init" : what);
+  const bool generated = what == "cpp" || what == "layout";
+  auto analysis = vmt::structure::analyze(*model, sink, generated ? "init" : what);
   if (!analysis) return report(sink, sources, 1);
+  if (what == "layout") {
+    const auto layout = vmt::codegen::layout(*analysis, sink);
+    if (!layout) return report(sink, sources, 1);
+    vmt::codegen::dumpLayout(std::cout, *layout, *analysis);
+    return report(sink, sources, 0);
+  }
   if (what == "cpp") {
     auto generated = vmt::codegen::generate(*model, *analysis, spanLocation(sources), sink);
     if (!generated) return report(sink, sources, 1);
@@ -318,8 +325,8 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "report counts, balance, index, states and system sizes");
   addModelOptions(check);
   check->add_flag("--timings", options.timings, "print the time of each structural analysis pass");
-  app.add_option("--dump", dump, "print an intermediate form: flat, dae, alias, match, index, blt, init, cpp")
-      ->check(CLI::IsMember({"flat", "dae", "alias", "match", "index", "blt", "init", "cpp"}));
+  app.add_option("--dump", dump, "print an intermediate form: flat, dae, alias, match, index, blt, init, layout, cpp")
+      ->check(CLI::IsMember({"flat", "dae", "alias", "match", "index", "blt", "init", "layout", "cpp"}));
   app.add_option("files", options.files, "Modelica source files (with --dump)");
   app.add_option("-m,--model", options.model, "the model (with --dump)");
   app.add_option("-L,--library-path", options.libraryDirectories, "library directory (with --dump)");

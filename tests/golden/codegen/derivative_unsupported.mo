@@ -154,6 +154,8 @@ end DerivativeUnsupported;
 //     (void)w;
 //   }
 // };
+// static_assert(sizeof(GeneratedModel) == sizeof(vmt::runtime::Model), "a Model holds only constants and code: "
+//               "what an instance changes belongs in its ModelData");
 //
 // }  // namespace
 //

@@ -198,6 +198,8 @@ end ExternalObjectUse;
 //     w[0] = t10;  // y from y = ExternalObjectUse.lookup(u, time)
 //   }
 // };
+// static_assert(sizeof(GeneratedModel) == sizeof(vmt::runtime::Model), "a Model holds only constants and code: "
+//               "what an instance changes belongs in its ModelData");
 //
 // }  // namespace
 //

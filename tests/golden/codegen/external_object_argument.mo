@@ -220,6 +220,8 @@ end ExternalObjectArgument;
 //     w[0] = t6;  // f from f = ExternalObjectArgument.force(cutter, time)
 //   }
 // };
+// static_assert(sizeof(GeneratedModel) == sizeof(vmt::runtime::Model), "a Model holds only constants and code: "
+//               "what an instance changes belongs in its ModelData");
 //
 // }  // namespace
 //

@@ -176,6 +176,8 @@ end IfEvent;
 //     w[0] = t11;  // y from y = noEvent(if x > 0.5 then x else 0)
 //   }
 // };
+// static_assert(sizeof(GeneratedModel) == sizeof(vmt::runtime::Model), "a Model holds only constants and code: "
+//               "what an instance changes belongs in its ModelData");
 //
 // }  // namespace
 //

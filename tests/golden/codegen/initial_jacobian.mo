@@ -252,6 +252,8 @@ end InitialJacobian;
 //     w[0] = t12;  // f from f = k * x + k3 * x ^ 3
 //   }
 // };
+// static_assert(sizeof(GeneratedModel) == sizeof(vmt::runtime::Model), "a Model holds only constants and code: "
+//               "what an instance changes belongs in its ModelData");
 //
 // }  // namespace
 //

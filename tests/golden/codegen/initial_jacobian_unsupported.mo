@@ -195,6 +195,8 @@ end InitialJacobianUnsupported;
 //     (void)w;
 //   }
 // };
+// static_assert(sizeof(GeneratedModel) == sizeof(vmt::runtime::Model), "a Model holds only constants and code: "
+//               "what an instance changes belongs in its ModelData");
 //
 // }  // namespace
 //

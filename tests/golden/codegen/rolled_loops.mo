@@ -219,6 +219,8 @@ end RolledLoops;
 //     }
 //   }
 // };
+// static_assert(sizeof(GeneratedModel) == sizeof(vmt::runtime::Model), "a Model holds only constants and code: "
+//               "what an instance changes belongs in its ModelData");
 //
 // }  // namespace
 //
