@@ -31,6 +31,12 @@ add_library(vmtfrontend STATIC
   structure/StructuralAnalysis.cpp
   codegen/Builtins.cpp
   codegen/CodeGen.cpp
+  codegen/Generator.cpp
+  codegen/Expressions.cpp
+  codegen/Tables.cpp
+  codegen/Jacobian.cpp
+  codegen/Events.cpp
+  codegen/StateSets.cpp
   codegen/Layout.cpp
   codegen/Functions.cpp
   codegen/LoopRolling.cpp
