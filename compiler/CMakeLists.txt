@@ -15,6 +15,7 @@ add_library(vmtfrontend STATIC
   load/Loader.cpp
   instantiate/Evaluate.cpp
   instantiate/Instantiate.cpp
+  instantiate/ClassRestrictions.cpp
   flatten/Flatten.cpp
   flatten/FunctionOutputs.cpp
   flat/Printer.cpp

@@ -190,7 +190,12 @@ const ClassDef* Instantiator::lookupClass(const ast::Name& name, const ClassDef*
 }
 
 const ClassDef* Instantiator::requireClass(const ast::Name& name, const ClassDef* scope) {
-  if (const ClassDef* cls = lookupClass(name, scope)) return cls;
+  if (const ClassDef* cls = lookupClass(name, scope)) {
+    if (name.parts.size() > 1 && cls->visibility == ast::Visibility::Protected && cls->parent && !lexicallyInside(scope, cls->parent))
+      throw UserError{"N006", name.span, "class '" + cls->name + "' is protected in '" + classPath(cls->parent) + "'",
+                      "protected elements cannot be accessed with dot notation from outside their class (MLS 4.1)"};
+    return cls;
+  }
   // Find how far the name resolves, to name the missing part.
   ast::Name prefix = name;
   prefix.global = false;  // messages name the class as the user wrote it, without the leading dot
@@ -465,8 +470,15 @@ void Instantiator::validateImports(const ClassDef* cls) {
   }
 }
 
+const ClassDef* Instantiator::findBaseClass(const ast::ExtendsClause& ext, const ClassDef* cls) {
+  const ClassDef* base = lookupSimpleClass(ext.baseName.parts[0], cls, true);
+  for (std::size_t i = 1; base && i < ext.baseName.parts.size(); ++i) base = findMemberClass(resolveShortClass(base), ext.baseName.parts[i]);
+  return base;
+}
+
 void Instantiator::collect(Instance& instance, const ClassDef* cls, const ModNode& outer, int depth) {
   if (depth > kMaxDepth) throw UserError{"I001", cls->span, "class '" + cls->name + "' extends itself", ""};
+  checkClassDefinition(cls);
   if (cls->form == ast::ClassForm::Short) {
     ModNode shortMod = buildModification(cls->shortModification.get(), Env{nullptr, cls->parent});
     collect(instance, requireClass(cls->shortBase, cls->parent), mergeModifications(outer, shortMod, sink_), depth + 1);
@@ -476,8 +488,7 @@ void Instantiator::collect(Instance& instance, const ClassDef* cls, const ModNod
   for (const ast::ExtendsClause& ext : cls->extends) {
     const ClassDef* base = nullptr;
     try {
-      base = lookupSimpleClass(ext.baseName.parts[0], cls, true);
-      for (std::size_t i = 1; base && i < ext.baseName.parts.size(); ++i) base = findMemberClass(resolveShortClass(base), ext.baseName.parts[i]);
+      base = findBaseClass(ext, cls);
       if (!base) requireClass(ext.baseName, cls->parent);
     } catch (const UserError& e) {
       report(e);
@@ -553,6 +564,28 @@ static const std::vector<std::string>& attributesOf(LeafKind leaf) {
   }
 }
 
+// MLS 5.4: the inner component must be a subtype of the outer one; here: the same primitive type,
+// or a class with every element of the outer's class.
+void Instantiator::checkInnerMatchesOuter(const Element& outer, const ClassDef* outerClass, const Element& inner) {
+  const ast::ComponentDecl& decl = *outer.decl;
+  std::string missing;
+  const LeafKind outerLeaf = leafKindOf(outerClass);
+  if (outerLeaf != LeafKind::None || inner.leaf != LeafKind::None) {
+    if (outerLeaf != inner.leaf) missing = "its type";
+  } else if (outerClass != inner.typeClass && !inner.children.empty()) {
+    for (const auto& e : classScopeInstance(outerClass).elements) {
+      if (!inner.children[0]->find(e->name)) {
+        missing = "'" + e->name + "'";
+        break;
+      }
+    }
+  }
+  if (missing.empty()) return;
+  throw UserError{"I013", decl.typeName.span, "'outer " + decl.typeName.str() + " " + decl.name + "' does not match 'inner " +
+                  inner.decl->typeName.str() + " " + inner.name + "': the inner lacks " + missing + " of the outer",
+                  "the inner component must be a subtype of the outer one (MLS 5.4); give both the same class"};
+}
+
 void Instantiator::ensureInstantiated(Element& element, Instance& owner) {
   if (element.state == Element::State::Done) return;
   if (element.state == Element::State::Active) {
@@ -573,6 +606,8 @@ void Instantiator::ensureInstantiated(Element& element, Instance& owner) {
   }
 
   const ClassDef* cls = requireClass(decl.typeName, element.lexical);
+  const ClassDef* declared = cls;
+  checkClassDefinition(cls);
   element.connector = cls->restriction == ast::Restriction::Connector;
   std::vector<std::pair<ast::ExprPtr, Env>> dimExprs;
   for (const auto& d : decl.dimensions) dimExprs.push_back({d, declEnv});
@@ -589,14 +624,17 @@ void Instantiator::ensureInstantiated(Element& element, Instance& owner) {
         static_cast<int>(cls->shortPrefix.variability) > static_cast<int>(element.prefix.variability))
       element.prefix.variability = cls->shortPrefix.variability;
     cls = requireClass(cls->shortBase, cls->parent);
+    checkClassDefinition(cls);
     element.connector = element.connector || cls->restriction == ast::Restriction::Connector;
   }
+  checkComponentClass(element, owner, declared);
   // Long-form types extending a predefined type (type T extends Real(unit="m"); end T;).
   while (cls->restriction == ast::Restriction::Type && cls->form == ast::ClassForm::Long && !isBuiltinClass(cls) &&
          cls->extends.size() == 1 && cls->components.empty()) {
     ModNode extMod = buildModification(cls->extends[0].modification.get(), Env{nullptr, cls});
     element.mod = mergeModifications(element.mod, extMod, sink_);
     cls = resolveShortClass(requireClass(cls->extends[0].baseName, cls->parent));
+    checkClassDefinition(cls);
   }
   element.typeClass = cls;
   element.leaf = leafKindOf(cls);
@@ -643,6 +681,7 @@ void Instantiator::ensureInstantiated(Element& element, Instance& owner) {
       Element* candidate = scope->find(decl.name);
       if (candidate && candidate->decl->inner) {
         ensureInstantiated(*candidate, *scope);
+        checkInnerMatchesOuter(element, cls, *candidate);
         element.inner = candidate;
         return;
       }
@@ -698,6 +737,7 @@ void Instantiator::instantiateChildren(Instance& instance) {
   for (auto& element : instance.elements) {
     try {
       ensureInstantiated(*element, instance);
+      checkBlockConnector(*element, instance);
     } catch (const UserError& e) {
       report(e);
       element->enabled = false;
@@ -736,6 +776,7 @@ Instance* Instantiator::instantiateModel(const std::string& name) {
     sink_.error("I003", cls->span, "'" + name + "' is partial and cannot be simulated", "name a non-partial model that extends it");
     return nullptr;
   }
+  for (const ClassDef* enclosing = cls->parent; enclosing; enclosing = enclosing->parent) checkClassDefinition(enclosing);
   top_ = std::make_unique<Instance>();
   top_->cls = cls;
   try {
@@ -918,11 +959,17 @@ void Instantiator::walkRest(Resolved& r, const Expr& ref, std::size_t from, cons
         continue;
       }
       if (const ClassDef* member = findMemberClass(content, part.name)) {
+        if (member->visibility == ast::Visibility::Protected && member->parent && !lexicallyInside(env.lexical, member->parent))
+          throw UserError{"N006", ref.span, "class '" + part.name + "' is protected in '" + classPath(member->parent) + "'",
+                          "protected elements cannot be accessed with dot notation from outside their class (MLS 4.1)"};
         r.cls = member;
         continue;
       }
       Instance& scopeInstance = classScopeInstance(content);
       if (Element* e = scopeInstance.find(part.name)) {
+        if (e->decl->visibility == ast::Visibility::Protected && !lexicallyInside(env.lexical, e->lexical))
+          throw UserError{"N006", ref.span, "'" + part.name + "' is protected in '" + classPath(content) + "'",
+                          "protected elements cannot be accessed with dot notation from outside their class (MLS 4.1)"};
         ensureInstantiated(*e, scopeInstance);
         if (e->prefix.variability != ast::Variability::Constant)
           throw UserError{"N004", ref.span, "'" + part.name + "' in '" + classPath(content) + "' is not a constant",

@@ -92,6 +92,10 @@ class Instantiator {
   DiagnosticSink& sink() { return sink_; }
   void report(const UserError& error);
 
+  // What the specialized class of a definition allows it to contain and to extend (MLS 4.7,
+  // 7.1.3, 12.2); once per class (ClassRestrictions.cpp).
+  void checkClassDefinition(const ast::ClassDef* cls);
+
  private:
   const ast::ClassDef* lookupSimpleClass(const std::string& name, const ast::ClassDef* scope, bool skipInherited);
   const ast::ClassDef* findMemberClass(const ast::ClassDef* cls, const std::string& name, int depth = 0);
@@ -100,6 +104,11 @@ class Instantiator {
   std::vector<std::string> visibleNames(const Env& env) const;
 
   void validateImports(const ast::ClassDef* cls);
+  const ast::ClassDef* findBaseClass(const ast::ExtendsClause& ext, const ast::ClassDef* cls);
+  void checkInheritance(const ast::ClassDef* derived, const ast::ClassDef* base, const Span& at);
+  void checkComponentClass(const Element& element, const Instance& owner, const ast::ClassDef* declared);
+  void checkBlockConnector(const Element& element, const Instance& owner);
+  void checkInnerMatchesOuter(const Element& outer, const ast::ClassDef* outerClass, const Element& inner);
   void collect(Instance& instance, const ast::ClassDef* cls, const ModNode& outer, int depth);
   void instantiateChildren(Instance& instance);
   void checkModificationTargets(const Instance& instance, const ModNode& mod);
@@ -117,8 +126,15 @@ class Instantiator {
   std::unique_ptr<Instance> top_;
   std::map<const ast::ClassDef*, std::unique_ptr<Instance>> classScopes_;
   std::set<const ast::ImportClause*> validatedImports_;
+  std::set<const ast::ClassDef*> checkedClasses_;
+  std::set<std::pair<const ast::ClassDef*, const ast::ClassDef*>> reportedInheritance_;
+  std::set<const ast::ComponentDecl*> checkedComponents_;
+  std::set<const ast::ComponentDecl*> reportedBlockConnectors_;
   int depth_ = 0;
 };
+
+// Whether `scope` is `cls` or a class nested in it (protected elements are visible there).
+bool lexicallyInside(const ast::ClassDef* scope, const ast::ClassDef* cls);
 
 // Merges two modifications: `outer` wins over `inner` (MLS 7.2.4); final elements of `inner` must
 // not be modified by `outer`.

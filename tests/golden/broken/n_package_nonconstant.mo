@@ -1,6 +1,7 @@
 // vmtc: flatten -m P.M
-// Only constants of an enclosing package can be used, not its parameters (MLS 5.3.1).
-package P
+// Only constants of an enclosing class can be used, not its parameters (MLS 5.3.1). (A package
+// cannot declare a parameter at all, I009: `i_package_variable`.)
+model P
   parameter Real k = 2;
   model M
     Real x = k;
@@ -8,8 +9,8 @@ package P
 end P;
 
 // Result:
-// broken/n_package_nonconstant.mo:6:14: error[N004]: 'k' is declared in the enclosing class 'P' but is not a constant
-//  6 |     Real x = k;
+// broken/n_package_nonconstant.mo:7:14: error[N004]: 'k' is declared in the enclosing class 'P' but is not a constant
+//  7 |     Real x = k;
 //    |              ^
 // help: only constants of enclosing classes can be used (MLS 5.3.1)
 // 1 error found
