@@ -66,6 +66,38 @@ bool containsStructuralEquations(const std::vector<ast::Equation>& body) {
   return false;
 }
 
+// Sets a flag of the flattener for the duration of a scope (a when body, a function, a section).
+template <typename T>
+class ScopedValue {
+ public:
+  ScopedValue(T& slot, T value) : slot_(slot), saved_(slot) { slot_ = value; }
+  ~ScopedValue() { slot_ = saved_; }
+  ScopedValue(const ScopedValue&) = delete;
+  ScopedValue& operator=(const ScopedValue&) = delete;
+
+ private:
+  T& slot_;
+  T saved_;
+};
+
+// Built-in operators that only make sense for a model evaluated over time (MLS 12.2).
+const std::set<std::string>& operatorsOutsideFunctions() {
+  static const std::set<std::string> names = {"der", "initial", "terminal", "sample", "pre", "edge", "change", "reinit",
+                                              "delay", "cardinality", "inStream", "actualStream"};
+  return names;
+}
+
+// The formal inputs of the built-ins that are called with named arguments (MLS 3.7).
+const std::map<std::string, std::vector<std::string>>& builtinInputNames() {
+  static const std::map<std::string, std::vector<std::string>> names = {
+      {"sample", {"start", "interval"}},        {"assert", {"condition", "message", "level"}},
+      {"delay", {"expr", "delayTime", "delayMax"}}, {"homotopy", {"actual", "simplified"}},
+      {"semiLinear", {"x", "positiveSlope", "negativeSlope"}}, {"linspace", {"x1", "x2", "n"}},
+      {"smooth", {"p", "expr"}}, {"String", {"minimumLength", "leftJustified", "significantDigits", "format"}},
+  };
+  return names;
+}
+
 // One primitive element of a connector, as it takes part in a connection set.
 struct ConnectorLeaf {
   std::string name;      // flat name, with the array index of a primitive array element
@@ -207,6 +239,8 @@ class Flattener {
   }
 
   flat::Function function(const ast::ClassDef* cls, const std::string& name) {
+    ScopedValue inFunction(function_, cls);
+    in_.checkClassDefinition(cls);
     flat::Function f;
     f.name = name;
     f.pure = cls->pure;
@@ -272,7 +306,7 @@ class Flattener {
     }
     for (const auto& algorithm : instance.algorithms) {
       std::vector<ast::Statement> body;
-      for (const ast::Statement& st : *algorithm.item) statement(st, Env{&instance, algorithm.lexical}, {}, body);
+      for (const ast::Statement& st : *algorithm.item) statementReported(st, Env{&instance, algorithm.lexical}, body);
       f.algorithms.push_back(std::move(body));
     }
     if (cls->external) {
@@ -381,6 +415,10 @@ class Flattener {
 
     std::string simple = e.path.size() == 1 ? e.path[0].name : "";
     if (!simple.empty() && builtinFunctions().count(simple) && !userDefinedFirst(simple, env)) {
+      if (function_ && operatorsOutsideFunctions().count(simple))
+        throw UserError{"F016", e.span, "'" + simple + "' cannot be used in function '" + in_.classPath(function_) + "'",
+                        "a function computes its outputs from its inputs alone; der, pre, sample, reinit and the other "
+                        "event and time operators belong in models (MLS 12.2)"};
       checkBuiltinCall(*copy);
       return copy;
     }
@@ -392,6 +430,7 @@ class Flattener {
     try {
       cls = in_.resolveShortClass(in_.requireClass(name, env.lexical));
     } catch (const UserError& err) {
+      if (err.code != "N001") throw;  // found, but not accessible from here (N006)
       std::vector<std::string> candidates(builtinFunctions().begin(), builtinFunctions().end());
       std::string suggestion = closestName(name.str(), candidates);
       throw UserError{"N001", e.span, "undefined function '" + name.str() + "'",
@@ -402,6 +441,10 @@ class Flattener {
       copy->path = {ast::RefPart{in_.classPath(cls), {}}};
       copy->global = false;
       return copy;
+    }
+    if (cls->restriction == ast::Restriction::Function && cls->partial) {
+      throw UserError{"I003", e.span, "function '" + name.str() + "' is partial and cannot be called",
+                      "call a non-partial function that extends it (MLS 12.1)"};
     }
     if (cls->restriction != ast::Restriction::Function) {
       throw UserError{cls->restriction == ast::Restriction::Record ? "U001" : "T015", e.span,
@@ -440,6 +483,14 @@ class Flattener {
         {"terminate", {1, 1}}, {"delay", {2, 3}}, {"homotopy", {2, 2}}, {"linspace", {3, 3}},
         {"outerProduct", {2, 2}}, {"symmetric", {1, 1}}, {"skew", {1, 1}}, {"semiLinear", {3, 3}},
     };
+    if (auto inputs = builtinInputNames().find(name); inputs != builtinInputNames().end()) {
+      for (const ast::NamedArg& arg : e.namedArgs) {
+        if (std::find(inputs->second.begin(), inputs->second.end(), arg.name) != inputs->second.end()) continue;
+        std::string suggestion = closestName(arg.name, inputs->second);
+        throw UserError{"N003", arg.span, "'" + name + "' has no input named '" + arg.name + "'",
+                        suggestion.empty() ? "its inputs are: " + join(inputs->second) : "did you mean '" + suggestion + "'?"};
+      }
+    }
     auto it = arity.find(name);
     if (it == arity.end() || !e.iterators.empty()) return;
     std::size_t count = e.children.size() + e.namedArgs.size();
@@ -491,6 +542,7 @@ class Flattener {
       flattenEquationReported(*eq.item, Env{&instance, eq.lexical}, {}, model_.equations);
     }
     for (const auto& eq : instance.initialEquations) {
+      ScopedValue initial(inInitialSection_, true);
       flattenEquationReported(*eq.item, Env{&instance, eq.lexical}, {}, model_.initialEquations);
     }
     for (const auto& algorithm : instance.algorithms) {
@@ -562,6 +614,9 @@ class Flattener {
   void equation(const ast::Equation& eq, const Env& env, const IteratorScope& iterators, std::vector<ast::Equation>& out) {
     switch (eq.kind) {
       case ast::EquationKind::Simple: {
+        if (inWhen_ && eq.lhs->kind != ExprKind::Ref && eq.lhs->kind != ExprKind::Tuple)
+          throw UserError{"F018", eq.lhs->span, "an equation in a when-equation must assign a variable: 'v = expression'",
+                          "write the variable alone on the left-hand side, or a call (a, b) = f(...) (MLS 8.3.5.2)"};
         ast::Equation flatEq = eq;
         flatEq.lhs = expression(*eq.lhs, env, iterators);
         flatEq.rhs = expression(*eq.rhs, env, iterators);
@@ -576,6 +631,9 @@ class Flattener {
         }
         return;
       case ast::EquationKind::Call: {
+        if (!inWhen_ && eq.call->path.size() == 1 && eq.call->path[0].name == "reinit")
+          throw UserError{"F015", eq.span, "reinit() is allowed only inside a when-equation",
+                          "put it in the when-equation of the event that resets the state (MLS 8.3.6)"};
         ast::Equation flatEq = eq;
         flatEq.call = expression(*eq.call, env, iterators);
         out.push_back(std::move(flatEq));
@@ -641,6 +699,13 @@ class Flattener {
         return;
       }
       case ast::EquationKind::When: {
+        if (inWhen_)
+          throw UserError{"F013", eq.span, "when-equations cannot be nested",
+                          "combine the conditions in one when-equation, e.g. 'when a and b then' (MLS 8.3.5.2)"};
+        if (inInitialSection_)
+          throw UserError{"F014", eq.span, "a when-equation cannot be in an initial equation section",
+                          "initial equations hold at the start only; move it to an equation section (MLS 8.3.5.2)"};
+        ScopedValue inWhen(inWhen_, true);
         ast::Equation flatEq = eq;
         for (auto& branch : flatEq.branches) {
           branch.condition = expression(*branch.condition, env, iterators);
@@ -682,6 +747,7 @@ class Flattener {
     };
     switch (st.kind) {
       case ast::StatementKind::Assign:
+        requireAssignable(*st.lhs, env, iterators);
         flatSt.lhs = expression(*st.lhs, env, iterators);
         flatSt.rhs = expression(*st.rhs, env, iterators);
         break;
@@ -698,6 +764,9 @@ class Flattener {
         break;
       }
       case ast::StatementKind::If: case ast::StatementKind::When: case ast::StatementKind::While:
+        if (st.kind == ast::StatementKind::When && function_)
+          throw UserError{"F016", st.span, "function '" + in_.classPath(function_) + "' cannot contain a when-statement",
+                          "events belong in models; compute the value in the model's when-equation (MLS 12.2)"};
         for (auto& branch : flatSt.branches) {
           if (branch.condition) branch.condition = expression(*branch.condition, env, iterators);
           branch.body = flattenBody(branch.body, iterators);
@@ -706,6 +775,29 @@ class Flattener {
       case ast::StatementKind::Return: case ast::StatementKind::Break: break;
     }
     out.push_back(std::move(flatSt));
+  }
+
+  // Function inputs are read-only (MLS 12.2); parameters and constants get their values from
+  // their declaration equations, not from algorithms (MLS 4.5).
+  void requireAssignable(const Expr& target, const Env& env, const IteratorScope& iterators) {
+    if (target.kind == ExprKind::Tuple) {
+      for (const auto& c : target.children) {
+        if (c) requireAssignable(*c, env, iterators);
+      }
+      return;
+    }
+    if (target.kind != ExprKind::Ref) return;
+    Resolved r = in_.resolve(target, env, iterators);
+    if (r.kind != Resolved::Kind::Variable || !r.element) return;
+    const Element& e = *r.element;
+    const std::string name = flat::toString(target.path);
+    if (function_ && e.prefix.causality == ast::Causality::Input && e.decl->visibility == ast::Visibility::Public)
+      throw UserError{"F017", target.span, "'" + name + "' is an input of function '" + in_.classPath(function_) + "' and cannot be assigned",
+                      "inputs are read-only (MLS 12.2); assign a protected copy instead"};
+    if (e.isParameterOrConstant())
+      throw UserError{"F017", target.span, std::string("'") + name + "' is a " +
+                      (e.prefix.variability == ast::Variability::Constant ? "constant" : "parameter") + " and cannot be assigned",
+                      "its value comes from its declaration equation (MLS 4.5)"};
   }
 
   // ---- connections (MLS 9) ------------------------------------------------------------------
@@ -717,12 +809,28 @@ class Flattener {
     Span span;
   };
 
-  std::size_t setIndex(const ConnectorLeaf& leaf, bool inside, const Span& span) {
+  // One argument of connect(): the connectors it names and where they are seen from.
+  struct ConnectorEnd {
+    std::vector<std::vector<ConnectorLeaf>> connectors;
+    bool outside = false;   // a connector of the instance holding the connect() (MLS 9.1.2)
+    bool isPublic = true;   // for an outside connector: declared public
+  };
+
+  // A signal source of a connection set: an inside output or a public outside input (MLS 9.3).
+  static std::optional<std::string> sourceDescription(const ConnectorLeaf& leaf, const ConnectorEnd& end) {
+    if (!end.outside && leaf.causality == ast::Causality::Output) return "the output '" + leaf.name + "'";
+    if (end.outside && end.isPublic && leaf.causality == ast::Causality::Input) return "the input '" + leaf.name + "'";
+    return std::nullopt;
+  }
+
+  std::size_t setIndex(const ConnectorLeaf& leaf, const ConnectorEnd& end, const Span& span) {
+    bool inside = !end.outside;
     std::string key = leaf.name + (inside ? "|i" : "|o");
     auto [it, fresh] = elementIndex_.emplace(key, elements_.size());
     if (fresh) {
       elements_.push_back({leaf.name, inside, leaf.flow, span});
       parent_.push_back(parent_.size());
+      setSource_.push_back(sourceDescription(leaf, end));
     }
     if (inside) connectedInside_.insert(leaf.name);
     return it->second;
@@ -733,26 +841,44 @@ class Flattener {
     return i;
   }
 
-  void leavesOf(Instance& instance, const std::string& prefix, std::vector<ConnectorLeaf>& out) {
+  // Merges two connection sets; a set may hold one signal source at most (MLS 9.3).
+  void joinSets(std::size_t x, std::size_t y, const ast::Equation& connectEquation) {
+    x = findSet(x);
+    y = findSet(y);
+    if (x == y) return;
+    if (setSource_[x] && setSource_[y]) {
+      throw UserError{"C003", connectEquation.span, "connect(" + flat::toString(connectEquation.lhs) + ", " +
+                      flat::toString(connectEquation.rhs) + ") joins two sources of one signal: " + *setSource_[x] + " and " +
+                      *setSource_[y], "a connection set has at most one source, an inside output or a public outside input (MLS 9.3)"};
+    }
+    std::size_t root = std::min(x, y), other = std::max(x, y);
+    parent_[other] = root;
+    if (!setSource_[root]) setSource_[root] = setSource_[other];
+  }
+
+  // `causality`: that of an enclosing connector component (input Frame f), which its variables share.
+  void leavesOf(Instance& instance, const std::string& prefix, ast::Causality causality, std::vector<ConnectorLeaf>& out) {
     for (auto& element : instance.elements) {
       Element& e = *element;
       if (!e.enabled || e.decl->outer) continue;
       std::string relative = prefix.empty() ? e.name : prefix + "." + e.name;
+      ast::Causality own = e.prefix.causality != ast::Causality::None ? e.prefix.causality : causality;
       if (e.leaf == LeafKind::None) {
         for (std::size_t k = 0; k < e.children.size(); ++k) {
           // The child's path is the element's path plus its index, e.g. "[2]".
           std::string childRelative = relative + e.children[k]->path.substr(instance.childPath(e.name).size());
-          leavesOf(*e.children[k], childRelative, out);
+          leavesOf(*e.children[k], childRelative, own, out);
         }
         continue;
       }
-      leafElements(e, instance.childPath(e.name), relative, out);
+      leafElements(e, instance.childPath(e.name), relative, own, out);
     }
   }
 
-  static void leafElements(const Element& e, const std::string& name, const std::string& relative, std::vector<ConnectorLeaf>& out) {
+  static void leafElements(const Element& e, const std::string& name, const std::string& relative, ast::Causality causality,
+                           std::vector<ConnectorLeaf>& out) {
     if (e.dims.empty()) {
-      out.push_back({name, relative, e.prefix.flow, e.prefix.causality, e.typeName});
+      out.push_back({name, relative, e.prefix.flow, causality, e.typeName});
       return;
     }
     long long total = 1;
@@ -762,7 +888,7 @@ class Flattener {
       std::string suffix = "[";
       for (std::size_t k = 0; k < index.size(); ++k) suffix += (k ? "," : "") + std::to_string(index[k]);
       suffix += "]";
-      out.push_back({name + suffix, relative + suffix, e.prefix.flow, e.prefix.causality, e.typeName});
+      out.push_back({name + suffix, relative + suffix, e.prefix.flow, causality, e.typeName});
       for (std::size_t k = e.dims.size(); k-- > 0;) {
         if (++index[k] <= e.dims[k]) break;
         index[k] = 1;
@@ -770,29 +896,31 @@ class Flattener {
     }
   }
 
-  // The connector leaves a connect() argument names, plus whether it is an outside connector.
-  std::vector<std::vector<ConnectorLeaf>> connectorSide(const Expr& ref, const Env& env, const IteratorScope& iterators, bool& outside) {
+  // The connector leaves a connect() argument names, and whether it is an outside connector.
+  ConnectorEnd connectorSide(const Expr& ref, const Env& env, const IteratorScope& iterators) {
     Resolved r = in_.resolve(ref, env, iterators);
     Element* first = env.instance ? env.instance->find(ref.path[0].name) : nullptr;
+    ConnectorEnd end;
     // A connector declared in the instance holding connect() is outside; one of a sub-component is inside.
-    outside = first && first->connector;
-    std::vector<std::vector<ConnectorLeaf>> sides;
+    end.outside = first && first->connector;
+    end.isPublic = !first || first->decl->visibility == ast::Visibility::Public;
+    std::vector<std::vector<ConnectorLeaf>>& sides = end.connectors;
     if (r.kind == Resolved::Kind::Structured) {
       if (!r.element || !r.element->connector)
         throw UserError{"C004", ref.span, "'" + flat::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
       for (Instance* instance : r.instances) {
         std::vector<ConnectorLeaf> leaves;
-        leavesOf(*instance, "", leaves);
+        leavesOf(*instance, "", r.element->prefix.causality, leaves);
         sides.push_back(std::move(leaves));
       }
-      return sides;
+      return end;
     }
     if (r.kind == Resolved::Kind::Variable) {
       if (!r.element->connector)
         throw UserError{"C004", ref.span, "'" + flat::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
       std::vector<ConnectorLeaf> leaves;
       if (r.subscripts.empty()) {
-        leafElements(*r.element, r.flatName, "", leaves);
+        leafElements(*r.element, r.flatName, "", r.element->prefix.causality, leaves);
       } else {
         std::string suffix = "[";
         for (std::size_t k = 0; k < r.subscripts.size(); ++k) {
@@ -803,15 +931,16 @@ class Flattener {
         leaves.push_back({r.flatName + suffix, "", r.element->prefix.flow, r.element->prefix.causality, r.element->typeName});
       }
       for (auto& leaf : leaves) sides.push_back({leaf});
-      return sides;
+      return end;
     }
     throw UserError{"C004", ref.span, "'" + flat::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
   }
 
   void connect(const ast::Equation& eq, const Env& env, const IteratorScope& iterators) {
-    bool outsideA = false, outsideB = false;
-    auto a = connectorSide(*eq.lhs, env, iterators, outsideA);
-    auto b = connectorSide(*eq.rhs, env, iterators, outsideB);
+    const ConnectorEnd endA = connectorSide(*eq.lhs, env, iterators);
+    const ConnectorEnd endB = connectorSide(*eq.rhs, env, iterators);
+    const auto& a = endA.connectors;
+    const auto& b = endB.connectors;
     std::string nameA = flat::toString(eq.lhs), nameB = flat::toString(eq.rhs);
     if (a.size() != b.size()) {
       throw UserError{"C001", eq.span, "connect(" + nameA + ", " + nameB + ") joins " + std::to_string(a.size()) + " connector" +
@@ -825,7 +954,7 @@ class Flattener {
       };
       const auto leavesA = byName(a[k]);
       const auto leavesB = byName(b[k]);
-      bool self = leavesA.size() == leavesB.size() && outsideA == outsideB &&
+      bool self = leavesA.size() == leavesB.size() && endA.outside == endB.outside &&
                   std::equal(leavesA.begin(), leavesA.end(), leavesB.begin(), [](const ConnectorLeaf& x, const ConnectorLeaf& y) { return x.name == y.name; });
       if (self && !leavesA.empty()) {
         throw UserError{"C005", eq.span, "connect(" + nameA + ", " + nameB + ") connects a connector to itself",
@@ -850,17 +979,16 @@ class Flattener {
           throw UserError{"C006", eq.span, "'" + leavesA[i].name + "' is " + leavesA[i].typeName + " but '" + leavesB[i].name + "' is " +
                           leavesB[i].typeName, "connected connector elements need the same type (MLS 9.3)"};
         }
-        bool outputA = leavesA[i].causality == ast::Causality::Output && !outsideA;
-        bool outputB = leavesB[i].causality == ast::Causality::Output && !outsideB;
-        if (outputA && outputB) {
-          throw UserError{"C003", eq.span, "connect(" + nameA + ", " + nameB + ") connects two outputs ('" + leavesA[i].name + "' and '" +
-                          leavesB[i].name + "')", "an output can drive inputs only; connect one output to inputs (MLS 9.3)"};
+        const bool causalA = leavesA[i].causality != ast::Causality::None, causalB = leavesB[i].causality != ast::Causality::None;
+        if (causalA != causalB) {
+          const ConnectorLeaf& causal = causalA ? leavesA[i] : leavesB[i];
+          throw UserError{"C007", eq.span, "'" + causal.name + "' is " + (causal.causality == ast::Causality::Input ? "an input" : "an output") +
+                          " but '" + (causalA ? leavesB[i] : leavesA[i]).name + "' is neither input nor output",
+                          "causal connector variables connect only to input or output variables (MLS 9.3)"};
         }
-        std::size_t x = setIndex(leavesA[i], !outsideA, eq.span);
-        std::size_t y = setIndex(leavesB[i], !outsideB, eq.span);
-        x = findSet(x);
-        y = findSet(y);
-        if (x != y) parent_[std::max(x, y)] = std::min(x, y);
+        const std::size_t x = setIndex(leavesA[i], endA, eq.span);  // A first: sets list their members in connect() order
+        const std::size_t y = setIndex(leavesB[i], endB, eq.span);
+        joinSets(x, y, eq);
       }
     }
   }
@@ -923,9 +1051,9 @@ class Flattener {
       if (e.connector && !top) {
         std::vector<ConnectorLeaf> leaves;
         if (e.leaf == LeafKind::None) {
-          for (auto& child : e.children) leavesOf(*child, "", leaves);
+          for (auto& child : e.children) leavesOf(*child, "", e.prefix.causality, leaves);
         } else {
-          leafElements(e, instance.childPath(e.name), "", leaves);
+          leafElements(e, instance.childPath(e.name), "", e.prefix.causality, leaves);
         }
         for (const ConnectorLeaf& leaf : leaves) {
           if (!leaf.flow || connectedInside_.count(leaf.name)) continue;
@@ -949,10 +1077,14 @@ class Flattener {
   instantiate::Instantiator& in_;
   DiagnosticSink& sink_;
   flat::FlatModel& model_;
+  bool inWhen_ = false;                           // flattening the body of a when-equation
+  bool inInitialSection_ = false;                 // flattening an initial equation section
+  const ast::ClassDef* function_ = nullptr;       // the function whose body is flattened, if any
   std::set<std::string> registered_;
   std::vector<std::unique_ptr<Instance>> functionScopes_;
   std::vector<SetElement> elements_;
   std::vector<std::size_t> parent_;
+  std::vector<std::optional<std::string>> setSource_;  // per set root: its signal source, if any
   std::map<std::string, std::size_t> elementIndex_;
   std::set<std::string> connectedInside_;
 };

@@ -16,10 +16,10 @@ equation
 end TwoOutputs;
 
 // Result:
-// broken/c_two_outputs.mo:15:3: error[C003]: connect(s1.y, s2.y) connects two outputs ('s1.y' and 's2.y')
+// broken/c_two_outputs.mo:15:3: error[C003]: connect(s1.y, s2.y) joins two sources of one signal: the output 's1.y' and the output 's2.y'
 //  15 |   connect(s1.y, s2.y);
 //     |   ^~~~~~~~~~~~~~~~~~~
-// help: an output can drive inputs only; connect one output to inputs (MLS 9.3)
+// help: a connection set has at most one source, an inside output or a public outside input (MLS 9.3)
 // 1 error found
 // exit: 1
 // endResult

@@ -1,8 +1,8 @@
 // vmtc: flatten -m Top
 // Causal connectors through a wrapper block: an outside input feeds an inside input and an
 // inside output feeds an outside output (allowed, MLS 9.3); the potential equalities join the
-// chain s.y -> w.u -> w.g.u and w.g.y -> w.y -> g2.u. (The connected-sources rule is not
-// checked per set: see BUGS.md B18.)
+// chain s.y -> w.u -> w.g.u and w.g.y -> w.y -> g2.u; each connection set has one source, the
+// inside output s.y, the public outside input w.u or the inside output w.g.y.
 connector RealInput = input Real;
 connector RealOutput = output Real;
 block Src
