@@ -1,5 +1,7 @@
 #include "flat/Check.h"
 
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <unordered_map>
 #include <optional>
@@ -23,8 +25,9 @@ std::string shapeText(const Shape& shape) {
 }
 
 class TypeInference;
-void checkOperands(const Expr& e, const TypeInference& types, DiagnosticSink& sink);
+void checkOperands(const Expr& e, const TypeInference& types, const ShapeInference& shapes, DiagnosticSink& sink);
 void checkBindingTypes(const FlatModel& model, const TypeInference& types, DiagnosticSink& sink);
+void checkParameterCycles(const FlatModel& model, DiagnosticSink& sink);
 
 // The kind of value an expression has; Unknown where the flat model alone cannot tell.
 enum class Kind { Unknown, Integer, Real, Boolean, String, Enumeration };
@@ -73,6 +76,7 @@ class TypeInference {
       case ExprKind::Ref: {
         if (auto it = variables_.find(e.path[0].name); it != variables_.end()) return it->second;
         if (e.path[0].name == "time") return Kind::Real;
+        if (e.path.size() > 1) return Kind::Enumeration;  // flat variables are one dotted name; E.a is a literal
         return Kind::Unknown;  // iterators, enumeration literals
       }
       case ExprKind::Unary: return e.op == ast::Op::Not ? Kind::Boolean : of(*e.children[0]);
@@ -148,8 +152,12 @@ class TypeInference {
 
 class EquationCounter {
  public:
-  EquationCounter(const ShapeInference& shapes, const TypeInference& types, DiagnosticSink& sink)
-      : shapes_(shapes), types_(types), sink_(sink) {}
+  EquationCounter(const FlatModel& model, const ShapeInference& shapes, const TypeInference& types, DiagnosticSink& sink)
+      : shapes_(shapes), types_(types), sink_(sink) {
+    for (const Variable& v : model.variables) {
+      if (v.variability == ast::Variability::Continuous || v.variability == ast::Variability::Discrete) timeVarying_.insert(v.name);
+    }
+  }
 
   void requireBoolean(const Expr& condition, const char* what) {
     Kind kind = types_.of(condition);
@@ -159,13 +167,93 @@ class EquationCounter {
     }
   }
 
+  // `initial`: an initial equation section, where parameters with fixed = false are unknowns.
+  long long count(const std::vector<ast::Equation>& equations, bool initial) {
+    ScopedInitial scope(initial_, initial);
+    return count(equations);
+  }
+
+ private:
+  struct ScopedInitial {
+    bool& slot;
+    bool saved;
+    ScopedInitial(bool& s, bool value) : slot(s), saved(s) { slot = value; }
+    ~ScopedInitial() { slot = saved; }
+  };
+
   long long count(const std::vector<ast::Equation>& equations) {
     long long total = 0;
     for (const ast::Equation& eq : equations) total += count(eq);
     return total;
   }
 
- private:
+  // Connection equations name array elements in the flat name itself: "p.v[2]" is element 2 of "p.v".
+  bool isTimeVarying(std::string name) const {
+    while (true) {
+      if (name == "time" || timeVarying_.count(name)) return true;
+      const std::size_t open = name.rfind('[');
+      if (name.empty() || name.back() != ']' || open == std::string::npos) return false;
+      name.erase(open);
+    }
+  }
+
+  bool involvesTimeVaryingVariable(const Expr& e) const {
+    if (e.kind == ExprKind::Ref && isTimeVarying(e.path[0].name)) return true;
+    for (const auto& c : e.children) {
+      if (c && involvesTimeVaryingVariable(*c)) return true;
+    }
+    for (const auto& row : e.rows) {
+      for (const auto& c : row) {
+        if (involvesTimeVaryingVariable(*c)) return true;
+      }
+    }
+    for (const auto& a : e.namedArgs) {
+      if (involvesTimeVaryingVariable(*a.value)) return true;
+    }
+    return false;
+  }
+
+  // The left-hand sides of the equations of a when-branch, as written (MLS 8.3.5.2).
+  static void assignedNames(const std::vector<ast::Equation>& equations, std::set<std::string>& out) {
+    for (const ast::Equation& eq : equations) {
+      if (eq.kind == ast::EquationKind::Simple) {
+        if (eq.lhs->kind == ExprKind::Tuple) {
+          for (const auto& c : eq.lhs->children) {
+            if (c) out.insert(toString(c));
+          }
+        } else {
+          out.insert(toString(eq.lhs));
+        }
+      }
+      assignedNames(eq.body, out);
+      for (const auto& branch : eq.branches) assignedNames(branch.body, out);
+    }
+  }
+
+  static std::string nameList(const std::set<std::string>& names) {
+    std::string text = "{";
+    for (const std::string& name : names) text += (text.size() > 1 ? ", " : "") + name;
+    return text + "}";
+  }
+
+  void requireAssertArguments(const Expr& call) {
+    auto argument = [&](std::size_t position, const char* name) -> const Expr* {
+      if (position < call.children.size()) return call.children[position].get();
+      for (const auto& a : call.namedArgs) {
+        if (a.name == name) return a.value.get();
+      }
+      return nullptr;
+    };
+    if (const Expr* message = argument(1, "message"); message && !TypeInference::compatible(Kind::String, types_.of(*message))) {
+      sink_.error("T020", message->span, std::string("the message of assert must be a String, not ") + TypeInference::name(types_.of(*message)),
+                  "write the message as a String, e.g. \"x must be positive\" (MLS 8.3.7)");
+    }
+    if (const Expr* level = argument(2, "level"); level && !TypeInference::compatible(Kind::Enumeration, types_.of(*level))) {
+      sink_.error("T020", level->span, std::string("the level of assert must be AssertionLevel.error or AssertionLevel.warning, not ") +
+                  TypeInference::name(types_.of(*level)), "write AssertionLevel.warning or AssertionLevel.error (MLS 8.3.7)");
+    }
+  }
+
   long long count(const ast::Equation& eq) {
     switch (eq.kind) {
       case ast::EquationKind::Simple: {
@@ -176,8 +264,12 @@ class EquationCounter {
           for (const auto& c : eq.lhs->children) n += c ? product(shapes_.of(*c).value_or(Shape{})) : 0;
           return n;
         }
-        checkOperands(*eq.lhs, types_, sink_);
-        checkOperands(*eq.rhs, types_, sink_);
+        checkOperands(*eq.lhs, types_, shapes_, sink_);
+        checkOperands(*eq.rhs, types_, shapes_, sink_);
+        if (!initial_ && !involvesTimeVaryingVariable(*eq.lhs) && !involvesTimeVaryingVariable(*eq.rhs)) {
+          sink_.error("T025", eq.span, "this equation involves only parameters and constants, no variable",
+                      "a parameter gets its value from its declaration equation, or with fixed = false from an initial equation (MLS 4.5, 8.6)");
+        }
         Kind leftKind = types_.of(*eq.lhs), rightKind = types_.of(*eq.rhs);
         if (!TypeInference::compatible(leftKind, rightKind) && !TypeInference::compatible(rightKind, leftKind)) {
           sink_.error("T020", eq.span, std::string("the two sides of this equation have different types: ") +
@@ -194,7 +286,11 @@ class EquationCounter {
       }
       case ast::EquationKind::Connect: return 0;
       case ast::EquationKind::Call:
-        if (eq.call->path[0].name == "assert" && !eq.call->children.empty()) requireBoolean(*eq.call->children[0], "assert");
+        checkOperands(*eq.call, types_, shapes_, sink_);
+        if (eq.call->path[0].name == "assert") {
+          if (!eq.call->children.empty()) requireBoolean(*eq.call->children[0], "assert");
+          requireAssertArguments(*eq.call);
+        }
         return 0;
       case ast::EquationKind::For: {
         long long iterations = 1;
@@ -222,11 +318,23 @@ class EquationCounter {
         }
         return size.value_or(0);
       }
-      case ast::EquationKind::When:
+      case ast::EquationKind::When: {
+        std::optional<std::set<std::string>> firstAssigned;
+        std::optional<long long> size;
         for (const auto& branch : eq.branches) {
+          const long long n = count(branch.body);
+          if (!size) size = n;
           if (branch.condition && branch.condition->kind != ExprKind::Array) requireBoolean(*branch.condition, "a when-equation");
+          std::set<std::string> assigned;
+          assignedNames(branch.body, assigned);
+          if (firstAssigned && assigned != *firstAssigned) {
+            sink_.error("T024", branch.span, "this elsewhen branch assigns " + nameList(assigned) + " but the first branch assigns " +
+                        nameList(*firstAssigned), "every branch of a when-equation must assign the same variables (MLS 8.3.5.2)");
+          }
+          if (!firstAssigned) firstAssigned = std::move(assigned);
         }
-        return eq.branches.empty() ? 0 : count(eq.branches[0].body);
+        return size.value_or(0);
+      }
     }
     return 0;
   }
@@ -234,19 +342,81 @@ class EquationCounter {
   const ShapeInference& shapes_;
   const TypeInference& types_;
   DiagnosticSink& sink_;
+  std::set<std::string> timeVarying_;  // continuous and discrete variables
+  bool initial_ = false;
 };
 
-// Operands of arithmetic must be numeric (or String for +), of and/or/not Boolean (MLS 3.4, 3.5).
-void checkOperands(const Expr& e, const TypeInference& types, DiagnosticSink& sink) {
+const char* operatorText(ast::Op op) {
+  switch (op) {
+    case ast::Op::Add: return "+";
+    case ast::Op::Sub: return "-";
+    case ast::Op::Mul: return "*";
+    case ast::Op::Div: return "/";
+    case ast::Op::ElemAdd: return ".+";
+    case ast::Op::ElemSub: return ".-";
+    case ast::Op::ElemMul: return ".*";
+    case ast::Op::ElemDiv: return "./";
+    case ast::Op::ElemPow: return ".^";
+    default: return "";
+  }
+}
+
+// Why the operand sizes of an arithmetic operator do not fit (MLS 10.6), or "" when they do.
+std::string operandSizeProblem(ast::Op op, const Shape& a, const Shape& b) {
+  const std::string sizes = shapeText(a) + " and " + shapeText(b);
+  switch (op) {
+    case ast::Op::Add: case ast::Op::Sub:
+      if (a == b) return "";
+      if (a.empty() || b.empty())
+        return std::string("'") + operatorText(op) + "' of a scalar and an array (" + sizes + "); write '." + operatorText(op) + "' for element-wise";
+      return std::string("the operands of '") + operatorText(op) + "' have different sizes: " + sizes;
+    case ast::Op::ElemAdd: case ast::Op::ElemSub: case ast::Op::ElemMul: case ast::Op::ElemDiv: case ast::Op::ElemPow:
+      if (a.empty() || b.empty() || a == b) return "";
+      return std::string("the operands of '") + operatorText(op) + "' have different sizes: " + sizes;
+    case ast::Op::Mul: {
+      if (a.empty() || b.empty() || a.size() > 2 || b.size() > 2) return "";
+      const long long inner = a.size() == 1 ? a[0] : a[1];
+      if (inner == b[0]) return "";
+      return "the sizes of the operands of '*' do not fit a matrix product: " + sizes;
+    }
+    case ast::Op::Div:
+      return b.empty() ? "" : "'/' divides by an array (" + sizes + "); write './' for element-wise division";
+    default: return "";
+  }
+}
+
+// Built-ins whose arguments are numbers, and those whose argument is a Boolean (MLS 3.7).
+const std::set<std::string>& numericArgumentBuiltins() {
+  static const std::set<std::string> names = {"abs", "sign", "sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "atan2",
+                                              "sinh", "cosh", "tanh", "exp", "log", "log10", "floor", "ceil", "integer",
+                                              "div", "mod", "rem", "der", "delay", "semiLinear", "sample"};
+  return names;
+}
+
+// Operands of arithmetic must be numeric (or String for +), of and/or/not Boolean (MLS 3.4, 3.5);
+// array operands must have fitting sizes (MLS 10.6); built-ins take arguments of their types (MLS 3.7).
+void checkOperands(const Expr& e, const TypeInference& types, const ShapeInference& shapes, DiagnosticSink& sink) {
   for (const auto& c : e.children) {
-    if (c) checkOperands(*c, types, sink);
+    if (c) checkOperands(*c, types, shapes, sink);
   }
   for (const auto& row : e.rows) {
-    for (const auto& c : row) checkOperands(*c, types, sink);
+    for (const auto& c : row) checkOperands(*c, types, shapes, sink);
   }
-  for (const auto& a : e.namedArgs) checkOperands(*a.value, types, sink);
+  for (const auto& a : e.namedArgs) checkOperands(*a.value, types, shapes, sink);
   auto numeric = [](Kind k) { return k == Kind::Integer || k == Kind::Real || k == Kind::Unknown; };
   auto boolean = [](Kind k) { return k == Kind::Boolean || k == Kind::Unknown; };
+  if (e.kind == ExprKind::Call && e.path.size() == 1 && e.iterators.empty()) {
+    const std::string& name = e.path[0].name;
+    const bool wantsNumber = numericArgumentBuiltins().count(name) > 0, wantsBoolean = name == "edge";
+    for (const auto& argument : e.children) {
+      Kind kind = types.of(*argument);
+      if ((wantsNumber && !numeric(kind)) || (wantsBoolean && !boolean(kind))) {
+        sink.error("T026", argument->span, "'" + name + "' needs " + (wantsBoolean ? "a Boolean" : "a Real or Integer") + " argument, not " +
+                   TypeInference::name(kind), wantsBoolean ? "edge(b) is true when b changes to true; compare numbers first, e.g. edge(x > 0) (MLS 3.7.3)"
+                                                           : "pass a number (MLS 3.7)");
+      }
+    }
+  }
   if (e.kind == ExprKind::Unary && e.op == ast::Op::Not && !boolean(types.of(*e.children[0]))) {
     sink.error("T023", e.span, std::string("'not' needs a Boolean operand, not ") + TypeInference::name(types.of(*e.children[0])), "");
   }
@@ -261,6 +431,10 @@ void checkOperands(const Expr& e, const TypeInference& types, DiagnosticSink& si
     }
   }
   if (e.kind != ExprKind::Binary) return;
+  if (auto left = shapes.of(*e.children[0]), right = shapes.of(*e.children[1]); left && right) {
+    if (std::string problem = operandSizeProblem(e.op, *left, *right); !problem.empty())
+      sink.error("T027", e.span, problem, "array operators need operands of matching sizes (MLS 10.6)");
+  }
   Kind a = types.of(*e.children[0]), b = types.of(*e.children[1]);
   switch (e.op) {
     case ast::Op::And: case ast::Op::Or:
@@ -308,7 +482,7 @@ void checkBindings(const FlatModel& model, const TypeInference& types, const Sha
   for (const Variable& v : model.variables) variability[v.name] = v.variability;
   for (const Variable& v : model.variables) {
     if (!v.binding) continue;
-    checkOperands(*v.binding, types, sink);
+    checkOperands(*v.binding, types, shapes, sink);
     Span at = v.binding->span.valid() ? v.binding->span : v.span;
     if (auto shape = shapes.of(*v.binding); shape && *shape != v.dimensions) {
       sink.error("T012", at, "'" + v.name + "' has size " + shapeText(v.dimensions) + " but its declaration equation has size " + shapeText(*shape),
@@ -339,6 +513,59 @@ void checkBindings(const FlatModel& model, const TypeInference& types, const Sha
     }
   }
   checkBindingTypes(model, types, sink);
+  checkParameterCycles(model, sink);
+}
+
+void collectReferences(const Expr& e, std::vector<const Expr*>& out) {
+  if (e.kind == ExprKind::Ref) out.push_back(&e);
+  for (const auto& c : e.children) {
+    if (c) collectReferences(*c, out);
+  }
+  for (const auto& row : e.rows) {
+    for (const auto& c : row) collectReferences(*c, out);
+  }
+  for (const auto& a : e.namedArgs) collectReferences(*a.value, out);
+}
+
+// Parameter and constant bindings are evaluated in dependency order before simulation, so they
+// must not depend on themselves (I002, as for structural values). Subscripted references are left
+// out: the elements of one array may depend on each other without a cycle.
+void checkParameterCycles(const FlatModel& model, DiagnosticSink& sink) {
+  std::map<std::string, const Variable*> parameters;
+  for (const Variable& v : model.variables) {
+    if (v.binding && (v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant)) parameters[v.name] = &v;
+  }
+  std::map<std::string, std::vector<std::string>> uses;
+  for (const auto& [name, v] : parameters) {
+    std::vector<const Expr*> references;
+    collectReferences(*v->binding, references);
+    for (const Expr* ref : references) {
+      if (ref->path.size() == 1 && ref->path[0].subscripts.empty() && parameters.count(ref->path[0].name)) uses[name].push_back(ref->path[0].name);
+    }
+  }
+  enum class Mark { New, Open, Done };
+  std::map<std::string, Mark> marks;
+  std::vector<std::string> stack;
+  std::function<void(const std::string&)> visit = [&](const std::string& name) {
+    marks[name] = Mark::Open;
+    stack.push_back(name);
+    for (const std::string& next : uses[name]) {
+      if (marks[next] == Mark::Open) {
+        std::string chain;
+        for (auto it = std::find(stack.begin(), stack.end(), next); it != stack.end(); ++it) chain += *it + " -> ";
+        const Variable& start = *parameters.at(next);
+        sink.error("I002", start.binding->span.valid() ? start.binding->span : start.span,
+                   "the value of '" + next + "' depends on itself: " + chain + next, "break the cycle of declaration equations");
+      } else if (marks[next] == Mark::New) {
+        visit(next);
+      }
+    }
+    stack.pop_back();
+    marks[name] = Mark::Done;
+  };
+  for (const auto& [name, v] : parameters) {
+    if (marks[name] == Mark::New) visit(name);
+  }
 }
 
 void checkBindingTypes(const FlatModel& model, const TypeInference& types, DiagnosticSink& sink) {
@@ -422,9 +649,9 @@ ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink) {
   ShapeInference shapes(model);
   TypeInference types(model);
   checkBindings(model, types, shapes, sink);
-  EquationCounter counter(shapes, types, sink);
-  counts.equations = counter.count(model.equations);
-  counts.initialEquations = counter.count(model.initialEquations);
+  EquationCounter counter(model, shapes, types, sink);
+  counts.equations = counter.count(model.equations, false);
+  counts.initialEquations = counter.count(model.initialEquations, true);
   for (const auto& algorithm : model.algorithms) {
     std::set<std::string> assigned;
     collectAssigned(algorithm, assigned);

@@ -14,9 +14,10 @@ equation
 end ElsewhenDiffers;
 
 // Result:
-// codegen/elsewhen_differs.mo:11:12: error[S001]: this elsewhen-branch and the when-branch at line 8 assign different variables ('b' is assigned in only one of them); MLS 8.3.5.2 requires the same set
+// codegen/elsewhen_differs.mo:11:3: error[T024]: this elsewhen branch assigns {a} but the first branch assigns {a, b}
 //  11 |   elsewhen x > 2 then
-//     |            ^~~~~
+//     |   ^
+// help: every branch of a when-equation must assign the same variables (MLS 8.3.5.2)
 // 1 error found
 // exit: 1
 // endResult
