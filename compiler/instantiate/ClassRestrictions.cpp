@@ -153,7 +153,49 @@ std::string firstAcausalVariable(const Element& e, bool causal, const std::strin
   return "";
 }
 
+struct VariableCounts {
+  long long flows = 0;
+  long long potentials = 0;  // neither parameter, constant, input, output nor flow
+};
+
+void countVariable(const Element& e, bool causal, long long size, VariableCounts& counts) {
+  if (e.prefix.flow) counts.flows += size;
+  else if (!causal && !e.isParameterOrConstant()) counts.potentials += size;
+}
+
+// The scalar variables inside a connector (one array element), by kind (MLS 9.3.1).
+void countConnectorVariables(const Element& e, bool causal, VariableCounts& counts) {
+  causal = causal || e.prefix.causality != ast::Causality::None;
+  if (!e.enabled || e.decl->outer) return;
+  if (e.leaf != LeafKind::None) {
+    long long size = 1;
+    for (long long d : e.dims) size *= d;
+    countVariable(e, causal, size, counts);
+    return;
+  }
+  for (const auto& child : e.children) {
+    for (const auto& element : child->elements) countConnectorVariables(*element, causal, counts);
+  }
+}
+
 }  // namespace
+
+// MLS 9.3.1: a non-partial connector has as many flow variables as potential variables.
+void Instantiator::checkConnectorBalance(const Element& element) {
+  if (!element.connector || !element.enabled || element.decl->outer || (element.typeClass && element.typeClass->partial)) return;
+  VariableCounts counts;
+  if (element.leaf != LeafKind::None) {
+    countVariable(element, element.prefix.causality != ast::Causality::None, 1, counts);  // one element of a connector array
+  } else if (!element.children.empty()) {
+    for (const auto& e : element.children[0]->elements) countConnectorVariables(*e, element.prefix.causality != ast::Causality::None, counts);
+  }
+  if (counts.flows == counts.potentials || !reportedConnectorBalance_.insert(element.decl).second) return;
+  sink_.error("I014", element.decl->typeName.span, "connector '" + element.decl->typeName.str() + "' has " +
+              std::to_string(counts.potentials) + " potential variable" + (counts.potentials == 1 ? "" : "s") + " but " +
+              std::to_string(counts.flows) + " flow variable" + (counts.flows == 1 ? "" : "s"),
+              "a connector needs one flow variable per variable that is neither input, output, parameter, constant nor flow; "
+              "declare signals input or output (MLS 9.3.1)");
+}
 
 // MLS 4.7: every variable of a public connector of a block is input or output.
 void Instantiator::checkBlockConnector(const Element& element, const Instance& owner) {

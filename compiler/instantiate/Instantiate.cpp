@@ -738,6 +738,7 @@ void Instantiator::instantiateChildren(Instance& instance) {
     try {
       ensureInstantiated(*element, instance);
       checkBlockConnector(*element, instance);
+      checkConnectorBalance(*element);
     } catch (const UserError& e) {
       report(e);
       element->enabled = false;

@@ -108,6 +108,7 @@ class Instantiator {
   void checkInheritance(const ast::ClassDef* derived, const ast::ClassDef* base, const Span& at);
   void checkComponentClass(const Element& element, const Instance& owner, const ast::ClassDef* declared);
   void checkBlockConnector(const Element& element, const Instance& owner);
+  void checkConnectorBalance(const Element& element);
   void checkInnerMatchesOuter(const Element& outer, const ast::ClassDef* outerClass, const Element& inner);
   void collect(Instance& instance, const ast::ClassDef* cls, const ModNode& outer, int depth);
   void instantiateChildren(Instance& instance);
@@ -130,6 +131,7 @@ class Instantiator {
   std::set<std::pair<const ast::ClassDef*, const ast::ClassDef*>> reportedInheritance_;
   std::set<const ast::ComponentDecl*> checkedComponents_;
   std::set<const ast::ComponentDecl*> reportedBlockConnectors_;
+  std::set<const ast::ComponentDecl*> reportedConnectorBalance_;
   int depth_ = 0;
 };
 

@@ -2,9 +2,11 @@
 // Matched connector elements need the same primitive type (MLS 9.3): Real vs Integer.
 connector CA
   Real v;
+  flow Real i;
 end CA;
 connector CB
   Integer v;
+  flow Real i;
 end CB;
 model MA
   CA c;
@@ -20,8 +22,8 @@ equation
 end CT;
 
 // Result:
-// broken/c_element_types.mo:19:3: error[C006]: 'a.c.v' is Real but 'b.c.v' is Integer
-//  19 |   connect(a.c, b.c);
+// broken/c_element_types.mo:21:3: error[C006]: 'a.c.v' is Real but 'b.c.v' is Integer
+//  21 |   connect(a.c, b.c);
 //     |   ^~~~~~~~~~~~~~~~~
 // help: connected connector elements need the same type (MLS 9.3)
 // 1 error found

@@ -8,7 +8,7 @@ end Data;
 connector Plug
   Real v;
   flow Real i;
-  inner Real scale;
+  inner parameter Real scale = 1;
 end Plug;
 model SpecializedPrefixes
   Data d;
@@ -24,9 +24,9 @@ end SpecializedPrefixes;
 //  6 |   flow Real b;
 //    |             ^
 // help: record components have no input, output, flow, inner or outer prefix (MLS 4.7)
-// broken/i_specialized_prefixes.mo:11:14: error[I008]: component 'scale' of connector 'Plug' cannot be declared 'inner'
-//  11 |   inner Real scale;
-//     |              ^~~~~
+// broken/i_specialized_prefixes.mo:11:24: error[I008]: component 'scale' of connector 'Plug' cannot be declared 'inner'
+//  11 |   inner parameter Real scale = 1;
+//     |                        ^~~~~
 // help: connector components cannot be inner or outer (MLS 4.7)
 // 3 errors found
 // exit: 1

@@ -9,7 +9,7 @@ connector Pin
   Real v;
   flow Real i;
 protected
-  Real w;
+  parameter Real w = 1;
 end Pin;
 model SpecializedProtected
   Data d;
@@ -21,9 +21,9 @@ end SpecializedProtected;
 //  6 |   Real b;
 //    |        ^
 // help: move it to the public section (MLS 4.7)
-// broken/i_specialized_protected.mo:12:8: error[I007]: 'w' is protected, but connector 'Pin' can have public elements only
-//  12 |   Real w;
-//     |        ^
+// broken/i_specialized_protected.mo:12:18: error[I007]: 'w' is protected, but connector 'Pin' can have public elements only
+//  12 |   parameter Real w = 1;
+//     |                  ^
 // help: move it to the public section (MLS 4.7)
 // 2 errors found
 // exit: 1
