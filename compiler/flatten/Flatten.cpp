@@ -814,6 +814,7 @@ class Flattener {
     std::vector<std::vector<ConnectorLeaf>> connectors;
     bool outside = false;   // a connector of the instance holding the connect() (MLS 9.1.2)
     bool isPublic = true;   // for an outside connector: declared public
+    bool throughOuter = false;  // named through an outer component
   };
 
   // A signal source of a connection set: an inside output or a public outside input (MLS 9.3).
@@ -904,6 +905,7 @@ class Flattener {
     // A connector declared in the instance holding connect() is outside; one of a sub-component is inside.
     end.outside = first && first->connector;
     end.isPublic = !first || first->decl->visibility == ast::Visibility::Public;
+    end.throughOuter = first && first->decl->outer;
     std::vector<std::vector<ConnectorLeaf>>& sides = end.connectors;
     if (r.kind == Resolved::Kind::Structured) {
       if (!r.element || !r.element->connector)
@@ -941,6 +943,9 @@ class Flattener {
     const ConnectorEnd endB = connectorSide(*eq.rhs, env, iterators);
     const auto& a = endA.connectors;
     const auto& b = endB.connectors;
+    if (endA.throughOuter && endB.throughOuter)
+      throw UserError{"C009", eq.span, "connect(" + flat::toString(eq.lhs) + ", " + flat::toString(eq.rhs) + ") connects two connectors of outer elements",
+                      "connect at least one connector of a component of this model; the inner elements can be connected where they are declared (MLS 9.3)"};
     std::string nameA = flat::toString(eq.lhs), nameB = flat::toString(eq.rhs);
     if (a.size() != b.size()) {
       throw UserError{"C001", eq.span, "connect(" + nameA + ", " + nameB + ") joins " + std::to_string(a.size()) + " connector" +
