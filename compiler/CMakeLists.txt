@@ -18,6 +18,9 @@ add_library(vmtfrontend STATIC
   instantiate/ClassRestrictions.cpp
   flatten/Flatten.cpp
   flatten/FunctionOutputs.cpp
+  ast/Printer.cpp
+  ast/ArrayIndices.cpp
+  flat/FlatModel.cpp
   flat/Printer.cpp
   flat/Check.cpp
   flat/Shapes.cpp

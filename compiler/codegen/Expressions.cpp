@@ -4,13 +4,13 @@
 #include <set>
 
 #include "codegen/Builtins.h"
-#include "flat/Printer.h"
+#include "ast/Printer.h"
 
 namespace vmt::codegen {
 
 std::string literal(double v) {
   if (v != v) return "std::numeric_limits<double>::quiet_NaN()";
-  std::string text = flat::formatReal(v);
+  std::string text = ast::formatReal(v);
   if (text == "inf") return "std::numeric_limits<double>::infinity()";
   if (text == "-inf") return "(-std::numeric_limits<double>::infinity())";
   return v < 0 ? "(" + text + ")" : text;

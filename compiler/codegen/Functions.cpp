@@ -4,8 +4,7 @@
 #include <filesystem>
 
 #include "codegen/Builtins.h"
-#include "flat/Printer.h"
-#include "flatten/FunctionOutputs.h"
+#include "ast/Printer.h"
 #include "symbolic/ExpressionGraph.h"
 
 namespace vmt::codegen {
@@ -16,7 +15,7 @@ using ast::Expr;
 using ast::ExprKind;
 
 std::string number(double v) {
-  std::string text = flat::formatReal(v);
+  std::string text = ast::formatReal(v);
   return v < 0 ? "(" + text + ")" : text;
 }
 
@@ -344,7 +343,7 @@ std::string FunctionWriter::expression(const Expr& e, const Scope& scope) {
     }
     default: break;
   }
-  throw UnsupportedFunction{"the expression " + flat::toString(e) + " in function '" + scope.function->name + "'"};
+  throw UnsupportedFunction{"the expression " + ast::toString(e) + " in function '" + scope.function->name + "'"};
 }
 
 // (a, , b) := g(x): every output first into a temporary (flatten/FunctionOutputs made one
@@ -352,16 +351,16 @@ std::string FunctionWriter::expression(const Expr& e, const Scope& scope) {
 void FunctionWriter::tupleAssignment(const ast::Statement& s, const Scope& scope, const std::string& indent, std::string& out) {
   const Expr& rhs = *s.rhs;
   if (rhs.kind != ExprKind::Call || rhs.path.size() != 1 || !functions_.count(rhs.path[0].name))
-    throw UnsupportedFunction{"the assignment to " + flat::toString(*s.lhs) + " in function '" + scope.function->name + "'"};
+    throw UnsupportedFunction{"the assignment to " + ast::toString(*s.lhs) + " in function '" + scope.function->name + "'"};
   std::string assignments;
   out += indent + "{\n";
   for (std::size_t k = 0; k < s.lhs->children.size(); ++k) {
     const ast::ExprPtr& target = s.lhs->children[k];
     if (!target) continue;
     if (target->kind != ExprKind::Ref || target->path.size() != 1 || !target->path[0].subscripts.empty() || !scope.names.count(target->path[0].name))
-      throw UnsupportedFunction{"the assignment to " + flat::toString(*s.lhs) + " in function '" + scope.function->name + "'"};
+      throw UnsupportedFunction{"the assignment to " + ast::toString(*s.lhs) + " in function '" + scope.function->name + "'"};
     auto output = std::make_shared<Expr>(rhs);
-    output->path[0].name = flatten::outputFunctionName(rhs.path[0].name, k + 1);
+    output->path[0].name = flat::outputFunctionName(rhs.path[0].name, k + 1);
     out += indent + "  const double output" + std::to_string(k + 1) + " = " + expression(*output, scope) + ";\n";
     assignments += indent + "  " + scope.names.at(target->path[0].name) + " = output" + std::to_string(k + 1) + ";\n";
   }
@@ -378,7 +377,7 @@ void FunctionWriter::statements(const std::vector<ast::Statement>& list, const S
         }
         if (s.lhs->kind != ExprKind::Ref || s.lhs->path.size() != 1 || !s.lhs->path[0].subscripts.empty() ||
             !scope.names.count(s.lhs->path[0].name))
-          throw UnsupportedFunction{"the assignment to " + flat::toString(*s.lhs) + " in function '" + scope.function->name + "'"};
+          throw UnsupportedFunction{"the assignment to " + ast::toString(*s.lhs) + " in function '" + scope.function->name + "'"};
         out += indent + scope.names.at(s.lhs->path[0].name) + " = " + expression(*s.rhs, scope) + ";\n";
         break;
       }

@@ -6,15 +6,14 @@
 #include <unordered_map>
 #include <optional>
 
-#include "flat/Printer.h"
-#include "flatten/FunctionOutputs.h"
+#include "ast/Printer.h"
 #include "flat/Shapes.h"
 
 namespace vmt::dae {
 
 using ast::Expr;
 using ast::ExprKind;
-using flat::forEachIndex;
+using ast::forEachIndex;
 using flat::Shape;
 using symbolic::Builtin;
 using symbolic::Op;
@@ -85,7 +84,7 @@ class Lowerer {
     for (const flat::Variable& v : model_.variables) {
       bool unknown = !scalarsOf(v).parameter;
       if (!v.binding || !unknown) continue;
-      const std::string text = v.name + " = " + flat::toString(v.binding);
+      const std::string text = v.name + " = " + ast::toString(v.binding);
       std::uint32_t scalar = scalarsOf(v).first;
       forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
         NodeId lhs = dae_.graph.variable(scalar++);
@@ -123,7 +122,7 @@ class Lowerer {
       bool known = isParameter(v) || v.causality == ast::Causality::Input || isExternalObject(v);
       std::size_t& count = known ? parameterCount : variableCount;
       scalars_.push_back({known, static_cast<std::uint32_t>(isExternalObject(v) ? 0 : count)});
-      if (!isExternalObject(v)) count += static_cast<std::size_t>(flat::product(v.dimensions));
+      if (!isExternalObject(v)) count += static_cast<std::size_t>(ast::product(v.dimensions));
     }
     for (const flat::Variable& v : model_.variables) {
       if (!isExternalObject(v)) continue;
@@ -173,7 +172,7 @@ class Lowerer {
   void externalObject(const flat::Variable& v) {
     ExternalObject& object = dae_.externalObjects[static_cast<std::size_t>(dae_.parameters[scalarsOf(v).first].externalObject)];
     const Expr* call = v.binding.get();
-    if (!call || call->kind != ExprKind::Call || flat::toString(call->path) != v.typeName || !call->namedArgs.empty())
+    if (!call || call->kind != ExprKind::Call || ast::toString(call->path) != v.typeName || !call->namedArgs.empty())
       throw LowerError{call ? call->span : v.span, "not supported: the external object '" + v.name + "' needs a binding '" + v.typeName +
                        "(...)' with positional arguments (a call of its constructor)"};
     const flat::Function& constructor = objectTypes_.at(v.typeName)->constructor;
@@ -183,14 +182,14 @@ class Lowerer {
       if (i < constructor.inputs.size() && constructor.inputs[i].typeName == "String") {
         auto text = stringValue(argument);
         if (!text)
-          throw LowerError{argument.span, "not supported: the String argument '" + flat::toString(argument) +
+          throw LowerError{argument.span, "not supported: the String argument '" + ast::toString(argument) +
                            "' of an external object constructor (only a String literal, or a String parameter bound to one)"};
         lowered.isString = true;
         lowered.text = *text;
       } else if (shapeOf(argument).empty()) {
         lowered.value = at(argument, {});
       } else {
-        throw LowerError{argument.span, "not supported: the array argument '" + flat::toString(argument) + "' of an external object constructor"};
+        throw LowerError{argument.span, "not supported: the array argument '" + ast::toString(argument) + "' of an external object constructor"};
       }
       object.arguments.push_back(std::move(lowered));
     }
@@ -311,7 +310,7 @@ class Lowerer {
         break;
       default: break;
     }
-    throw LowerError{e.span, "not supported: a subscript whose value is not known before simulation (" + flat::toString(e) + ")"};
+    throw LowerError{e.span, "not supported: a subscript whose value is not known before simulation (" + ast::toString(e) + ")"};
   }
 
   // What a reference names, looked up once per expression node: for-loops lower the same node
@@ -324,7 +323,7 @@ class Lowerer {
   const Referent& referent(const Expr& e) {
     if (auto known = referents_.find(&e); known != referents_.end()) return known->second;
     Referent r;
-    std::string full = flat::toString(e.path);
+    std::string full = ast::toString(e.path);
     if (auto literal = enumLiterals_.find(full); literal != enumLiterals_.end()) {
       r.literal = literal->second;
     } else {
@@ -357,7 +356,7 @@ class Lowerer {
           throw LowerError{part.subscripts[k]->span, "subscript " + std::to_string(i) + " of '" + part.name + "' is out of bounds 1.." +
                            std::to_string(v.dimensions[k])};
       } else {
-        if (free >= index.size()) throw LowerError{e.span, "'" + flat::toString(e.path) + "' is an array where a scalar is expected"};
+        if (free >= index.size()) throw LowerError{e.span, "'" + ast::toString(e.path) + "' is an array where a scalar is expected"};
         i = index[free++];
       }
       offset = offset * static_cast<std::uint32_t>(v.dimensions[k]) + static_cast<std::uint32_t>(i - 1);
@@ -374,7 +373,7 @@ class Lowerer {
 
   const Shape& shapeOf(const Expr& e) {
     const auto& shape = shapeIfKnown(e);
-    if (!shape) throw LowerError{e.span, "not supported: the size of '" + flat::toString(e) + "' is not known before simulation"};
+    if (!shape) throw LowerError{e.span, "not supported: the size of '" + ast::toString(e) + "' is not known before simulation"};
     return *shape;
   }
 
@@ -430,7 +429,7 @@ class Lowerer {
       case ExprKind::Call: return call(e, index);
       default: break;
     }
-    throw LowerError{e.span, "not supported in equations: " + flat::toString(e)};
+    throw LowerError{e.span, "not supported in equations: " + ast::toString(e)};
   }
 
   NodeId binary(const Expr& e, const std::vector<long long>& index) {
@@ -473,7 +472,7 @@ class Lowerer {
       case ast::Op::Pow: case ast::Op::ElemPow: return g.pow(x, y);
       default: break;
     }
-    throw LowerError{e.span, "not supported in equations: " + flat::toString(e)};
+    throw LowerError{e.span, "not supported in equations: " + ast::toString(e)};
   }
 
   NodeId call(const Expr& e, const std::vector<long long>& index) {
@@ -484,7 +483,7 @@ class Lowerer {
       return *e.children[i];
     };
     if (!e.namedArgs.empty() || !e.iterators.empty())
-      throw LowerError{e.span, "not supported in equations: named arguments or reductions in " + flat::toString(e)};
+      throw LowerError{e.span, "not supported in equations: named arguments or reductions in " + ast::toString(e)};
     if (name == "der") return g.timeDerivative(at(arg(0), index));
     if (name == "sum" || name == "product") {
       const Shape& s = shapeOf(arg(0));
@@ -532,7 +531,7 @@ class Lowerer {
   // The source text of a simple equation, written once however often a for-loop repeats it.
   const std::string& equationText(const ast::Equation& eq) {
     if (auto known = equationTexts_.find(&eq); known != equationTexts_.end()) return known->second;
-    return equationTexts_.emplace(&eq, flat::toString(eq.lhs) + " = " + flat::toString(eq.rhs)).first->second;
+    return equationTexts_.emplace(&eq, ast::toString(eq.lhs) + " = " + ast::toString(eq.rhs)).first->second;
   }
 
   void equations(const std::vector<ast::Equation>& list, std::vector<Equation>& out, bool inWhen) {
@@ -550,7 +549,7 @@ class Lowerer {
       if (!target) continue;
       if (!shapeOf(*target).empty()) throw LowerError{target->span, "not supported: an array output of a function call"};
       auto output = std::make_shared<Expr>(rhs);
-      output->path[0].name = flatten::outputFunctionName(rhs.path[0].name, k + 1);
+      output->path[0].name = flat::outputFunctionName(rhs.path[0].name, k + 1);
       out.push_back({dae_.graph.sub(at(*target, {}), at(*output, {})), eq.span, inWhen, text});
     }
   }
@@ -615,8 +614,8 @@ class Lowerer {
       if (named.name == "message") message = named.value.get();
       if (named.name == "level") level = named.value.get();
     }
-    if (message) assertion.message = message->kind == ExprKind::String ? message->text : flat::toString(*message);
-    if (level) assertion.warning = flat::toString(*level) == "AssertionLevel.warning";
+    if (message) assertion.message = message->kind == ExprKind::String ? message->text : ast::toString(*message);
+    if (level) assertion.warning = ast::toString(*level) == "AssertionLevel.warning";
     dae_.assertions.push_back(std::move(assertion));
   }
 
@@ -669,13 +668,13 @@ class Lowerer {
   // the variable its structural row determines.
   void whenAssignment(const ast::Equation& body, std::vector<Equation>& rows, WhenBranch& branch) {
     if (body.kind != ast::EquationKind::Simple || body.lhs->kind != ExprKind::Ref) {
-      branch.unsupported.push_back(flat::toString(body.lhs) + " = " + flat::toString(body.rhs));
+      branch.unsupported.push_back(ast::toString(body.lhs) + " = " + ast::toString(body.rhs));
       return;
     }
     std::size_t row = 0;
     forEachIndex(shapeOf(*body.lhs), [&](const std::vector<long long>& index) {
       const symbolic::Node& target = dae_.graph.node(reference(*body.lhs, index));
-      if (target.op != Op::Variable) throw LowerError{body.lhs->span, "a when-equation assigns '" + flat::toString(*body.lhs) + "', which is not a variable"};
+      if (target.op != Op::Variable) throw LowerError{body.lhs->span, "a when-equation assigns '" + ast::toString(*body.lhs) + "', which is not a variable"};
       branch.assignments.emplace_back(target.index, at(*body.rhs, index));
       if (row < rows.size()) rows[row].assigned = static_cast<int>(target.index);
       ++row;
@@ -688,14 +687,14 @@ class Lowerer {
     if (name == "reinit" && call.children.size() == 2) {
       const symbolic::Node& target = dae_.graph.node(at(*call.children[0], {}));
       if (target.op != Op::Variable || target.order != 0)
-        throw LowerError{call.children[0]->span, "reinit needs a continuous variable as its first argument, not '" + flat::toString(*call.children[0]) + "'"};
+        throw LowerError{call.children[0]->span, "reinit needs a continuous variable as its first argument, not '" + ast::toString(*call.children[0]) + "'"};
       branch.reinits.emplace_back(target.index, at(*call.children[1], {}));
     } else if (name == "terminate") {
       branch.terminates = true;
       if (!call.children.empty())
-        branch.terminateMessage = call.children[0]->kind == ExprKind::String ? call.children[0]->text : flat::toString(*call.children[0]);
+        branch.terminateMessage = call.children[0]->kind == ExprKind::String ? call.children[0]->text : ast::toString(*call.children[0]);
     } else {
-      branch.unsupported.push_back(flat::toString(call));
+      branch.unsupported.push_back(ast::toString(call));
     }
   }
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "flat/Printer.h"
+#include "ast/Printer.h"
 #include "symbolic/ExpressionGraph.h"
 
 namespace vmt::differentiate {
@@ -26,7 +26,7 @@ ExprPtr literal(double value, const Span& span) {
   auto e = std::make_shared<Expr>();
   e->kind = ExprKind::Real;
   e->realValue = value;
-  e->text = flat::formatReal(value);
+  e->text = ast::formatReal(value);
   e->span = span;
   return e;
 }
@@ -164,7 +164,7 @@ class BodyDifferentiator {
       }
       default: break;
     }
-    throw NotDifferentiable{"it contains " + flat::toString(e)};
+    throw NotDifferentiable{"it contains " + ast::toString(e)};
   }
 
   // The callee in this graph, with its derivative (if it has one) registered.
@@ -247,7 +247,7 @@ class BodyDifferentiator {
       switch (s.kind) {
         case ast::StatementKind::Assign: {
           if (s.lhs->kind != ExprKind::Ref || s.lhs->path.size() != 1 || !s.lhs->path[0].subscripts.empty() || !index_.count(s.lhs->path[0].name))
-            throw NotDifferentiable{"it assigns to " + flat::toString(*s.lhs)};
+            throw NotDifferentiable{"it assigns to " + ast::toString(*s.lhs)};
           const std::uint32_t v = index_.at(s.lhs->path[0].name);
           if (real_[v]) {
             ast::Statement d = s;

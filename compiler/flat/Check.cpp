@@ -7,13 +7,14 @@
 #include <optional>
 #include <set>
 
-#include "flat/Printer.h"
+#include "ast/Printer.h"
 #include "flat/Shapes.h"
 
 namespace vmt::flat {
 
 using ast::Expr;
 using ast::ExprKind;
+using ast::product;
 
 namespace {
 

@@ -69,6 +69,11 @@ struct Function {
   Span span;
 };
 
+// After flattening a function has one output: output k > 1 of a Modelica function f (MLS 12.4.3)
+// is the function of this name (flatten/FunctionOutputs), so that (a, b) = f(x) lowers to
+// a = f(x), b = f$output2(x).
+std::string outputFunctionName(const std::string& function, std::size_t k);
+
 // A class extending ExternalObject: an opaque handle made by constructor, freed by destructor.
 struct ExternalObjectType {
   std::string name;

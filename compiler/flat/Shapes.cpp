@@ -173,22 +173,4 @@ std::optional<Shape> ShapeInference::call(const Expr& e) const {
   return std::nullopt;
 }
 
-void forEachIndex(const Shape& shape, const std::function<void(const std::vector<long long>&)>& f) {
-  long long total = product(shape);
-  std::vector<long long> index(shape.size(), 1);
-  for (long long n = 0; n < total; ++n) {
-    f(index);
-    for (std::size_t k = shape.size(); k-- > 0;) {
-      if (++index[k] <= shape[k]) break;
-      index[k] = 1;
-    }
-  }
-}
-
-long long product(const Shape& shape) {
-  long long n = 1;
-  for (long long d : shape) n *= d;
-  return n;
-}
-
 }  // namespace vmt::flat

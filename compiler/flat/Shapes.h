@@ -13,11 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "ast/ArrayIndices.h"
 #include "flat/FlatModel.h"
 
 namespace vmt::flat {
 
-using Shape = std::vector<long long>;
+using Shape = ast::Dimensions;
 
 class ShapeInference {
  public:
@@ -32,10 +33,5 @@ class ShapeInference {
   std::unordered_map<std::string, Shape> dims_;
   std::unordered_map<std::string, Shape> outputs_;
 };
-
-long long product(const Shape& shape);
-
-// Calls f for every index tuple (1-based) of `shape` in row-major order.
-void forEachIndex(const Shape& shape, const std::function<void(const std::vector<long long>&)>& f);
 
 }  // namespace vmt::flat

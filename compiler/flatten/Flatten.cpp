@@ -6,7 +6,7 @@
 #include <numeric>
 #include <set>
 
-#include "flat/Printer.h"
+#include "ast/Printer.h"
 
 namespace vmt::flatten {
 
@@ -393,12 +393,12 @@ class Flattener {
       case Resolved::Kind::Iterator: return std::make_shared<Expr>(e);
       case Resolved::Kind::Time: return flatRef("time", {}, e.span);
       case Resolved::Kind::Structured:
-        throw UserError{"T011", e.span, "'" + flat::toString(e.path) + "' is a component of class '" +
+        throw UserError{"T011", e.span, "'" + ast::toString(e.path) + "' is a component of class '" +
                         in_.classPath(r.instances.empty() ? nullptr : r.instances[0]->cls) + "', not a value",
-                        "use one of its variables, e.g. " + flat::toString(e.path) + "." +
+                        "use one of its variables, e.g. " + ast::toString(e.path) + "." +
                             (r.instances.empty() || r.instances[0]->elements.empty() ? "x" : r.instances[0]->elements[0]->name)};
       case Resolved::Kind::Class:
-        throw UserError{"T011", e.span, "'" + flat::toString(e.path) + "' is a class, not a value", ""};
+        throw UserError{"T011", e.span, "'" + ast::toString(e.path) + "' is a class, not a value", ""};
     }
     VMT_INTERNAL_ERROR("unknown resolution");
   }
@@ -790,7 +790,7 @@ class Flattener {
     Resolved r = in_.resolve(target, env, iterators);
     if (r.kind != Resolved::Kind::Variable || !r.element) return;
     const Element& e = *r.element;
-    const std::string name = flat::toString(target.path);
+    const std::string name = ast::toString(target.path);
     if (function_ && e.prefix.causality == ast::Causality::Input && e.decl->visibility == ast::Visibility::Public)
       throw UserError{"F017", target.span, "'" + name + "' is an input of function '" + in_.classPath(function_) + "' and cannot be assigned",
                       "inputs are read-only (MLS 12.2); assign a protected copy instead"};
@@ -848,8 +848,8 @@ class Flattener {
     y = findSet(y);
     if (x == y) return;
     if (setSource_[x] && setSource_[y]) {
-      throw UserError{"C003", connectEquation.span, "connect(" + flat::toString(connectEquation.lhs) + ", " +
-                      flat::toString(connectEquation.rhs) + ") joins two sources of one signal: " + *setSource_[x] + " and " +
+      throw UserError{"C003", connectEquation.span, "connect(" + ast::toString(connectEquation.lhs) + ", " +
+                      ast::toString(connectEquation.rhs) + ") joins two sources of one signal: " + *setSource_[x] + " and " +
                       *setSource_[y], "a connection set has at most one source, an inside output or a public outside input (MLS 9.3)"};
     }
     std::size_t root = std::min(x, y), other = std::max(x, y);
@@ -909,7 +909,7 @@ class Flattener {
     std::vector<std::vector<ConnectorLeaf>>& sides = end.connectors;
     if (r.kind == Resolved::Kind::Structured) {
       if (!r.element || !r.element->connector)
-        throw UserError{"C004", ref.span, "'" + flat::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
+        throw UserError{"C004", ref.span, "'" + ast::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
       for (Instance* instance : r.instances) {
         std::vector<ConnectorLeaf> leaves;
         leavesOf(*instance, "", r.element->prefix.causality, leaves);
@@ -919,7 +919,7 @@ class Flattener {
     }
     if (r.kind == Resolved::Kind::Variable) {
       if (!r.element->connector)
-        throw UserError{"C004", ref.span, "'" + flat::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
+        throw UserError{"C004", ref.span, "'" + ast::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
       std::vector<ConnectorLeaf> leaves;
       if (r.subscripts.empty()) {
         leafElements(*r.element, r.flatName, "", r.element->prefix.causality, leaves);
@@ -935,7 +935,7 @@ class Flattener {
       for (auto& leaf : leaves) sides.push_back({leaf});
       return end;
     }
-    throw UserError{"C004", ref.span, "'" + flat::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
+    throw UserError{"C004", ref.span, "'" + ast::toString(ref.path) + "' is not a connector", "connect() takes two connectors (MLS 9.1)"};
   }
 
   void connect(const ast::Equation& eq, const Env& env, const IteratorScope& iterators) {
@@ -944,9 +944,9 @@ class Flattener {
     const auto& a = endA.connectors;
     const auto& b = endB.connectors;
     if (endA.throughOuter && endB.throughOuter)
-      throw UserError{"C009", eq.span, "connect(" + flat::toString(eq.lhs) + ", " + flat::toString(eq.rhs) + ") connects two connectors of outer elements",
+      throw UserError{"C009", eq.span, "connect(" + ast::toString(eq.lhs) + ", " + ast::toString(eq.rhs) + ") connects two connectors of outer elements",
                       "connect at least one connector of a component of this model; the inner elements can be connected where they are declared (MLS 9.3)"};
-    std::string nameA = flat::toString(eq.lhs), nameB = flat::toString(eq.rhs);
+    std::string nameA = ast::toString(eq.lhs), nameB = ast::toString(eq.rhs);
     if (a.size() != b.size()) {
       throw UserError{"C001", eq.span, "connect(" + nameA + ", " + nameB + ") joins " + std::to_string(a.size()) + " connector" +
                       (a.size() == 1 ? "" : "s") + " with " + std::to_string(b.size()), "connect arrays of the same size"};

@@ -3,10 +3,6 @@
 
 namespace vmt::flatten {
 
-std::string outputFunctionName(const std::string& function, std::size_t k) {
-  return k == 1 ? function : function + "$output" + std::to_string(k);
-}
-
 void splitFunctionOutputs(flat::FlatModel& model) {
   const std::size_t count = model.functions.size();
   for (std::size_t i = 0; i < count; ++i) {
@@ -14,7 +10,7 @@ void splitFunctionOutputs(flat::FlatModel& model) {
     const flat::Function original = model.functions[i];
     for (std::size_t k = 0; k < original.outputs.size(); ++k) {
       flat::Function single = original;
-      single.name = outputFunctionName(original.name, k + 1);
+      single.name = flat::outputFunctionName(original.name, k + 1);
       single.outputs = {original.outputs[k]};
       for (std::size_t j = 0; j < original.outputs.size(); ++j) {
         if (j == k) continue;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "flat/Printer.h"
+#include "ast/Printer.h"
 
 namespace vmt::instantiate {
 
@@ -54,7 +54,7 @@ std::vector<long long> Value::dimensions() const {
   return dims;
 }
 
-std::string describe(const Value& value) { return flat::toString(toExpr(value, {})); }
+std::string describe(const Value& value) { return ast::toString(toExpr(value, {})); }
 
 ast::ExprPtr toExpr(const Value& value, const Span& span) {
   auto e = std::make_shared<Expr>();
@@ -341,7 +341,7 @@ Value Evaluator::evaluateRef(const Expr& ref) {
   base.path.back().subscripts.clear();
   Value value = evaluateRef_(base);
   std::vector<long long> dims = value.dimensions();
-  if (last.subscripts.size() > dims.size()) fail(ref, "too many subscripts for " + flat::toString(base.path));
+  if (last.subscripts.size() > dims.size()) fail(ref, "too many subscripts for " + ast::toString(base.path));
 
   // Select along each subscripted dimension in turn.
   std::function<Value(const Value&, std::size_t)> select = [&](const Value& v, std::size_t level) -> Value {
@@ -450,7 +450,7 @@ Value Evaluator::iterate(const Expr& e, std::size_t iterator, const std::functio
 }
 
 Value Evaluator::evaluateCall(const Expr& call) {
-  if (call.path.size() != 1) fail(call, "function '" + flat::toString(call.path) + "' cannot be evaluated at compile time");
+  if (call.path.size() != 1) fail(call, "function '" + ast::toString(call.path) + "' cannot be evaluated at compile time");
   const std::string& name = call.path[0].name;
   auto arg = [&](std::size_t i) -> const Expr& {
     if (i >= call.children.size()) fail(call, "'" + name + "' needs more arguments");
@@ -584,7 +584,7 @@ Value Evaluator::evaluateCall(const Expr& call) {
     Value v = value(0);
     if (v.kind == Value::Kind::Integer) return Value::ofString(std::to_string(v.integer));
     if (v.kind == Value::Kind::Boolean) return Value::ofString(v.boolean ? "true" : "false");
-    if (v.kind == Value::Kind::Real) return Value::ofString(flat::formatReal(v.real));
+    if (v.kind == Value::Kind::Real) return Value::ofString(ast::formatReal(v.real));
     return Value::ofString(v.text);
   }
   if (name == "noEvent" || name == "smooth") return value(name == "smooth" ? 1 : 0);

@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <functional>
 
-#include "flat/Printer.h"
-#include "flat/Shapes.h"
+#include "ast/Printer.h"
+#include "ast/ArrayIndices.h"
 
 namespace vmt::instantiate {
 
 using ast::ClassDef;
 using ast::Expr;
 using ast::ExprKind;
-using flat::forEachIndex;
+using ast::forEachIndex;
 
 namespace {
 
@@ -1090,7 +1090,7 @@ void Instantiator::walkRest(Resolved& r, const Expr& ref, std::size_t from, cons
       }
       continue;
     }
-    throw UserError{"N001", ref.span, "'" + flat::toString(std::vector<ast::RefPart>(ref.path.begin(), ref.path.begin() + static_cast<long>(i))) +
+    throw UserError{"N001", ref.span, "'" + ast::toString(std::vector<ast::RefPart>(ref.path.begin(), ref.path.begin() + static_cast<long>(i))) +
                     "' has no element '" + part.name + "'", ""};
   }
 }
@@ -1202,7 +1202,7 @@ Value Instantiator::evaluate(const Expr& expr, const Env& env, const IteratorSco
             throw UserError{"T007", ref.span, "'time' has no value before simulation",
                             "structural values may use only parameters and constants"};
           default:
-            throw UserError{"T008", ref.span, "'" + flat::toString(ref.path) + "' is not a value", ""};
+            throw UserError{"T008", ref.span, "'" + ast::toString(ref.path) + "' is not a value", ""};
         }
       },
       [&](const Expr& ref) -> std::optional<std::vector<long long>> {

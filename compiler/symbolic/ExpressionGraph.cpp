@@ -6,7 +6,7 @@
 #include <cmath>
 #include <map>
 
-#include "flat/Printer.h"
+#include "ast/Printer.h"
 
 namespace vmt::symbolic {
 
@@ -610,7 +610,7 @@ std::string ExpressionGraph::toString(NodeId id, const std::function<std::string
   // a + (if c then 1 else (0 - b)).
   auto term = [&](NodeId a) { return nodes_[a].op == Op::If ? "(" + s(a) + ")" : s(a); };
   switch (n.op) {
-    case Op::Constant: return flat::formatReal(n.value);
+    case Op::Constant: return ast::formatReal(n.value);
     case Op::Variable: return variableName(n.index, n.order);
     case Op::Parameter: return parameterName(n.index);
     case Op::Time: return "time";

@@ -9,7 +9,7 @@
 
 #include "machining/CuttingProcess.h"
 #include "machining/DexelMesher.h"
-#include "solver/ExternalError.h"
+#include "external/ExternalFunctions.h"
 
 namespace {
 

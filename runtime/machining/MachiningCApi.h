@@ -18,7 +18,7 @@
  *   vmt_machining_write_stl        the machined part as a binary STL file
  *
  * Bad arguments (a null handle, a component out of range, an invalid tool, box or resolution, a
- * file that cannot be written) end the simulation through vmt_external_error (solver/ExternalError.h)
+ * file that cannot be written) end the simulation through vmt_external_error (external/ExternalFunctions.h)
  * with a message naming the function; nothing crashes and nothing returns a made-up value.
  * Calls are deterministic. Not thread-safe per handle. */
 #ifndef VMT_MACHINING_C_API_H

@@ -1,4 +1,5 @@
-// Errors raised by external functions (MLS 12.9): the runtime's counterpart of ModelicaError.
+// Errors raised by external functions (MLS 12.9): the runtime's side of vmt_external_error
+// (external/ExternalFunctions.h, the counterpart of ModelicaError).
 //
 // An external function that cannot go on (a bad argument, a file that cannot be read) calls
 // vmt_external_error(message), which does not return: it throws ExternalFunctionError, and the run
@@ -14,19 +15,9 @@
 // instance per thread).
 #pragma once
 
-#ifdef __cplusplus
 #include <stdexcept>
 
-extern "C" {
-#endif
-
-#ifdef __cplusplus
-[[noreturn]]
-#endif
-void vmt_external_error(const char* message);
-
-#ifdef __cplusplus
-}
+#include "external/ExternalFunctions.h"
 
 namespace vmt::runtime {
 
@@ -42,4 +33,3 @@ int holdCallbackError();
 void rethrowHeldCallbackError();
 
 }  // namespace vmt::runtime
-#endif

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "differentiate/FunctionDerivatives.h"
-#include "flat/Printer.h"
+#include "ast/Printer.h"
 #include "flatten/Flatten.h"
 #include "instantiate/Instantiate.h"
 #include "load/Loader.h"
@@ -66,14 +66,14 @@ double evaluate(const ast::Expr& e, const std::map<std::string, double>& values)
       break;
     default: break;
   }
-  throw std::runtime_error("cannot evaluate " + flat::toString(e));
+  throw std::runtime_error("cannot evaluate " + ast::toString(e));
 }
 
 // The assignments' targets, in order.
 std::vector<std::string> targets(const flat::Function& f) {
   std::vector<std::string> out;
   for (const auto& algorithm : f.algorithms) {
-    for (const auto& s : algorithm) out.push_back(flat::toString(*s.lhs));
+    for (const auto& s : algorithm) out.push_back(ast::toString(*s.lhs));
   }
   return out;
 }
