@@ -10,6 +10,7 @@ add_flex_bison_dependency(ModelicaLexer ModelicaParser)
 
 add_library(vmtfrontend STATIC
   diagnostics/Diagnostics.cpp
+  diagnostics/Codes.cpp
   ast/Ast.cpp
   parser/ParseDriver.cpp
   load/Loader.cpp

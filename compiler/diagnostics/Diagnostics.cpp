@@ -1,5 +1,7 @@
 #include "diagnostics/Diagnostics.h"
 
+#include "diagnostics/Codes.h"
+
 #include <algorithm>
 #include <ostream>
 #include <sstream>
@@ -30,6 +32,7 @@ std::string_view SourceManager::lineText(std::int32_t fileId, std::int32_t line)
 }
 
 void DiagnosticSink::report(Diagnostic diagnostic) {
+  if (findDiagnosticCode(diagnostic.code) == nullptr) VMT_INTERNAL_ERROR("diagnostic code '" + diagnostic.code + "' is not in diagnostics/Codes.cpp");
   if (diagnostic.severity == Severity::Error) ++errorCount_;
   diagnostics_.push_back(std::move(diagnostic));
 }

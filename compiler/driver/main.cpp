@@ -273,7 +273,7 @@ int runSimulate(const Options& options) {
   argv.push_back(nullptr);
   std::cout.flush();
   execv(exe.c_str(), argv.data());
-  std::cerr << "vmtc: error[D023]: cannot run " << exe << '\n';
+  std::cerr << "vmtc: error[D024]: cannot run " << exe << '\n';
   return 1;
 }
 

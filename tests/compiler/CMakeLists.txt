@@ -5,6 +5,9 @@ add_executable(compiler_tests
   matching_test.cpp
   parser_test.cpp
   differentiate_test.cpp
+  diagnostic_codes_test.cpp
 )
 target_link_libraries(compiler_tests PRIVATE vmtfrontend GTest::gtest_main)
+# diagnostic_codes_test reads the compiler's sources and docs/language.md.
+target_compile_definitions(compiler_tests PRIVATE VMT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(compiler_tests)

@@ -20,7 +20,7 @@ TEST(Diagnostics, FormatsLocationSourceLineCaretAndHelp) {
 
 TEST(Diagnostics, WarningsDoNotCountAsErrors) {
   DiagnosticSink sink;
-  sink.warning("W001", {}, "careful");
+  sink.warning("S020", {}, "careful");
   EXPECT_FALSE(sink.hasErrors());
   EXPECT_EQ(sink.diagnostics().size(), 1u);
 }
