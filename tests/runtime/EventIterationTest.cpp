@@ -9,19 +9,30 @@
 namespace vmt::runtime::test {
 namespace {
 
+// What a model with events only needs besides its events: no parameters, no outputs, a residual
+// the tests never call.
+class EventsOnly : public Model {
+ public:
+  Experiment experiment() const override { return {}; }
+  std::size_t parameterCount() const override { return 0; }
+  const ParameterInfo* parameterInfo() const override { return nullptr; }
+  void parameters(ModelData&, const bool*) const override {}
+  int residual(ModelData&, double, const double*, const double*, double*) const override { return 0; }
+  const char* equationSource(std::size_t) const override { return name(); }
+  std::size_t outputCount() const override { return 0; }
+  const OutputInfo* outputInfo() const override { return nullptr; }
+  void outputs(ModelData&, double, const double*, const double*, double*) const override {}
+};
+
 // No unknowns of its own beyond a ball height y[0] and velocity y[1] given by the test:
 //   when h < 0 then n = pre(n) + 1; reinit(v, -0.5 * pre(v)); end when;     (clause 0)
 //   when initial() then started = 1; end when;                              (clause 1)
 //   when n >= 2 then stopped = 1; elsewhen n >= 1 then warned = 1; end when; (clause 2; the
 //   relations n >= 2, n >= 1 are of discrete values, so not held)
 // discretes: n, started, stopped, warned.
-class Bounces final : public Model {
+class Bounces final : public EventsOnly {
  public:
   const char* name() const override { return "Bounces"; }
-  Experiment experiment() const override { return {}; }
-  std::size_t parameterCount() const override { return 0; }
-  const ParameterInfo* parameterInfo() const override { return nullptr; }
-  void parameters(ModelData&, const bool*) const override {}
   ModelDataSizes dataSizes() const override {
     ModelDataSizes sizes;
     sizes.discretes = 4;
@@ -32,11 +43,6 @@ class Bounces final : public Model {
   std::size_t size() const override { return 2; }
   void differentialIds(double* id) const override { id[0] = id[1] = 1; }
   void startValues(const ModelData&, double* y, double* yp) const override { y[0] = y[1] = yp[0] = yp[1] = 0; }
-  int residual(ModelData&, double, const double*, const double*, double*) const override { return 0; }
-  const char* equationSource(std::size_t) const override { return "Bounces.mo"; }
-  std::size_t outputCount() const override { return 0; }
-  const OutputInfo* outputInfo() const override { return nullptr; }
-  void outputs(ModelData&, double, const double*, const double*, double*) const override {}
 
   void zeroCrossings(ModelData&, double, const double* y, const double*, double* g) const override { g[0] = y[0] - 0.0; }
   const Relation* relations() const override {
@@ -70,11 +76,16 @@ class Bounces final : public Model {
   }
 };
 
-TEST(EventIteration, InitialEventFiresOnlyConditionsWithInitial) {
+// One instance of Bounces, its discrete variables at their start values.
+class BouncesEvents : public ::testing::Test {
+ protected:
   const Bounces model;
-  ModelData data(model.dataSizes());
-  EventIteration events(model);
-  events.start(data);
+  ModelData data{model.dataSizes()};
+  EventIteration events{model};
+  void SetUp() override { events.start(data); }
+};
+
+TEST_F(BouncesEvents, InitialEventFiresOnlyConditionsWithInitial) {
   double y[2] = {-1, 0}, yp[2] = {0, 0};  // h < 0 already at the start: not a crossing
   const EventOutcome outcome = events.iterate(data, 0, y, yp, nullptr, EventKind::Initial);
   EXPECT_TRUE(outcome.converged);
@@ -85,11 +96,7 @@ TEST(EventIteration, InitialEventFiresOnlyConditionsWithInitial) {
   EXPECT_EQ(data.conditions[0], 1.0);
 }
 
-TEST(EventIteration, CrossingFiresOnceAndReinitializes) {
-  const Bounces model;
-  ModelData data(model.dataSizes());
-  EventIteration events(model);
-  events.start(data);
+TEST_F(BouncesEvents, CrossingFiresOnceAndReinitializes) {
   double y[2] = {1, -2}, yp[2] = {0, 0};
   events.iterate(data, 0, y, yp, nullptr, EventKind::Initial);
   events.finish(data, 0, y, yp);
@@ -107,11 +114,7 @@ TEST(EventIteration, CrossingFiresOnceAndReinitializes) {
   EXPECT_EQ(data.discretes[2], 0.0);
 }
 
-TEST(EventIteration, FirstRisingBranchOfAClauseFires) {
-  const Bounces model;
-  ModelData data(model.dataSizes());
-  EventIteration events(model);
-  events.start(data);
+TEST_F(BouncesEvents, FirstRisingBranchOfAClauseFires) {
   double y[2] = {1, 0}, yp[2] = {0, 0};
   events.iterate(data, 0, y, yp, nullptr, EventKind::Initial);
   // Both n >= 2 and n >= 1 rise at once: only the when branch fires (MLS 8.3.5: the first true).
@@ -123,13 +126,9 @@ TEST(EventIteration, FirstRisingBranchOfAClauseFires) {
 
 // when mod(n, 2) == 0 then n = pre(n) + 1; end when;  when mod(n, 2) == 1 then n = pre(n) + 1;
 // end when: every iteration makes the other condition rise, so the iteration never settles.
-class Oscillating final : public Model {
+class Oscillating final : public EventsOnly {
  public:
   const char* name() const override { return "Oscillating"; }
-  Experiment experiment() const override { return {}; }
-  std::size_t parameterCount() const override { return 0; }
-  const ParameterInfo* parameterInfo() const override { return nullptr; }
-  void parameters(ModelData&, const bool*) const override {}
   ModelDataSizes dataSizes() const override {
     ModelDataSizes sizes;
     sizes.discretes = 1;
@@ -139,11 +138,6 @@ class Oscillating final : public Model {
   std::size_t size() const override { return 0; }
   void differentialIds(double*) const override {}
   void startValues(const ModelData&, double*, double*) const override {}
-  int residual(ModelData&, double, const double*, const double*, double*) const override { return 0; }
-  const char* equationSource(std::size_t) const override { return "Oscillating.mo"; }
-  std::size_t outputCount() const override { return 0; }
-  const OutputInfo* outputInfo() const override { return nullptr; }
-  void outputs(ModelData&, double, const double*, const double*, double*) const override {}
   std::size_t whenClauseCount() const override { return 2; }
   const WhenConditionInfo* whenConditions() const override {
     static constexpr WhenConditionInfo kConditions[] = {{0, 0, false}, {1, 0, false}};
