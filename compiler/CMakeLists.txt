@@ -44,6 +44,7 @@ add_library(vmtfrontend STATIC
   codegen/StateSets.cpp
   codegen/Layout.cpp
   codegen/Functions.cpp
+  codegen/ArrayFunctions.cpp
   codegen/LoopRolling.cpp
   ${BISON_ModelicaParser_OUTPUTS}
   ${FLEX_ModelicaLexer_OUTPUTS}

@@ -83,6 +83,8 @@ std::string Generator::call(const Node& n, const std::vector<std::string>& c) co
   if (n.index >= symbolic::BuiltinCount) {
     try {
       const std::string& name = d_.graph.functionName(n.index);
+      if (auto specialization = d_.specializations.find(name); specialization != d_.specializations.end())
+        return functions_.callSpecialization(name, specialization->second, c);
       checkArguments(functions_.function(name), n);
       return functions_.call(name, c);
     } catch (const UnsupportedFunction& u) {

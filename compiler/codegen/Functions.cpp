@@ -31,12 +31,6 @@ bool mentions(const Expr& e, const std::string& name) {
 
 }  // namespace
 
-// The names visible in a function body and their C++ spelling.
-struct FunctionWriter::Scope {
-  const flat::Function* function = nullptr;
-  std::map<std::string, std::string> names;
-};
-
 FunctionWriter::FunctionWriter(const flat::FlatModel& model) : packageDirectories_(model.packageDirectories) {
   for (const auto& f : model.functions) functions_.emplace(f.name, &f);
   for (const auto& object : model.externalObjects) {
@@ -139,6 +133,17 @@ void FunctionWriter::define(const flat::Function& f) {
     throw UnsupportedFunction{"the function '" + f.name + "' (only functions with one scalar output are generated)"};
   Scope scope{&f, {}};
   const std::string parameters = inputParameters(f, scope);
+  if (std::any_of(f.locals.begin(), f.locals.end(), [](const flat::Variable& v) { return !scalar(v); })) {
+    // Scalar in and out, arrays inside: the array core, called with the scalar inputs.
+    const std::string coreName = core(f, std::vector<Shape>(f.inputs.size()));
+    std::string arguments;
+    for (const auto& input : f.inputs) arguments += "v_" + input.name + ", ";
+    const std::string signature = "double " + identifier(f.name) + "(" + parameters + ")";
+    declarations_.push_back(signature + ";  // " + f.name);
+    definitions_.push_back(signature + " {\n  double result = 0.0;\n  " + coreName + "(" + arguments + "&result);\n  return result;\n}\n");
+    return;
+  }
+  scope.returnStatement = "return v_" + f.outputs[0].name + ";";
   std::string body;
   for (const auto* list : {&f.outputs, &f.locals}) {
     for (const auto& v : *list) {
@@ -295,9 +300,9 @@ std::string FunctionWriter::expression(const Expr& e, const Scope& scope) {
     case ExprKind::Integer: return number(static_cast<double>(e.intValue));
     case ExprKind::Boolean: return e.boolValue ? "1.0" : "0.0";
     case ExprKind::Ref: {
-      if (e.path.size() == 1 && e.path[0].subscripts.empty()) {
-        if (auto it = scope.names.find(e.path[0].name); it != scope.names.end()) return it->second;
-      }
+      if (e.path.size() != 1 || !scope.names.count(e.path[0].name)) break;
+      if (scope.shapes.count(e.path[0].name)) return element(e, scope);
+      if (e.path[0].subscripts.empty()) return scope.names.at(e.path[0].name);
       break;
     }
     case ExprKind::Unary: {
@@ -307,6 +312,9 @@ std::string FunctionWriter::expression(const Expr& e, const Scope& scope) {
       return x;
     }
     case ExprKind::Binary: {
+      if (e.op == ast::Op::Mul && shapeOf(*e.children[0], scope).value_or(Shape{}).size() == 1 &&
+          shapeOf(*e.children[1], scope).value_or(Shape{}).size() == 1)
+        return element(e, scope);  // the scalar product of two vectors
       const std::string a = expression(*e.children[0], scope), b = expression(*e.children[1], scope);
       switch (e.op) {
         case ast::Op::Add: case ast::Op::ElemAdd: return "(" + a + " + " + b + ")";
@@ -333,7 +341,11 @@ std::string FunctionWriter::expression(const Expr& e, const Scope& scope) {
       return text;
     }
     case ExprKind::Call: {
-      if (!e.namedArgs.empty() || !e.iterators.empty()) break;
+      if (!e.namedArgs.empty()) break;
+      if (!e.iterators.empty() || std::any_of(e.children.begin(), e.children.end(), [&](const ast::ExprPtr& c) {
+            return !shapeOf(*c, scope).value_or(Shape{}).empty();
+          }))
+        return element(e, scope);  // reductions, size(), calls with array arguments
       std::vector<std::string> arguments;
       for (const auto& c : e.children) arguments.push_back(expression(*c, scope));
       const std::string& name = e.path[0].name;
@@ -375,10 +387,18 @@ void FunctionWriter::statements(const std::vector<ast::Statement>& list, const S
           tupleAssignment(s, scope, indent, out);
           break;
         }
+        if (s.lhs->kind == ExprKind::Ref && s.lhs->path.size() == 1 && scope.shapes.count(s.lhs->path[0].name)) {
+          arrayAssignment(s, scope, indent, out);
+          break;
+        }
         if (s.lhs->kind != ExprKind::Ref || s.lhs->path.size() != 1 || !s.lhs->path[0].subscripts.empty() ||
             !scope.names.count(s.lhs->path[0].name))
           throw UnsupportedFunction{"the assignment to " + ast::toString(*s.lhs) + " in function '" + scope.function->name + "'"};
-        out += indent + scope.names.at(s.lhs->path[0].name) + " = " + expression(*s.rhs, scope) + ";\n";
+        std::string prelude;
+        Scope statement = scope;
+        statement.prelude = &prelude;
+        const std::string value = expression(*s.rhs, statement);
+        out += prelude + indent + scope.names.at(s.lhs->path[0].name) + " = " + value + ";\n";
         break;
       }
       case ast::StatementKind::If: {
@@ -414,7 +434,7 @@ void FunctionWriter::statements(const std::vector<ast::Statement>& list, const S
         statements(s.branches[0].body, scope, indent + "  ", out);
         out += indent + "}\n";
         break;
-      case ast::StatementKind::Return: out += indent + "return v_" + scope.function->outputs[0].name + ";\n"; break;
+      case ast::StatementKind::Return: out += indent + scope.returnStatement + "\n"; break;
       case ast::StatementKind::Break: out += indent + "break;\n"; break;
       default:
         throw UnsupportedFunction{"this statement in function '" + scope.function->name + "' (" +

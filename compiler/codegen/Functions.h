@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "dae/Dae.h"
 #include "flat/FlatModel.h"
 
 namespace vmt::codegen {
@@ -35,6 +36,10 @@ class FunctionWriter {
   // The C++ call of Modelica function `name` with the given argument texts; generates the function
   // (and those it calls) on first use.
   std::string call(const std::string& name, const std::vector<std::string>& arguments);
+  // The call of a specialization (dae/Dae.h: array arguments or an element of an array result)
+  // named `name`, with the arguments' elements as `arguments`.
+  std::string callSpecialization(const std::string& name, const dae::FunctionSpecialization& specialization,
+                                 const std::vector<std::string>& arguments);
 
   bool empty() const { return definitions_.empty(); }
   // Declarations first (so that functions may call each other in any order), then definitions.
@@ -48,7 +53,16 @@ class FunctionWriter {
   bool isExternalObject(const flat::Variable& v) const { return objectTypes_.count(v.typeName) != 0; }
 
  private:
-  struct Scope;
+  using Shape = std::vector<long long>;
+  // The names visible in a function body, their C++ spelling, and the dimensions of the arrays
+  // among them (stored row-major in a C++ array of doubles).
+  struct Scope {
+    const flat::Function* function = nullptr;
+    std::map<std::string, std::string> names;
+    std::map<std::string, Shape> shapes;
+    std::string returnStatement;  // what `return` does
+    std::string* prelude = nullptr;  // statements the current statement needs first (array temporaries)
+  };
   std::string cppType(const flat::Variable& v) const;
   std::string identifier(const std::string& name) const;
   std::string inputParameters(const flat::Function& f, Scope& scope) const;
@@ -61,6 +75,15 @@ class FunctionWriter {
   // The external declaration's and the function's annotations: a LibraryDirectory in either
   // replaces the default directory.
   void libraries(const flat::Function& f, std::initializer_list<ast::ModificationPtr> annotations);
+  // Arrays (ArrayFunctions.cpp): the core of a function for given input shapes, writing every
+  // element of its output through a pointer; the expressions and assignments of array values.
+  std::string core(const flat::Function& f, const std::vector<Shape>& inputShapes);
+  std::optional<Shape> shapeOf(const ast::Expr& e, const Scope& scope);
+  std::vector<std::string> elements(const ast::Expr& e, const Scope& scope);
+  std::string element(const ast::Expr& e, const Scope& scope);
+  std::string arrayCall(const ast::Expr& e, const Scope& scope);
+  void arrayAssignment(const ast::Statement& s, const Scope& scope, const std::string& indent, std::string& out);
+  std::string temporary();
   std::string directoryOfUri(const std::string& uri) const;
   void addLinkFlag(const std::string& flag);
 
@@ -72,6 +95,8 @@ class FunctionWriter {
   std::set<std::pair<std::string, std::size_t>> wrappers_;  // (function, arity) wrappers generated
   std::vector<std::string> declarations_, definitions_;
   std::vector<std::string> linkFlags_;
+  std::map<std::string, std::string> cores_;  // core name -> generated (or being generated)
+  std::size_t temporaries_ = 0;
   const std::map<std::string, std::string>& packageDirectories_;
 };
 

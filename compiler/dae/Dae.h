@@ -9,6 +9,7 @@
 #pragma once
 
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,16 @@ struct Assertion {
   Span span;
 };
 
+// A function called with array arguments or for an element of its array result: in the scalar
+// DAE a function of its arguments' elements (row-major, input after input) returning one scalar,
+// the output's element `element` (row-major offset; -1 for a scalar output), for these shapes of
+// its inputs. Code generation writes one C++ function per specialization.
+struct FunctionSpecialization {
+  std::string function;                      // the flat function
+  std::vector<std::vector<long long>> inputShapes;
+  long long element = -1;
+};
+
 struct Dae {
   std::string name;
   symbolic::ExpressionGraph graph;
@@ -112,6 +123,8 @@ struct Dae {
   std::vector<Equation> initialEquations;
   std::vector<WhenClause> whenClauses;
   std::vector<Assertion> assertions;
+  // By the name the expression graph calls it (see specializationName in dae/Lower.cpp).
+  std::map<std::string, FunctionSpecialization> specializations;
 
   std::string variableName(std::uint32_t index, std::uint32_t order) const;
   std::string toString(NodeId id) const;

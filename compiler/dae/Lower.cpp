@@ -55,6 +55,7 @@ class Lowerer {
  public:
   Lowerer(const flat::FlatModel& model, Dae& dae) : model_(model), dae_(dae), shapes_(model) {
     for (std::size_t i = 0; i < model.variables.size(); ++i) flatVariables_[model.variables[i].name] = i;
+    for (const flat::Function& f : model.functions) flatFunctions_[f.name] = &f;
     for (const flat::ExternalObjectType& object : model.externalObjects) objectTypes_.emplace(object.name, &object);
     for (const flat::EnumerationType& e : model.enumerations) {
       for (std::size_t k = 0; k < e.literals.size(); ++k) enumLiterals_[e.name + "." + e.literals[k].name] = static_cast<long long>(k + 1);
@@ -514,6 +515,8 @@ class Lowerer {
     if (name == "Integer") return at(arg(0), index);
     if (name == "initial" || name == "terminal") return g.call(symbolic::builtinByName(name), {});
     std::uint32_t builtin = symbolic::builtinByName(name);
+    if (auto function = flatFunctions_.find(name); builtin == symbolic::BuiltinCount && function != flatFunctions_.end())
+      return userCall(e, *function->second, index);
     std::vector<NodeId> args;
     bool elementWise = builtin != symbolic::BuiltinCount && builtin != Builtin::Sample && builtin != Builtin::Delay;
     for (const auto& a : e.children) {
@@ -524,6 +527,47 @@ class Lowerer {
     }
     if (builtin != symbolic::BuiltinCount) return g.call(builtin, std::move(args));
     return g.call(g.userFunction(name), std::move(args));
+  }
+
+  // A call of a user function: with scalar arguments and result as it is; otherwise a call of its
+  // specialization for these argument shapes and this element of the result, with the arguments'
+  // elements as arguments (dae::FunctionSpecialization).
+  NodeId userCall(const Expr& e, const flat::Function& f, const std::vector<long long>& index) {
+    auto& g = dae_.graph;
+    std::vector<Shape> shapes;
+    bool arrays = !index.empty();
+    for (const auto& a : e.children) {
+      shapes.push_back(shapeOf(*a));
+      arrays = arrays || !shapes.back().empty();
+    }
+    std::vector<NodeId> args;
+    for (std::size_t i = 0; i < e.children.size(); ++i)
+      forEachIndex(shapes[i], [&](const std::vector<long long>& element) { args.push_back(at(*e.children[i], element)); });
+    if (!arrays) return g.call(g.userFunction(f.name), std::move(args));
+    const flat::FunctionShapes sizes(f, shapes);
+    if (!sizes.valid())
+      throw LowerError{e.span, "the sizes of the arguments of '" + f.name + "' do not fit the dimensions of its inputs"};
+    FunctionSpecialization specialization{f.name, shapes, -1};
+    std::string name = f.name + "<";
+    for (std::size_t i = 0; i < shapes.size(); ++i) name += (i ? ";" : "") + shapeText(shapes[i]);
+    name += ">";
+    if (!index.empty()) {
+      const auto output = f.outputs.empty() ? std::nullopt : sizes.of(f.outputs[0]);
+      if (!output || output->size() != index.size())
+        throw LowerError{e.span, "not supported: the size of the result of '" + f.name + "' is not known before simulation"};
+      long long offset = 0;
+      for (std::size_t k = 0; k < index.size(); ++k) offset = offset * (*output)[k] + index[k] - 1;
+      specialization.element = offset;
+      name += "[" + std::to_string(offset + 1) + "]";
+    }
+    dae_.specializations.emplace(name, std::move(specialization));
+    return g.call(g.userFunction(name), std::move(args));
+  }
+
+  static std::string shapeText(const Shape& shape) {
+    std::string text = "[";
+    for (std::size_t k = 0; k < shape.size(); ++k) text += (k ? "," : "") + std::to_string(shape[k]);
+    return text + "]";
   }
 
   // ---- equations ------------------------------------------------------------------------------
@@ -725,6 +769,7 @@ class Lowerer {
   Dae& dae_;
   flat::ShapeInference shapes_;
   std::unordered_map<std::string, std::size_t> flatVariables_;  // name -> index in model_.variables
+  std::unordered_map<std::string, const flat::Function*> flatFunctions_;
   std::vector<Scalars> scalars_;                                  // per flat variable
   std::unordered_map<const Expr*, Referent> referents_;
   std::unordered_map<const Expr*, std::optional<Shape>> shapeMemo_;

@@ -10,18 +10,7 @@ using ast::ExprKind;
 ShapeInference::ShapeInference(const FlatModel& model) {
   for (const Variable& v : model.variables) dims_[v.name] = v.dimensions;
   for (const Function& f : model.functions) {
-    if (f.outputs.empty()) continue;
-    const Variable& out = f.outputs[0];
-    if (out.dimensionExpressions.empty()) outputs_[f.name] = Shape{};
-    bool literal = true;
-    Shape shape;
-    for (const auto& d : out.dimensionExpressions) {
-      if (d->kind != ExprKind::Integer)
-        literal = false;
-      else
-        shape.push_back(d->intValue);
-    }
-    if (literal) outputs_[f.name] = shape;
+    if (!f.outputs.empty()) functions_[f.name] = &f;
   }
 }
 
@@ -169,8 +158,82 @@ std::optional<Shape> ShapeInference::call(const Expr& e) const {
     if (e.children[0]->kind != ExprKind::Integer) return std::nullopt;
     return Shape{e.children[0]->intValue, e.children[0]->intValue};
   }
-  if (auto it = outputs_.find(name); it != outputs_.end()) return it->second;
+  if (auto it = functions_.find(name); it != functions_.end()) {
+    std::vector<Shape> arguments;
+    for (const auto& c : e.children) {
+      auto shape = of(*c);
+      if (!shape) return std::nullopt;
+      arguments.push_back(*shape);
+    }
+    const FunctionShapes shapes(*it->second, arguments);
+    return shapes.valid() ? shapes.of(it->second->outputs[0]) : std::nullopt;
+  }
   return std::nullopt;
+}
+
+FunctionShapes::FunctionShapes(const Function& function, const std::vector<Shape>& argumentShapes) : function_(function) {
+  // Inputs in order; an input without argument has its default binding, of its declared size.
+  for (std::size_t i = 0; i < function.inputs.size(); ++i) {
+    const Variable& input = function.inputs[i];
+    std::optional<Shape> declared = of(input);
+    if (i < argumentShapes.size()) {
+      const Shape& argument = argumentShapes[i];
+      bool fits = input.dimensionExpressions.size() == argument.size();
+      for (std::size_t k = 0; fits && k < argument.size(); ++k) {
+        const ast::Expr& d = *input.dimensionExpressions[k];
+        if (d.kind == ExprKind::Colon) continue;
+        auto size = dimension(d);
+        fits = size && *size == argument[k];
+      }
+      if (!fits) valid_ = false;
+      inputs_[input.name] = argument;
+    } else if (declared) {
+      inputs_[input.name] = *declared;
+    } else {
+      valid_ = false;
+    }
+  }
+}
+
+std::optional<Shape> FunctionShapes::of(const Variable& variable) const {
+  if (auto input = inputs_.find(variable.name); input != inputs_.end()) return input->second;
+  if (variable.dimensionExpressions.empty()) return variable.dimensions;
+  Shape shape;
+  for (const auto& d : variable.dimensionExpressions) {
+    auto size = dimension(*d);
+    if (!size || *size < 0) return std::nullopt;
+    shape.push_back(*size);
+  }
+  return shape;
+}
+
+std::optional<long long> FunctionShapes::dimension(const ast::Expr& d) const {
+  switch (d.kind) {
+    case ExprKind::Integer: return d.intValue;
+    case ExprKind::Binary: {
+      auto a = dimension(*d.children[0]), b = dimension(*d.children[1]);
+      if (!a || !b) return std::nullopt;
+      if (d.op == ast::Op::Add) return *a + *b;
+      if (d.op == ast::Op::Sub) return *a - *b;
+      if (d.op == ast::Op::Mul) return *a * *b;
+      return std::nullopt;
+    }
+    case ExprKind::Call: {
+      const std::string& name = d.path[0].name;
+      if (name == "div" && d.children.size() == 2) {
+        auto a = dimension(*d.children[0]), b = dimension(*d.children[1]);
+        if (!a || !b || *b == 0) return std::nullopt;
+        return *a / *b;
+      }
+      if (name != "size" || d.children.size() != 2 || d.children[0]->kind != ExprKind::Ref || d.children[0]->path.size() != 1)
+        return std::nullopt;
+      auto input = inputs_.find(d.children[0]->path[0].name);
+      auto k = dimension(*d.children[1]);
+      if (input == inputs_.end() || !k || *k < 1 || *k > static_cast<long long>(input->second.size())) return std::nullopt;
+      return input->second[static_cast<std::size_t>(*k - 1)];
+    }
+    default: return std::nullopt;
+  }
 }
 
 }  // namespace vmt::flat

@@ -31,7 +31,25 @@ class ShapeInference {
   std::optional<Shape> call(const ast::Expr& e) const;
 
   std::unordered_map<std::string, Shape> dims_;
-  std::unordered_map<std::string, Shape> outputs_;
+  std::unordered_map<std::string, const Function*> functions_;  // those with an output
+};
+
+// The dimensions of a function's variables at one call (MLS 12.4.5): an input's `:` takes the size
+// of its argument, the other dimensions are Integer expressions of literals and size(input, k)
+// with + - * and div. nullopt where a dimension is none of these or an argument does not fit.
+class FunctionShapes {
+ public:
+  FunctionShapes(const Function& function, const std::vector<Shape>& argumentShapes);
+  // Whether every input has a shape and every argument fits its input's declared dimensions.
+  bool valid() const { return valid_; }
+  std::optional<Shape> of(const Variable& variable) const;
+
+ private:
+  std::optional<long long> dimension(const ast::Expr& d) const;
+
+  const Function& function_;
+  std::map<std::string, Shape> inputs_;
+  bool valid_ = true;
 };
 
 }  // namespace vmt::flat

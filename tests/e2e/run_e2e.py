@@ -333,6 +333,42 @@ def sweep(vmtc, tmp):
     return len(rows)
 
 
+def array_functions(vmtc, tmp):
+    # Reference: closed forms. x' = -x from x(0) = (1, 1): x_i = exp(-t); norm2(x) = sqrt(2) exp(-t);
+    # rotate(t, x) = (cos t x1 - sin t x2, sin t x1 + cos t x2); scaled(2, x) = 2 x.
+    rows = simulate(vmtc, "ArrayFunctions", os.path.join(tmp, "array_functions.csv"), "--tolerance", "1e-9")
+    for r in rows:
+        t, x = r["time"], math.exp(-r["time"])
+        check(f"x[1]({t})", r["x[1]"], x, 1e-7)
+        check(f"r({t})", r["r"], math.sqrt(2) * x, 1e-7)
+        check(f"y[1]({t})", r["y[1]"], (math.cos(t) - math.sin(t)) * x, 1e-7)
+        check(f"y[2]({t})", r["y[2]"], (math.sin(t) + math.cos(t)) * x, 1e-7)
+        check(f"z[2]({t})", r["z[2]"], 2 * x, 1e-7)
+    return len(rows)
+
+
+def rigid_body_euler(vmtc, tmp):
+    # Reference: scipy's solve_ivp (Radau, rtol 1e-11) of Euler's equations of a free rigid body,
+    # J_i w_i' = (J_j - J_k) w_j w_k for (i, j, k) cyclic, written here component by component,
+    # independently of the model's array functions (J w, cross, a loop over J[i, i]); and the
+    # kinetic energy T = w . J w / 2, an invariant of the motion: T(0) = (2 + 0.03 + 1) / 2.
+    import numpy as np
+    from scipy.integrate import solve_ivp
+    J = np.array([2.0, 3.0, 4.0])
+
+    def rate(t, w):
+        return [(J[1] - J[2]) * w[1] * w[2] / J[0], (J[2] - J[0]) * w[2] * w[0] / J[1], (J[0] - J[1]) * w[0] * w[1] / J[2]]
+
+    rows = simulate(vmtc, "RigidBodyEuler", os.path.join(tmp, "euler.csv"), "--stop-time", "10", "--tolerance", "1e-10")
+    times = [r["time"] for r in rows]
+    reference = solve_ivp(rate, (0, 10), [1, 0.1, 0.5], method="Radau", t_eval=times, rtol=1e-11, atol=1e-13)
+    for k, r in enumerate(rows):
+        for i in range(3):
+            check(f"w[{i + 1}]({r['time']})", r[f"w[{i + 1}]"], reference.y[i][k], 1e-6)
+        check(f"T({r['time']})", r["T"], 1.515, 1e-7)
+    return len(rows)
+
+
 def check_bouncing_ball(rows, h0):
     # Reference: free fall between impacts, h(t) = v_k (t - t_k) - g/2 (t - t_k)^2 after impact k at
     # t_k with rebound speed v_k = e^k sqrt(2 g h0); t_1 = sqrt(2 h0 / g), t_(k+1) = t_k + 2 v_k / g.
@@ -747,6 +783,7 @@ def machining_slot(vmtc, tmp):
 
 
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "pendulum_crossings": pendulum_crossings, "function_bodies": function_bodies, "linked_library": linked_library, "multiple_outputs": multiple_outputs, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move, "sweep": sweep,
+         "array_functions": array_functions, "rigid_body_euler": rigid_body_euler,
          "bouncing_ball": bouncing_ball, "start_override": start_override, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
