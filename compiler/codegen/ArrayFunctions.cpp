@@ -30,47 +30,11 @@ std::string shapeSuffix(const std::vector<std::vector<long long>>& shapes) {
   return text;
 }
 
-// Integer values the shapes need: literals, size(x, k) of known arrays, + - * and div.
-std::optional<long long> constantInteger(const Expr& e, const std::map<std::string, std::vector<long long>>& shapes) {
-  switch (e.kind) {
-    case ExprKind::Integer: return e.intValue;
-    case ExprKind::Unary: {
-      auto x = constantInteger(*e.children[0], shapes);
-      if (!x || e.op != ast::Op::Neg) return x;
-      return -*x;
-    }
-    case ExprKind::Binary: {
-      auto a = constantInteger(*e.children[0], shapes), b = constantInteger(*e.children[1], shapes);
-      if (!a || !b) return std::nullopt;
-      if (e.op == ast::Op::Add) return *a + *b;
-      if (e.op == ast::Op::Sub) return *a - *b;
-      if (e.op == ast::Op::Mul) return *a * *b;
-      return std::nullopt;
-    }
-    case ExprKind::Call: {
-      const std::string& name = e.path[0].name;
-      if (name == "div" && e.children.size() == 2) {
-        auto a = constantInteger(*e.children[0], shapes), b = constantInteger(*e.children[1], shapes);
-        if (!a || !b || *b == 0) return std::nullopt;
-        return *a / *b;
-      }
-      if (name == "size" && e.children.size() == 2 && e.children[0]->kind == ExprKind::Ref && e.children[0]->path.size() == 1) {
-        auto shape = shapes.find(e.children[0]->path[0].name);
-        auto k = constantInteger(*e.children[1], shapes);
-        if (shape == shapes.end() || !k || *k < 1 || *k > static_cast<long long>(shape->second.size())) return std::nullopt;
-        return shape->second[static_cast<std::size_t>(*k - 1)];
-      }
-      return std::nullopt;
-    }
-    default: return std::nullopt;
-  }
-}
-
 // The values of a range a:b or a:s:b with constant bounds.
 std::optional<std::vector<long long>> rangeValues(const Expr& range, const std::map<std::string, std::vector<long long>>& shapes) {
   if (range.kind != ExprKind::Range) return std::nullopt;
-  auto start = constantInteger(*range.children.front(), shapes), stop = constantInteger(*range.children.back(), shapes);
-  auto step = range.children.size() == 3 ? constantInteger(*range.children[1], shapes) : std::optional<long long>(1);
+  auto start = flat::integerValue(*range.children.front(), shapes), stop = flat::integerValue(*range.children.back(), shapes);
+  auto step = range.children.size() == 3 ? flat::integerValue(*range.children[1], shapes) : std::optional<long long>(1);
   if (!start || !stop || !step || *step == 0) return std::nullopt;
   std::vector<long long> values;
   for (long long v = *start; *step > 0 ? v <= *stop : v >= *stop; v += *step) values.push_back(v);
@@ -265,7 +229,7 @@ std::optional<FunctionWriter::Shape> FunctionWriter::shapeOf(const Expr& e, cons
       if (name == "zeros" || name == "ones" || name == "fill" || name == "identity") {
         Shape shape;
         for (std::size_t i = name == "fill" ? 1 : 0; i < e.children.size(); ++i) {
-          auto n = constantInteger(*e.children[i], scope.shapes);
+          auto n = flat::integerValue(*e.children[i], scope.shapes);
           if (!n) return std::nullopt;
           shape.push_back(*n);
         }
@@ -491,7 +455,7 @@ std::string FunctionWriter::element(const Expr& e, const Scope& scope) {
   } else if (!e.iterators.empty() || e.children.empty()) {
     throw unsupported();
   } else if (name == "size" || name == "ndims") {
-    if (auto n = name == "size" ? constantInteger(e, scope.shapes) : std::optional<long long>(shapeOf(*e.children[0], scope).value_or(Shape{}).size()))
+    if (auto n = name == "size" ? flat::integerValue(e, scope.shapes) : std::optional<long long>(shapeOf(*e.children[0], scope).value_or(Shape{}).size()))
       return std::to_string(*n) + ".0";
     throw unsupported();
   } else {

@@ -207,30 +207,37 @@ std::optional<Shape> FunctionShapes::of(const Variable& variable) const {
   return shape;
 }
 
-std::optional<long long> FunctionShapes::dimension(const ast::Expr& d) const {
-  switch (d.kind) {
-    case ExprKind::Integer: return d.intValue;
+std::optional<long long> FunctionShapes::dimension(const ast::Expr& d) const { return integerValue(d, inputs_); }
+
+std::optional<long long> integerValue(const ast::Expr& e, const std::map<std::string, Shape>& arrays) {
+  switch (e.kind) {
+    case ExprKind::Integer: return e.intValue;
+    case ExprKind::Unary: {
+      auto x = integerValue(*e.children[0], arrays);
+      if (!x || e.op != ast::Op::Neg) return x;
+      return -*x;
+    }
     case ExprKind::Binary: {
-      auto a = dimension(*d.children[0]), b = dimension(*d.children[1]);
+      auto a = integerValue(*e.children[0], arrays), b = integerValue(*e.children[1], arrays);
       if (!a || !b) return std::nullopt;
-      if (d.op == ast::Op::Add) return *a + *b;
-      if (d.op == ast::Op::Sub) return *a - *b;
-      if (d.op == ast::Op::Mul) return *a * *b;
+      if (e.op == ast::Op::Add) return *a + *b;
+      if (e.op == ast::Op::Sub) return *a - *b;
+      if (e.op == ast::Op::Mul) return *a * *b;
       return std::nullopt;
     }
     case ExprKind::Call: {
-      const std::string& name = d.path[0].name;
-      if (name == "div" && d.children.size() == 2) {
-        auto a = dimension(*d.children[0]), b = dimension(*d.children[1]);
+      const std::string& name = e.path[0].name;
+      if (name == "div" && e.children.size() == 2) {
+        auto a = integerValue(*e.children[0], arrays), b = integerValue(*e.children[1], arrays);
         if (!a || !b || *b == 0) return std::nullopt;
         return *a / *b;
       }
-      if (name != "size" || d.children.size() != 2 || d.children[0]->kind != ExprKind::Ref || d.children[0]->path.size() != 1)
+      if (name != "size" || e.children.size() != 2 || e.children[0]->kind != ExprKind::Ref || e.children[0]->path.size() != 1)
         return std::nullopt;
-      auto input = inputs_.find(d.children[0]->path[0].name);
-      auto k = dimension(*d.children[1]);
-      if (input == inputs_.end() || !k || *k < 1 || *k > static_cast<long long>(input->second.size())) return std::nullopt;
-      return input->second[static_cast<std::size_t>(*k - 1)];
+      auto array = arrays.find(e.children[0]->path[0].name);
+      auto k = integerValue(*e.children[1], arrays);
+      if (array == arrays.end() || !k || *k < 1 || *k > static_cast<long long>(array->second.size())) return std::nullopt;
+      return array->second[static_cast<std::size_t>(*k - 1)];
     }
     default: return std::nullopt;
   }

@@ -34,6 +34,10 @@ class ShapeInference {
   std::unordered_map<std::string, const Function*> functions_;  // those with an output
 };
 
+// The value of an Integer expression of literals and size(a, k) of the arrays in `arrays` (by
+// name), with unary minus, + - * and div; nullopt for anything else.
+std::optional<long long> integerValue(const ast::Expr& e, const std::map<std::string, Shape>& arrays);
+
 // The dimensions of a function's variables at one call (MLS 12.4.5): an input's `:` takes the size
 // of its argument, the other dimensions are Integer expressions of literals and size(input, k)
 // with + - * and div. nullopt where a dimension is none of these or an argument does not fit.
