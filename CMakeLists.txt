@@ -30,6 +30,8 @@ add_subdirectory(compiler)
 add_subdirectory(runtime/solver)
 # --- machining engine ---
 add_subdirectory(runtime/machining)
+# --- flexible structure: FE matrices -> super-elements ---
+add_subdirectory(runtime/structure)
 add_subdirectory(tests)
 
 # vmtc compiles generated models against the runtime: tell it the compiler, headers and libraries.

@@ -5,6 +5,7 @@ endif()
 add_subdirectory(compiler)
 add_subdirectory(machining)
 add_subdirectory(runtime)
+add_subdirectory(structure)
 
 # Golden-file tests: one ctest test per .mo file under tests/golden/<suite>/.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

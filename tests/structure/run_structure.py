@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""Super-elements against independent references (docs/structure.md). Usage:
+    run_structure.py VMT_REDUCE CASE      (CASE: one of CASES at the end)
+Each case builds a body with scripts/build-body (gmsh, CalculiX, vmt-reduce) and compares the
+reduced model with the full CalculiX model of the same mesh and with beam theory."""
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import scipy.linalg
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BUILD_BODY = os.path.join(HERE, "../../scripts/build-body")
+E, NU, RHO = 210e9, 0.3, 7850.0  # build-body's default steel
+L, A = 0.2, 0.02                 # tests/structure/Cantilever.geo
+
+
+def check(label, actual, expected, relative):
+    if not abs(actual - expected) <= relative * abs(expected):
+        sys.exit(f"{label}: {actual!r} differs from the reference {expected!r} by more than {relative * 100:g} %")
+
+
+def read_super_element(path):
+    lines = [l for l in open(path).read().split("\n") if l.strip()]
+    pos = 1
+    nb = int(lines[pos].split()[1]); pos += 1 + nb
+    nm = int(lines[pos].split()[1]); frequencies = [float(x) for x in lines[pos + 1:pos + 1 + nm]]; pos += 1 + nm
+    matrices = []
+    for _ in range(3):
+        rows = int(lines[pos].split()[1])
+        matrices.append(np.array([[float(x) for x in lines[pos + 1 + r].split()] for r in range(rows)]))
+        pos += 1 + rows
+    K, M, C = matrices
+    n = 6 * nb
+    Kr = np.zeros((n + nm, n + nm)); Mr = np.zeros((n + nm, n + nm))
+    Kr[:n, :n] = K; Kr[n:, n:] = np.diag((2 * math.pi * np.array(frequencies)) ** 2)
+    Mr[:n, :n] = M; Mr[:n, n:] = C; Mr[n:, :n] = C.T; Mr[n:, n:] = np.eye(nm)
+    return Kr, Mr, K
+
+
+def build(tmp, modes):
+    keep = os.path.join(tmp, "body")
+    env = dict(os.environ, VMT_REDUCE=sys.argv[1])
+    run = subprocess.run([sys.executable, BUILD_BODY, os.path.join(HERE, "Cantilever.geo"), "--interface", "root", "--interface", "tip",
+                          "--modes", str(modes), "--keep", keep, "-o", os.path.join(tmp, "cantilever.vmtse")],
+                         capture_output=True, text=True, env=env, timeout=600)
+    if run.returncode != 0:
+        sys.exit(f"build-body failed:\n{run.stdout}\n{run.stderr}")
+    return keep, os.path.join(tmp, "cantilever.vmtse")
+
+
+def ccx(directory, job, deck):
+    with open(os.path.join(directory, job + ".inp"), "w") as f:
+        f.write(deck)
+    run = subprocess.run(["ccx", job], cwd=directory, capture_output=True, text=True, timeout=600)
+    if run.returncode != 0 or "Job finished" not in run.stdout:
+        sys.exit(f"CalculiX {job} failed:\n{run.stdout[-3000:]}")
+    return open(os.path.join(directory, job + ".dat")).read()
+
+
+def cantilever(tmp):
+    # References: (1) the full CalculiX model of the same mesh, root nodes fixed, *FREQUENCY:
+    # Craig-Bampton with 12 fixed-interface modes is to reproduce its lowest modes within 0.5 %
+    # (the rigid tie of the tip face stiffens it slightly); (2) Euler-Bernoulli, first bending
+    # frequency (1.8751^2 / 2 pi) sqrt(E I / (rho A L^4)) = 417.7 Hz, within 0.5 % on this mesh
+    # (C3D8I elements: the issue measured 418.2 Hz from CalculiX).
+    keep, path = build(tmp, 12)
+    Kr, Mr, _ = read_super_element(path)
+    held = list(range(6, Kr.shape[0]))  # the root's 6 DOFs clamped
+    reduced = np.sqrt(np.abs(scipy.linalg.eigh(Kr[np.ix_(held, held)], Mr[np.ix_(held, held)], eigvals_only=True))) / (2 * math.pi)
+    dat = ccx(keep, "full", "*INCLUDE, INPUT=mesh.inp\n*INCLUDE, INPUT=material.inp\n*BOUNDARY\nROOT, 1, 3\n*STEP\n*FREQUENCY\n6\n*END STEP\n")
+    full = [float(m.group(1)) for m in re.finditer(r"^\s+\d+\s+\S+\s+\S+\s+(\S+)\s+\S+\s*$", dat.split("E I G E N V A L U E   O U T P U T")[1], re.M)][:6]
+    for k, f in enumerate(full):
+        check(f"mode {k + 1} of the reduced cantilever ({reduced[k]:.1f} Hz)", reduced[k], f, 0.005)
+    inertia, area = A ** 4 / 12, A ** 2
+    euler = 1.87510407 ** 2 / (2 * math.pi) * math.sqrt(E * inertia / (RHO * area * L ** 4))
+    check("first bending frequency against Euler-Bernoulli", reduced[0], euler, 0.005)
+    return f"cantilever: modes {', '.join(f'{f:.1f}' for f in reduced[:6])} Hz; CalculiX {', '.join(f'{f:.1f}' for f in full)} Hz; Euler-Bernoulli {euler:.1f} Hz"
+
+
+def static_tip(tmp):
+    # Reference: the full CalculiX model under the same load, a static step with the tip face a
+    # rigid body (*RIGID BODY, its reference node at the face's centroid) loaded by 100 N in y
+    # and the root nodes fixed. The static condensation Kbb~ is exact for loads at the retained
+    # nodes (Craig & Kurdila 2006, 18.2), so the two tip deflections agree to rounding; Euler-
+    # Bernoulli F L^3 / (3 E I) is within 3 % (shear deformation and the clamped face).
+    keep, path = build(tmp, 4)
+    _, _, Kbb = read_super_element(path)
+    force = 100.0
+    load = np.zeros(6); load[1] = force
+    tip = np.linalg.solve(Kbb[6:, 6:], load)  # root clamped
+    nodes = open(os.path.join(keep, "mesh.inp")).read()
+    last = max(int(m.group(1)) for m in re.finditer(r"^(\d+),", nodes.split("*NODE")[1].split("*")[0], re.M))
+    ref, rot = last + 1, last + 2
+    deck = (f"*INCLUDE, INPUT=mesh.inp\n*INCLUDE, INPUT=material.inp\n*NODE, NSET=REFN\n{ref}, {L}, {A / 2}, {A / 2}\n{rot}, {L}, {A / 2}, {A / 2}\n"
+            f"*RIGID BODY, NSET=TIP, REF NODE={ref}, ROT NODE={rot}\n*BOUNDARY\nROOT, 1, 3\n*STEP\n*STATIC\n*CLOAD\n{ref}, 2, {force}\n"
+            f"*NODE PRINT, NSET=REFN\nU\n*END STEP\n")
+    dat = ccx(keep, "static", deck)
+    row = re.search(rf"^\s+{ref}\s+(\S+)\s+(\S+)\s+(\S+)", dat, re.M)
+    if not row:
+        sys.exit("no displacement of the reference node in static.dat")
+    full = float(row.group(2))
+    check("tip deflection against the full model", tip[1], full, 1e-6)
+    beam = force * L ** 3 / (3 * E * A ** 4 / 12)
+    check("tip deflection against Euler-Bernoulli", tip[1], beam, 0.03)
+    return f"static_tip: {tip[1] * 1e6:.4f} um reduced, {full * 1e6:.4f} um CalculiX, {beam * 1e6:.4f} um Euler-Bernoulli"
+
+
+def bad_input(tmp):
+    # Each bad input is an error that names the file and the entry (exit code 1), never a crash.
+    reduce = sys.argv[1]
+    keep, _ = build(tmp, 2)
+    job = os.path.join(keep, "store")
+    def expect(arguments, message):
+        run = subprocess.run([reduce, *arguments, "-o", os.path.join(tmp, "bad.vmtse")], capture_output=True, text=True, timeout=60)
+        if run.returncode != 1 or message not in run.stderr:
+            sys.exit(f"{arguments}: exit {run.returncode}, {run.stderr!r}; expected exit 1 and {message!r}")
+    mesh = ["--mesh", os.path.join(keep, "mesh.inp")]
+    expect(["--calculix", os.path.join(tmp, "nothing"), *mesh, "--interface", "a=ROOT"], "nothing.dof: cannot be read")
+    expect(["--calculix", job, *mesh, "--interface", "a=FLANGE"], "interface 'a': the mesh has no node set 'FLANGE'")
+    expect(["--calculix", job, *mesh, "--interface", "a=ROOT", "--interface", "b=ROOT"], "is tied to 'a' too")
+    with open(job + ".sti") as f, open(os.path.join(tmp, "cut.sti"), "w") as g:
+        lines = f.readlines()
+        g.writelines(lines[:10] + ["12 x 1.0\n"])
+    for ext in ("mas", "dof"):
+        os.symlink(f"{job}.{ext}", os.path.join(tmp, f"cut.{ext}"))
+    expect(["--calculix", os.path.join(tmp, "cut"), *mesh, "--interface", "a=ROOT"], "cut.sti:11: '12 x 1.0' is not 'row column value'")
+    return "bad_input: 4 errors named"
+
+
+CASES = {"cantilever": cantilever, "static_tip": static_tip, "bad_input": bad_input}
+
+if __name__ == "__main__":
+    with tempfile.TemporaryDirectory() as tmp:
+        print(CASES[sys.argv[2]](tmp))
