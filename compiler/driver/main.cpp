@@ -26,6 +26,9 @@
 
 namespace {
 
+// "1 equation", "3 equations".
+std::string countText(long long n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
 struct Options {
   bool timings = false;
   std::string output;                    // vmtc build -o
@@ -97,10 +100,17 @@ int runCheck(const Options& options) {
             << "  balanced:         " << (counts.balanced() ? "yes" : "no") << '\n';
   if (!counts.balanced()) {
     sink.error("D010", model->variables.empty() ? vmt::Span{} : model->variables.front().span,
-               "model '" + model->name + "' is not balanced: " + std::to_string(determined) + " equations for " +
-                   std::to_string(counts.unknowns) + " unknowns",
+               "model '" + model->name + "' is not balanced: " + countText(determined, "equation") + " for " +
+                   countText(counts.unknowns, "unknown"),
                determined > counts.unknowns ? "remove equations or add variables (MLS 4.7)"
                                             : "add equations or bind variables (MLS 4.7)");
+    // The matching names what is wrong in the model's terms: the equations that compete for too
+    // few unknowns (S010), the unknowns nothing determines (S011).
+    if (counts.topLevelFlows == 0) {
+      vmt::DiagnosticSink structural;  // its own sink: the passes stop at the first error already reported
+      vmt::structure::analyze(*model, structural);
+      for (const vmt::Diagnostic& d : structural.diagnostics()) sink.report(d);
+    }
     return report(sink, sources, 1);
   }
   if (counts.topLevelFlows > 0) {
@@ -193,8 +203,8 @@ std::string buildModel(const Options& options) {
   vmt::flat::ModelCounts counts;
   auto model = frontEnd(options, sources, sink, counts);
   if (model && !counts.balanced()) {
-    sink.error("D010", {}, "model '" + model->name + "' is not balanced: " + std::to_string(counts.determined()) + " equations for " +
-               std::to_string(counts.unknowns) + " unknowns", "run vmtc check for the counts (MLS 4.7)");
+    sink.error("D010", {}, "model '" + model->name + "' is not balanced: " + countText(counts.determined(), "equation") + " for " +
+               countText(counts.unknowns, "unknown"), "run vmtc check for the counts and the equations involved (MLS 4.7)");
   }
   if (!model || sink.hasErrors()) return report(sink, sources, 1), "";
   auto analysis = vmt::structure::analyze(*model, sink);

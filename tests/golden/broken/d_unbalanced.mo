@@ -13,10 +13,14 @@ end Unbalanced;
 //   state candidates: 0
 //   equations:        1 (0 initial)
 //   balanced:         no
-// broken/d_unbalanced.mo:4:8: error[D010]: model 'Unbalanced' is not balanced: 1 equations for 2 unknowns
+// broken/d_unbalanced.mo:4:8: error[D010]: model 'Unbalanced' is not balanced: 1 equation for 2 unknowns
 //  4 |   Real x;
 //    |        ^
 // help: add equations or bind variables (MLS 4.7)
-// 1 error found
+// broken/d_unbalanced.mo:5:8: error[S011]: structurally singular system: nothing determines y
+//  5 |   Real y;
+//    |        ^
+// help: add an equation for it, or give it a value with a declaration equation
+// 2 errors found
 // exit: 1
 // endResult

@@ -13,10 +13,14 @@ end Overdetermined;
 //   state candidates: 0
 //   equations:        2 (0 initial)
 //   balanced:         no
-// check/overdetermined.mo:4:8: error[D010]: model 'Overdetermined' is not balanced: 2 equations for 1 unknowns
+// check/overdetermined.mo:4:8: error[D010]: model 'Overdetermined' is not balanced: 2 equations for 1 unknown
 //  4 |   Real x;
 //    |        ^
 // help: remove equations or add variables (MLS 4.7)
-// 1 error found
+// check/overdetermined.mo:7:3: error[S010]: structurally singular system: equations at lines 6 (x = 1) and 7 (x = time) both determine x
+//  7 |   x = time;
+//    |   ^~~~~~~~
+// help: after alias elimination it reads 0 = 1.0 - time; remove one of these equations or make it depend on another unknown
+// 2 errors found
 // exit: 1
 // endResult
