@@ -21,6 +21,7 @@
 #include <charconv>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 #include "parser/ParserState.h"
 #include "parser.tab.hpp"
@@ -192,7 +193,15 @@ namespace vmt::parser {
 
 void openScanner(ParserState& state) {
   yylex_init_extra(&state, &state.scanner);
-  yy_scan_bytes(state.text.data(), static_cast<int>(state.text.size()), state.scanner);
+  // A UTF-8 byte-order mark is not part of the Modelica text (editors on Windows write one); it is
+  // skipped, and columns still count bytes of the line as stored.
+  constexpr std::string_view byteOrderMark = "\xEF\xBB\xBF";
+  std::string_view text = state.text;
+  if (text.starts_with(byteOrderMark)) {
+    state.advance(byteOrderMark.data(), byteOrderMark.size());
+    text.remove_prefix(byteOrderMark.size());
+  }
+  yy_scan_bytes(text.data(), static_cast<int>(text.size()), state.scanner);
 }
 
 void closeScanner(ParserState& state) {
