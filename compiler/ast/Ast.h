@@ -293,6 +293,11 @@ struct ClassDef {
 
   // Lexically enclosing class; null for a top-level class (set by the parser).
   ClassDef* parent = nullptr;
+
+  Span extent;  // the whole definition, from its prefixes to its end name
+  // Constructs outside the subset written in this class (not in its nested classes) of a library
+  // file: reported when the class is used, so that the rest of the library stays usable.
+  std::vector<Diagnostic> deferredUnsupported;
 };
 
 // One parsed file: [within A.B;] followed by class definitions.

@@ -39,6 +39,7 @@ void Instantiator::checkInheritance(const ClassDef* derived, const ClassDef* bas
 
 void Instantiator::checkClassDefinition(const ClassDef* cls) {
   if (!checkedClasses_.insert(cls).second) return;
+  for (const Diagnostic& unsupported : cls->deferredUnsupported) sink_.report(unsupported);
   if (cls->form == ast::ClassForm::Enumeration) {
     std::set<std::string> seen;
     for (const ast::EnumerationLiteral& literal : cls->literals) {

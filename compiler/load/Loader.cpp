@@ -104,6 +104,32 @@ static std::string displayPath(const std::string& path) {
   return ups <= 3 ? relative.string() : path;
 }
 
+static bool before(const SourceLocation& a, const SourceLocation& b) {
+  return a.line < b.line || (a.line == b.line && a.column <= b.column);
+}
+
+// The innermost of `classes` (or of their nested classes) whose text holds `span`; null if none.
+static ast::ClassDef* innermostClass(const std::vector<ast::ClassDefPtr>& classes, const Span& span) {
+  for (const ast::ClassDefPtr& cls : classes) {
+    const Span& extent = cls->extent;
+    if (extent.file != span.file || !before(extent.begin, span.begin) || !before(span.end, extent.end)) continue;
+    ast::ClassDef* nested = innermostClass(cls->classes, span);
+    return nested ? nested : cls.get();
+  }
+  return nullptr;
+}
+
+std::optional<ast::StoredDefinition> Loader::parseLibraryFile(std::int32_t id) {
+  DiagnosticSink parseSink;
+  auto definition = parser::parseFile(sources_, id, parseSink);
+  for (const Diagnostic& diagnostic : parseSink.diagnostics()) {
+    ast::ClassDef* owner = definition && diagnostic.code == "U001" ? innermostClass(definition->classes, diagnostic.span) : nullptr;
+    if (owner) owner->deferredUnsupported.push_back(diagnostic);
+    else sink_.report(diagnostic);
+  }
+  return definition;
+}
+
 ast::ClassDefPtr Loader::parseSingleClass(const std::string& path, const std::string& expectedName) {
   std::string text;
   if (!readFile(path, text)) {
@@ -111,7 +137,7 @@ ast::ClassDefPtr Loader::parseSingleClass(const std::string& path, const std::st
     return nullptr;
   }
   std::int32_t id = sources_.addFile(displayPath(path), std::move(text));
-  auto definition = parser::parseFile(sources_, id, sink_);
+  auto definition = parseLibraryFile(id);
   if (!definition) return nullptr;
   ast::ClassDefPtr found;
   for (auto& cls : definition->classes) {

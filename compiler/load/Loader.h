@@ -5,11 +5,13 @@
 // library/ (so VMT is always found). In a directory DIR a library Name is either DIR/Name.mo or the
 // directory package DIR/Name/package.mo, whose other entries (Name/X.mo or Name/X/package.mo) are
 // its member classes, ordered by Name/package.order when present and by name otherwise.
-// Libraries load on first use, so a model pays only for the libraries it names.
+// Libraries load on first use, so a model pays only for the libraries it names. A construct outside
+// the subset in a library file is reported only when a model uses the class that contains it.
 #pragma once
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,10 @@ class Loader {
 
  private:
   ast::ClassDefPtr loadFromDirectory(const std::string& directory, const std::string& name);
+  // Parses a library file. Constructs outside the subset are kept with the innermost class around
+  // them (ClassDef::deferredUnsupported) and reported only when a model uses that class; all other
+  // diagnostics are reported at once.
+  std::optional<ast::StoredDefinition> parseLibraryFile(std::int32_t fileId);
   ast::ClassDefPtr parseSingleClass(const std::string& path, const std::string& expectedName);
   void loadPackageMembers(ast::ClassDef& package, const std::string& directory);
 

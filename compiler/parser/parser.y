@@ -155,7 +155,7 @@ within_clause
 
 class_definition
   : opt_encapsulated class_prefixes class_specifier
-      { $$ = std::move($3); applyPrefixes(*$$, $2, $1); }
+      { $$ = std::move($3); applyPrefixes(*$$, $2, $1); $$->extent = @$; }
   ;
 
 opt_encapsulated

@@ -1,0 +1,4 @@
+within PartlyLib;
+model Pipe
+  Fluid a;
+end Pipe;
