@@ -361,13 +361,49 @@ class Flattener {
     return copy;
   }
 
-  std::vector<ExprPtr> subscripts(const std::vector<ExprPtr>& subs, const std::vector<long long>& dims, const Env& env,
+  // A Boolean or enumeration subscript becomes the position it selects in a dimension indexed by
+  // its type (MLS 10.5): false is 1 and true 2, E.b the position of b, E.a:E.b those of a to b.
+  // Such a value in a dimension of another type is an error; null for every other subscript.
+  ExprPtr typedSubscript(const Expr& s, const ast::ClassDef* type, const std::string& array, const Env& env,
+                         const IteratorScope& iterators) {
+    std::optional<Value> value;
+    if (s.kind == ExprKind::Boolean) {
+      value = Value::ofBoolean(s.boolValue);
+    } else if (type && (s.kind == ExprKind::Ref || s.kind == ExprKind::Range)) {
+      value = knownValue(s, env, iterators);
+    } else if (s.kind == ExprKind::Ref) {
+      if (Resolved r = in_.resolve(s, env, iterators); r.kind == Resolved::Kind::Value) value = r.value;
+    }
+    if (!value) return nullptr;
+    const Value& first = value->kind == Value::Kind::Array && !value->elements.empty() ? value->elements[0] : *value;
+    if (first.kind != Value::Kind::Boolean && first.kind != Value::Kind::Enumeration) return nullptr;
+    auto position = [&](const Value& v) {
+      bool fits = v.kind == Value::Kind::Boolean ? type && in_.isBuiltinClass(type)
+                                                 : v.kind == Value::Kind::Enumeration && v.enumeration == type;
+      if (!fits)
+        throw UserError{"T020", s.span, "subscript " + instantiate::describe(v) + " does not index '" + array + "', whose dimension is indexed by " +
+                        (type ? in_.classPath(type) : std::string("Integer")), "an array declared x[E] is indexed by values of E, x[n] by Integers (MLS 10.5)"};
+      return v.kind == Value::Kind::Boolean ? Value::ofInteger(v.boolean ? 2 : 1) : Value::ofInteger(v.integer);
+    };
+    if (value->kind != Value::Kind::Array) return instantiate::toExpr(position(*value), s.span);
+    std::vector<Value> positions;
+    for (const Value& v : value->elements) positions.push_back(position(v));
+    return instantiate::toExpr(Value::ofArray(std::move(positions)), s.span);
+  }
+
+  std::vector<ExprPtr> subscripts(const std::vector<ExprPtr>& subs, const Element& element, const Env& env,
                                   const IteratorScope& iterators) {
+    const std::vector<long long>& dims = element.dims;
     std::vector<ExprPtr> out;
     for (std::size_t k = 0; k < subs.size(); ++k) {
       const Expr& s = *subs[k];
       if (s.kind == ExprKind::Colon) {
         out.push_back(subs[k]);
+        continue;
+      }
+      const ast::ClassDef* type = k < element.dimensionTypes.size() ? element.dimensionTypes[k] : nullptr;
+      if (ExprPtr position = typedSubscript(s, type, element.name, env, iterators)) {
+        out.push_back(position);
         continue;
       }
       // Function arrays have sizes known only at call time (-1): their 'end' stays.
@@ -387,7 +423,7 @@ class Flattener {
         if (r.subscripts.size() > r.element->dims.size())
           throw UserError{"T005", e.span, "'" + r.flatName + "' has " + std::to_string(r.element->dims.size()) +
                           " dimensions but is given " + std::to_string(r.subscripts.size()) + " subscripts", ""};
-        return flatRef(r.flatName, subscripts(r.subscripts, r.element->dims, env, iterators), e.span);
+        return flatRef(r.flatName, subscripts(r.subscripts, *r.element, env, iterators), e.span);
       }
       case Resolved::Kind::Value: return instantiate::toExpr(r.value, e.span);
       case Resolved::Kind::Iterator: return std::make_shared<Expr>(e);
@@ -419,6 +455,10 @@ class Flattener {
         throw UserError{"F016", e.span, "'" + simple + "' cannot be used in function '" + in_.classPath(function_) + "'",
                         "a function computes its outputs from its inputs alone; der, pre, sample, reinit and the other "
                         "event and time operators belong in models (MLS 12.2)"};
+      if (simple == "der" && e.children.size() == 1) {
+        std::optional<Value> constant = knownValue(*e.children[0], env, iterators);
+        if (constant && numeric(*constant)) return zeroLike(*constant, e.span);
+      }
       checkBuiltinCall(*copy);
       return copy;
     }
@@ -467,6 +507,31 @@ class Flattener {
       }
     }
     return false;
+  }
+
+  // The value of a parameter expression, or nullopt when it depends on variables or is unknown.
+  std::optional<Value> knownValue(const Expr& expr, const Env& env, const IteratorScope& iterators) {
+    try {
+      return in_.evaluate(expr, env, iterators);
+    } catch (const UserError&) {
+      return std::nullopt;
+    }
+  }
+
+  static bool numeric(const Value& value) {
+    if (value.kind != Value::Kind::Array) return value.isNumeric();
+    return std::all_of(value.elements.begin(), value.elements.end(), [](const Value& v) { return numeric(v); });
+  }
+
+  // der() of a constant or parameter expression is zero, of the expression's shape (MLS 3.7.4).
+  static ExprPtr zeroLike(const Value& value, const Span& span) {
+    std::function<Value(const Value&)> zero = [&](const Value& v) {
+      if (v.kind != Value::Kind::Array) return Value::ofReal(0.0);
+      std::vector<Value> elements;
+      for (const Value& x : v.elements) elements.push_back(zero(x));
+      return Value::ofArray(std::move(elements));
+    };
+    return instantiate::toExpr(zero(value), span);
   }
 
   void checkBuiltinCall(const Expr& e) {
@@ -579,6 +644,7 @@ class Flattener {
   }
 
   std::vector<Value> rangeValues(const ast::ForIterator& it, const Env& env, const IteratorScope& iterators) {
+    if (const ast::ClassDef* type = in_.indexType(*it.range, env)) return in_.indexTypeValues(type).elements;
     Value range = in_.evaluate(*it.range, env, iterators);
     if (range.kind != Value::Kind::Array)
       throw UserError{"T018", it.range->span, "the range of for-loop iterator '" + it.name + "' is not an array", ""};
@@ -641,13 +707,17 @@ class Flattener {
       }
       case ast::EquationKind::For: {
         if (!containsStructuralEquations(eq.body)) {
-          // Keep the loop: flatten the body once with symbolic iterators.
+          // Keep the loop: flatten the body once with symbolic iterators. Loops over Boolean or
+          // enumeration values are unrolled, so that subscripts become positions.
           try {
             ast::Equation loop = eq;
             loop.body.clear();
             IteratorScope inner = iterators;
             for (auto& it : loop.iterators) {
-              it.range = rangeExpression(rangeValues(it, env, inner), it.range->span);
+              std::vector<Value> values = rangeValues(it, env, inner);
+              if (!std::all_of(values.begin(), values.end(), [](const Value& v) { return v.kind == Value::Kind::Integer; }))
+                throw UserError{"F100", it.range->span, "the iterator '" + it.name + "' indexes by Boolean or enumeration values", ""};
+              it.range = rangeExpression(values, it.range->span);
               inner.emplace_back(it.name, std::nullopt);
             }
             for (const ast::Equation& body : eq.body) equation(body, env, inner, loop.body);

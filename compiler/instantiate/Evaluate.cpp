@@ -214,7 +214,15 @@ Value range(const Expr& at, const Value& start, const Value* step, const Value& 
     if (count > 100000000) fail(at, "range has more than 10^8 elements");
     for (long long i = 0; i < count; ++i) out.push_back(Value::ofInteger(start.integer + i * inc));
   } else if (start.kind == Value::Kind::Enumeration && stop.kind == Value::Kind::Enumeration && !step) {
-    fail(at, "enumeration ranges are not supported in evaluation");
+    // E.a:E.c is the literals from a to c in declaration order (MLS 3.4.4.1).
+    if (start.enumeration != stop.enumeration) fail(at, "the ends of an enumeration range are of different types");
+    const std::string type = start.text.substr(0, start.text.rfind('.') + 1);
+    for (long long k = start.integer; k <= stop.integer; ++k) {
+      Value literal = start;
+      literal.integer = k;
+      literal.text = type + start.enumeration->literals[static_cast<std::size_t>(k - 1)].name;
+      out.push_back(std::move(literal));
+    }
   } else {
     double a = requireReal(at, start), b = requireReal(at, stop), inc = step ? requireReal(at, *step) : 1.0;
     if (inc == 0) fail(at, "range step must not be zero");
@@ -585,7 +593,15 @@ Value Evaluator::evaluateCall(const Expr& call) {
     if (v.kind == Value::Kind::Integer) return Value::ofString(std::to_string(v.integer));
     if (v.kind == Value::Kind::Boolean) return Value::ofString(v.boolean ? "true" : "false");
     if (v.kind == Value::Kind::Real) return Value::ofString(ast::formatReal(v.real));
+    // An enumeration value converts to its literal's name, without the type (MLS 4.9.5.2).
+    if (v.kind == Value::Kind::Enumeration) return Value::ofString(v.text.substr(v.text.rfind('.') + 1));
     return Value::ofString(v.text);
+  }
+  if (name == "Integer") {
+    // Integer(E.c) is the literal's position in its enumeration (MLS 4.9.5.2).
+    Value v = value(0);
+    if (v.kind != Value::Kind::Enumeration) fail(arg(0), "Integer() needs an enumeration value, got " + describe(v));
+    return Value::ofInteger(v.integer);
   }
   if (name == "noEvent" || name == "smooth") return value(name == "smooth" ? 1 : 0);
   fail(call, "function '" + name + "' cannot be evaluated at compile time");

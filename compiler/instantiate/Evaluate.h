@@ -23,6 +23,7 @@ struct Value {
   long long integer = 0;      // Integer value, or the 1-based index of an enumeration literal
   bool boolean = false;
   std::string text;           // String value, or "Type.literal" of an enumeration value
+  const ast::ClassDef* enumeration = nullptr;  // the type of an enumeration value (for ranges)
   std::vector<Value> elements;  // Array: the elements along the first dimension
 
   static Value ofReal(double v);

@@ -57,6 +57,9 @@ struct Element {
   LeafKind leaf = LeafKind::None;
   std::string typeName;  // leaf type name as printed (Real, or the enumeration's full name)
   std::vector<long long> dims;
+  // Per dimension, Boolean or the enumeration whose values index it (Real z[E]); null (or absent)
+  // for an Integer-indexed dimension.
+  std::vector<const ast::ClassDef*> dimensionTypes;
   std::vector<std::unique_ptr<Instance>> children;  // structured components: one per array element
   Element* inner = nullptr;                         // for an outer element: the matching inner
 

@@ -666,6 +666,11 @@ void Instantiator::ensureInstantiated(Element& element, Instance& owner) {
       if (position >= boundDims.size())
         throw UserError{"T001", element.mod.binding->span, "the value of '" + decl.name + "' has too few dimensions", ""};
       element.dims.push_back(boundDims[position]);
+    } else if (const ClassDef* type = indexType(*expr, env)) {
+      // Real x[Boolean], Real z[E]: one element per value, indexed by those values (MLS 10.1).
+      element.dims.push_back(static_cast<long long>(indexTypeValues(type).elements.size()));
+      element.dimensionTypes.resize(element.dims.size());
+      element.dimensionTypes.back() = type;
     } else {
       long long size = evaluateInteger(*expr, env, {}, "an array dimension");
       if (size < 0) throw UserError{"T003", expr->span, "array dimension is negative (" + std::to_string(size) + ")", ""};
@@ -943,6 +948,7 @@ bool Instantiator::enumerationLiteral(const ClassDef* enumeration, const std::st
     value.kind = Value::Kind::Enumeration;
     value.integer = static_cast<long long>(k + 1);
     value.text = classPath(enumeration) + "." + literal;
+    value.enumeration = enumeration;
     return true;
   }
   return false;
@@ -1136,6 +1142,21 @@ Resolved Instantiator::resolve(const Expr& ref, const Env& env, const IteratorSc
   }
   walkRest(r, ref, 1, env, iterators);
   return r;
+}
+
+const ClassDef* Instantiator::indexType(const Expr& expr, const Env& env) {
+  if (expr.kind != ExprKind::Ref || !expr.path.back().subscripts.empty()) return nullptr;
+  Resolved r = resolve(expr, env, {});
+  if (r.kind != Resolved::Kind::Class) return nullptr;
+  const ClassDef* type = resolveShortClass(r.cls);
+  return type == builtinByName_.at("Boolean") || type->form == ast::ClassForm::Enumeration ? type : nullptr;
+}
+
+Value Instantiator::indexTypeValues(const ClassDef* type) {
+  if (type == builtinByName_.at("Boolean")) return Value::ofArray({Value::ofBoolean(false), Value::ofBoolean(true)});
+  std::vector<Value> literals;
+  for (const ast::EnumerationLiteral& literal : type->literals) enumerationLiteral(type, literal.name, literals.emplace_back());
+  return Value::ofArray(std::move(literals));
 }
 
 Value Instantiator::elementValue(Element& element) {

@@ -80,6 +80,10 @@ class Instantiator {
   long long evaluateInteger(const ast::Expr& expr, const Env& env, const IteratorScope& iterators,
                             const char* purpose);
   bool evaluateBoolean(const ast::Expr& expr, const Env& env, const IteratorScope& iterators, const char* purpose);
+  // The type a for range or array dimension names when it is Boolean or an enumeration (MLS 10.1,
+  // 8.3.2.1), else null; and all values of such a type, in order (false before true).
+  const ast::ClassDef* indexType(const ast::Expr& expr, const Env& env);
+  Value indexTypeValues(const ast::ClassDef* type);
 
   void ensureInstantiated(Element& element, Instance& owner);
   bool isBuiltinClass(const ast::ClassDef* cls) const;
@@ -93,7 +97,8 @@ class Instantiator {
   void report(const UserError& error);
 
   // What the specialized class of a definition allows it to contain and to extend (MLS 4.7,
-  // 7.1.3, 12.2); once per class (ClassRestrictions.cpp).
+  // 7.1.3, 12.2), and the constructs outside the subset a library file holds in it; once per class
+  // (ClassRestrictions.cpp).
   void checkClassDefinition(const ast::ClassDef* cls);
 
  private:
