@@ -466,9 +466,9 @@ class Flattener {
     for (const auto& part : e.path) name.parts.push_back(part.name);
     name.global = e.global;
     name.span = e.span;
-    const ast::ClassDef* cls = nullptr;
+    const ast::ClassDef* cls = functionOfComponent(e, env, iterators);
     try {
-      cls = in_.resolveShortClass(in_.requireClass(name, env.lexical));
+      if (!cls) cls = in_.resolveShortClass(in_.requireClass(name, env.lexical));
     } catch (const UserError& err) {
       if (err.code != "N001") throw;  // found, but not accessible from here (N006)
       std::vector<std::string> candidates(builtinFunctions().begin(), builtinFunctions().end());
@@ -507,6 +507,30 @@ class Flattener {
       }
     }
     return false;
+  }
+
+  // The function of a call a.f(x) or a.P.f(x) where `a` is a scalar component: f is looked up in
+  // the class of a (MLS 5.3.2 allows classes through a component only for function calls); null
+  // when the name does not start with a component.
+  const ast::ClassDef* functionOfComponent(const Expr& call, const Env& env, const IteratorScope& iterators) {
+    if (call.global || call.path.size() < 2 || !env.instance || !env.instance->find(call.path[0].name)) return nullptr;
+    for (std::size_t split = call.path.size() - 1; split >= 1; --split) {
+      Expr prefix = call;
+      prefix.kind = ExprKind::Ref;
+      prefix.path.resize(split);
+      Resolved r;
+      try {
+        r = in_.resolve(prefix, env, iterators);
+      } catch (const UserError&) {
+        continue;  // a shorter prefix may name the component
+      }
+      if (r.kind != Resolved::Kind::Structured || r.instances.size() != 1) return nullptr;
+      ast::Name rest;
+      for (std::size_t i = split; i < call.path.size(); ++i) rest.parts.push_back(call.path[i].name);
+      rest.span = call.span;
+      return in_.resolveShortClass(in_.memberClass(r.instances[0]->cls, rest));
+    }
+    return nullptr;
   }
 
   // The value of a parameter expression, or nullopt when it depends on variables or is unknown.

@@ -227,6 +227,16 @@ const ClassDef* Instantiator::requireClass(const ast::Name& name, const ClassDef
   throw UserError{"N001", name.span, "undefined class '" + written + "'", help};
 }
 
+const ClassDef* Instantiator::memberClass(const ClassDef* cls, const ast::Name& rest) {
+  for (const std::string& part : rest.parts) {
+    const ClassDef* content = resolveShortClass(cls);
+    const ClassDef* member = content ? findMemberClass(content, part) : nullptr;
+    if (!member) throw UserError{"N001", rest.span, "'" + classPath(cls) + "' has no class named '" + part + "'", "check the spelling"};
+    cls = member;
+  }
+  return cls;
+}
+
 const ClassDef* Instantiator::resolveShortClass(const ClassDef* cls) {
   for (int guard = 0; cls && cls->form == ast::ClassForm::Short; ++guard) {
     if (guard > kMaxDepth) throw UserError{"I001", cls->span, "short class definition '" + cls->name + "' is circular", ""};

@@ -68,6 +68,8 @@ class Instantiator {
   const ast::ClassDef* lookupClass(const ast::Name& name, const ast::ClassDef* scope);
   // Like lookupClass but throws UserError N001 with a suggestion when not found.
   const ast::ClassDef* requireClass(const ast::Name& name, const ast::ClassDef* scope);
+  // The class `rest` names inside class `cls` (members and inherited members only); throws N001.
+  const ast::ClassDef* memberClass(const ast::ClassDef* cls, const ast::Name& rest);
   std::string classPath(const ast::ClassDef* cls) const;
   // Follows short class definitions to the class that defines the content.
   const ast::ClassDef* resolveShortClass(const ast::ClassDef* cls);
