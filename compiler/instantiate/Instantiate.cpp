@@ -39,6 +39,33 @@ std::string joinIndex(const std::vector<long long>& index) {
 }
 
 
+bool sameModification(const ast::Modification* a, const ast::Modification* b) {
+  if (!a || !b) return a == b;
+  if (ast::toString(a->binding) != ast::toString(b->binding) || a->arguments.size() != b->arguments.size()) return false;
+  for (std::size_t i = 0; i < a->arguments.size(); ++i) {
+    const ast::ElementModification &x = a->arguments[i], &y = b->arguments[i];
+    if (x.each != y.each || x.final != y.final || x.path.str() != y.path.str() ||
+        !sameModification(x.modification.get(), y.modification.get()))
+      return false;
+  }
+  return true;
+}
+
+bool sameExpressions(const std::vector<ast::ExprPtr>& a, const std::vector<ast::ExprPtr>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const ast::ExprPtr& x, const ast::ExprPtr& y) { return ast::toString(x) == ast::toString(y); });
+}
+
+// Whether two declarations of one name are written the same (the prefixes, dimensions, modification
+// and condition), so that an element inherited and declared again is one element (MLS 7.1).
+bool sameDeclarationText(const ast::ComponentDecl& a, const ast::ComponentDecl& b) {
+  return a.prefix.flow == b.prefix.flow && a.prefix.variability == b.prefix.variability &&
+         a.prefix.causality == b.prefix.causality && a.final == b.final && a.inner == b.inner && a.outer == b.outer &&
+         a.visibility == b.visibility && sameExpressions(a.typeDimensions, b.typeDimensions) &&
+         sameExpressions(a.dimensions, b.dimensions) && sameModification(a.modification.get(), b.modification.get()) &&
+         ast::toString(a.condition) == ast::toString(b.condition);
+}
+
 }  // namespace
 
 const ModNode* ModNode::find(const std::string& childName) const {
@@ -515,6 +542,11 @@ void Instantiator::collect(Instance& instance, const ClassDef* cls, const ModNod
   for (const ast::ComponentDecl& decl : cls->components) {
     if (Element* existing = instance.find(decl.name)) {
       if (existing->decl == &decl) continue;  // the same declaration inherited twice
+      // An identical declaration, e.g. one local that repeats an inherited one, is the same
+      // element (MLS 7.1): its type must denote the same class.
+      if (sameDeclarationText(*existing->decl, decl) &&
+          lookupClass(existing->decl->typeName, existing->lexical) == lookupClass(decl.typeName, cls))
+        continue;
       sink_.error("N002", decl.span, "'" + decl.name + "' is declared twice",
                   "the other declaration is at " + std::to_string(existing->decl->span.begin.line) + ":" +
                       std::to_string(existing->decl->span.begin.column) + "; rename one of them");
