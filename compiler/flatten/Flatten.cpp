@@ -6,6 +6,7 @@
 #include <numeric>
 #include <set>
 
+#include "ast/ArrayIndices.h"
 #include "ast/Printer.h"
 
 namespace vmt::flatten {
@@ -496,7 +497,73 @@ class Flattener {
     checkArguments(*copy, cls, name.str());
     copy->path = {ast::RefPart{functionName(cls), {}}};
     copy->global = false;
+    if (copy->children.size() == 1 && copy->namedArgs.empty() && copy->iterators.empty() && hasOneScalarInput(cls)) {
+      if (ExprPtr vectorized = vectorizedCall(*copy, *e.children[0], env, iterators)) return vectorized;
+    }
     return copy;
+  }
+
+  bool hasOneScalarInput(const ast::ClassDef* cls) {
+    std::vector<const ast::ComponentDecl*> inputs;
+    std::function<void(const ast::ClassDef*)> gather = [&](const ast::ClassDef* c) {
+      for (const auto& ext : c->extends) gather(in_.resolveShortClass(in_.requireClass(ext.baseName, c->parent)));
+      for (const auto& decl : c->components) {
+        if (decl.prefix.causality == ast::Causality::Input) inputs.push_back(&decl);
+      }
+    };
+    gather(cls);
+    if (inputs.size() != 1 || !inputs[0]->dimensions.empty() || !inputs[0]->typeDimensions.empty()) return false;
+    const ast::ClassDef* type = in_.resolveShortClass(in_.requireClass(inputs[0]->typeName, cls));
+    return in_.leafKindOf(type) != LeafKind::None && type->shortDimensions.empty();
+  }
+
+  // f(a) of a function with one scalar input and an array argument is applied element-wise (MLS
+  // 12.4.6): f({a, b}) is {f(a), f(b)}, f(x) of an array variable x[2] is {f(x[1]), f(x[2])}.
+  // Null when the argument is neither an array constructor nor an unsubscripted array variable.
+  ExprPtr vectorizedCall(const Expr& flatCall, const Expr& argument, const Env& env, const IteratorScope& iterators) {
+    auto applied = [&](ExprPtr element) {
+      auto call = std::make_shared<Expr>(flatCall);
+      call->children = {std::move(element)};
+      return call;
+    };
+    const Expr& flatArgument = *flatCall.children[0];
+    if (flatArgument.kind == ExprKind::Array && flatArgument.iterators.empty()) {
+      auto result = std::make_shared<Expr>(flatArgument);
+      for (auto& element : result->children) {
+        ExprPtr call = applied(element);
+        ExprPtr nested = element->kind == ExprKind::Array ? vectorizedCall(*call, *element, env, iterators) : nullptr;
+        element = nested ? nested : call;
+      }
+      return result;
+    }
+    if (argument.kind != ExprKind::Ref || flatArgument.kind != ExprKind::Ref || !argument.path.back().subscripts.empty()) return nullptr;
+    Resolved r = in_.resolve(argument, env, iterators);
+    if (r.kind != Resolved::Kind::Variable || r.element->dims.empty() || !r.subscripts.empty()) return nullptr;
+    if (std::find(r.element->dims.begin(), r.element->dims.end(), 0) != r.element->dims.end()) return nullptr;
+    std::vector<ExprPtr> elements;
+    ast::forEachIndex(r.element->dims, [&](const std::vector<long long>& index) {
+      std::vector<ExprPtr> subscripts;
+      for (long long i : index) subscripts.push_back(integerLiteral(i, argument.span));
+      elements.push_back(applied(flatRef(r.flatName, std::move(subscripts), argument.span)));
+    });
+    // Rebuild the nesting of the dimensions: {{f(x[1,1]), f(x[1,2])}, ...}.
+    for (std::size_t d = r.element->dims.size(); d-- > 1;) {
+      std::vector<ExprPtr> rows;
+      const auto size = static_cast<std::size_t>(r.element->dims[d]);
+      for (std::size_t start = 0; start < elements.size(); start += size) {
+        auto row = std::make_shared<Expr>();
+        row->kind = ExprKind::Array;
+        row->span = argument.span;
+        row->children.assign(elements.begin() + static_cast<long>(start), elements.begin() + static_cast<long>(start + size));
+        rows.push_back(row);
+      }
+      elements = std::move(rows);
+    }
+    auto result = std::make_shared<Expr>();
+    result->kind = ExprKind::Array;
+    result->span = argument.span;
+    result->children = std::move(elements);
+    return result;
   }
 
   // A user class named like a built-in function shadows it only when declared in an enclosing scope.
