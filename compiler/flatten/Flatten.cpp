@@ -6,6 +6,7 @@
 #include <numeric>
 #include <set>
 
+#include "ast/ArrayIndices.h"
 #include "ast/Printer.h"
 
 namespace vmt::flatten {
@@ -361,13 +362,49 @@ class Flattener {
     return copy;
   }
 
-  std::vector<ExprPtr> subscripts(const std::vector<ExprPtr>& subs, const std::vector<long long>& dims, const Env& env,
+  // A Boolean or enumeration subscript becomes the position it selects in a dimension indexed by
+  // its type (MLS 10.5): false is 1 and true 2, E.b the position of b, E.a:E.b those of a to b.
+  // Such a value in a dimension of another type is an error; null for every other subscript.
+  ExprPtr typedSubscript(const Expr& s, const ast::ClassDef* type, const std::string& array, const Env& env,
+                         const IteratorScope& iterators) {
+    std::optional<Value> value;
+    if (s.kind == ExprKind::Boolean) {
+      value = Value::ofBoolean(s.boolValue);
+    } else if (type && (s.kind == ExprKind::Ref || s.kind == ExprKind::Range)) {
+      value = knownValue(s, env, iterators);
+    } else if (s.kind == ExprKind::Ref) {
+      if (Resolved r = in_.resolve(s, env, iterators); r.kind == Resolved::Kind::Value) value = r.value;
+    }
+    if (!value) return nullptr;
+    const Value& first = value->kind == Value::Kind::Array && !value->elements.empty() ? value->elements[0] : *value;
+    if (first.kind != Value::Kind::Boolean && first.kind != Value::Kind::Enumeration) return nullptr;
+    auto position = [&](const Value& v) {
+      bool fits = v.kind == Value::Kind::Boolean ? type && in_.isBuiltinClass(type)
+                                                 : v.kind == Value::Kind::Enumeration && v.enumeration == type;
+      if (!fits)
+        throw UserError{"T020", s.span, "subscript " + instantiate::describe(v) + " does not index '" + array + "', whose dimension is indexed by " +
+                        (type ? in_.classPath(type) : std::string("Integer")), "an array declared x[E] is indexed by values of E, x[n] by Integers (MLS 10.5)"};
+      return v.kind == Value::Kind::Boolean ? Value::ofInteger(v.boolean ? 2 : 1) : Value::ofInteger(v.integer);
+    };
+    if (value->kind != Value::Kind::Array) return instantiate::toExpr(position(*value), s.span);
+    std::vector<Value> positions;
+    for (const Value& v : value->elements) positions.push_back(position(v));
+    return instantiate::toExpr(Value::ofArray(std::move(positions)), s.span);
+  }
+
+  std::vector<ExprPtr> subscripts(const std::vector<ExprPtr>& subs, const Element& element, const Env& env,
                                   const IteratorScope& iterators) {
+    const std::vector<long long>& dims = element.dims;
     std::vector<ExprPtr> out;
     for (std::size_t k = 0; k < subs.size(); ++k) {
       const Expr& s = *subs[k];
       if (s.kind == ExprKind::Colon) {
         out.push_back(subs[k]);
+        continue;
+      }
+      const ast::ClassDef* type = k < element.dimensionTypes.size() ? element.dimensionTypes[k] : nullptr;
+      if (ExprPtr position = typedSubscript(s, type, element.name, env, iterators)) {
+        out.push_back(position);
         continue;
       }
       // Function arrays have sizes known only at call time (-1): their 'end' stays.
@@ -387,7 +424,7 @@ class Flattener {
         if (r.subscripts.size() > r.element->dims.size())
           throw UserError{"T005", e.span, "'" + r.flatName + "' has " + std::to_string(r.element->dims.size()) +
                           " dimensions but is given " + std::to_string(r.subscripts.size()) + " subscripts", ""};
-        return flatRef(r.flatName, subscripts(r.subscripts, r.element->dims, env, iterators), e.span);
+        return flatRef(r.flatName, subscripts(r.subscripts, *r.element, env, iterators), e.span);
       }
       case Resolved::Kind::Value: return instantiate::toExpr(r.value, e.span);
       case Resolved::Kind::Iterator: return std::make_shared<Expr>(e);
@@ -419,6 +456,10 @@ class Flattener {
         throw UserError{"F016", e.span, "'" + simple + "' cannot be used in function '" + in_.classPath(function_) + "'",
                         "a function computes its outputs from its inputs alone; der, pre, sample, reinit and the other "
                         "event and time operators belong in models (MLS 12.2)"};
+      if (simple == "der" && e.children.size() == 1) {
+        std::optional<Value> constant = knownValue(*e.children[0], env, iterators);
+        if (constant && numeric(*constant)) return zeroLike(*constant, e.span);
+      }
       checkBuiltinCall(*copy);
       return copy;
     }
@@ -426,9 +467,9 @@ class Flattener {
     for (const auto& part : e.path) name.parts.push_back(part.name);
     name.global = e.global;
     name.span = e.span;
-    const ast::ClassDef* cls = nullptr;
+    const ast::ClassDef* cls = functionOfComponent(e, env, iterators);
     try {
-      cls = in_.resolveShortClass(in_.requireClass(name, env.lexical));
+      if (!cls) cls = in_.resolveShortClass(in_.requireClass(name, env.lexical));
     } catch (const UserError& err) {
       if (err.code != "N001") throw;  // found, but not accessible from here (N006)
       std::vector<std::string> candidates(builtinFunctions().begin(), builtinFunctions().end());
@@ -456,7 +497,73 @@ class Flattener {
     checkArguments(*copy, cls, name.str());
     copy->path = {ast::RefPart{functionName(cls), {}}};
     copy->global = false;
+    if (copy->children.size() == 1 && copy->namedArgs.empty() && copy->iterators.empty() && hasOneScalarInput(cls)) {
+      if (ExprPtr vectorized = vectorizedCall(*copy, *e.children[0], env, iterators)) return vectorized;
+    }
     return copy;
+  }
+
+  bool hasOneScalarInput(const ast::ClassDef* cls) {
+    std::vector<const ast::ComponentDecl*> inputs;
+    std::function<void(const ast::ClassDef*)> gather = [&](const ast::ClassDef* c) {
+      for (const auto& ext : c->extends) gather(in_.resolveShortClass(in_.requireClass(ext.baseName, c->parent)));
+      for (const auto& decl : c->components) {
+        if (decl.prefix.causality == ast::Causality::Input) inputs.push_back(&decl);
+      }
+    };
+    gather(cls);
+    if (inputs.size() != 1 || !inputs[0]->dimensions.empty() || !inputs[0]->typeDimensions.empty()) return false;
+    const ast::ClassDef* type = in_.resolveShortClass(in_.requireClass(inputs[0]->typeName, cls));
+    return in_.leafKindOf(type) != LeafKind::None && type->shortDimensions.empty();
+  }
+
+  // f(a) of a function with one scalar input and an array argument is applied element-wise (MLS
+  // 12.4.6): f({a, b}) is {f(a), f(b)}, f(x) of an array variable x[2] is {f(x[1]), f(x[2])}.
+  // Null when the argument is neither an array constructor nor an unsubscripted array variable.
+  ExprPtr vectorizedCall(const Expr& flatCall, const Expr& argument, const Env& env, const IteratorScope& iterators) {
+    auto applied = [&](ExprPtr element) {
+      auto call = std::make_shared<Expr>(flatCall);
+      call->children = {std::move(element)};
+      return call;
+    };
+    const Expr& flatArgument = *flatCall.children[0];
+    if (flatArgument.kind == ExprKind::Array && flatArgument.iterators.empty()) {
+      auto result = std::make_shared<Expr>(flatArgument);
+      for (auto& element : result->children) {
+        ExprPtr call = applied(element);
+        ExprPtr nested = element->kind == ExprKind::Array ? vectorizedCall(*call, *element, env, iterators) : nullptr;
+        element = nested ? nested : call;
+      }
+      return result;
+    }
+    if (argument.kind != ExprKind::Ref || flatArgument.kind != ExprKind::Ref || !argument.path.back().subscripts.empty()) return nullptr;
+    Resolved r = in_.resolve(argument, env, iterators);
+    if (r.kind != Resolved::Kind::Variable || r.element->dims.empty() || !r.subscripts.empty()) return nullptr;
+    if (std::find(r.element->dims.begin(), r.element->dims.end(), 0) != r.element->dims.end()) return nullptr;
+    std::vector<ExprPtr> elements;
+    ast::forEachIndex(r.element->dims, [&](const std::vector<long long>& index) {
+      std::vector<ExprPtr> subscripts;
+      for (long long i : index) subscripts.push_back(integerLiteral(i, argument.span));
+      elements.push_back(applied(flatRef(r.flatName, std::move(subscripts), argument.span)));
+    });
+    // Rebuild the nesting of the dimensions: {{f(x[1,1]), f(x[1,2])}, ...}.
+    for (std::size_t d = r.element->dims.size(); d-- > 1;) {
+      std::vector<ExprPtr> rows;
+      const auto size = static_cast<std::size_t>(r.element->dims[d]);
+      for (std::size_t start = 0; start < elements.size(); start += size) {
+        auto row = std::make_shared<Expr>();
+        row->kind = ExprKind::Array;
+        row->span = argument.span;
+        row->children.assign(elements.begin() + static_cast<long>(start), elements.begin() + static_cast<long>(start + size));
+        rows.push_back(row);
+      }
+      elements = std::move(rows);
+    }
+    auto result = std::make_shared<Expr>();
+    result->kind = ExprKind::Array;
+    result->span = argument.span;
+    result->children = std::move(elements);
+    return result;
   }
 
   // A user class named like a built-in function shadows it only when declared in an enclosing scope.
@@ -467,6 +574,55 @@ class Flattener {
       }
     }
     return false;
+  }
+
+  // The function of a call a.f(x) or a.P.f(x) where `a` is a scalar component: f is looked up in
+  // the class of a (MLS 5.3.2 allows classes through a component only for function calls); null
+  // when the name does not start with a component.
+  const ast::ClassDef* functionOfComponent(const Expr& call, const Env& env, const IteratorScope& iterators) {
+    if (call.global || call.path.size() < 2 || !env.instance || !env.instance->find(call.path[0].name)) return nullptr;
+    for (std::size_t split = call.path.size() - 1; split >= 1; --split) {
+      Expr prefix = call;
+      prefix.kind = ExprKind::Ref;
+      prefix.path.resize(split);
+      Resolved r;
+      try {
+        r = in_.resolve(prefix, env, iterators);
+      } catch (const UserError&) {
+        continue;  // a shorter prefix may name the component
+      }
+      if (r.kind != Resolved::Kind::Structured || r.instances.size() != 1) return nullptr;
+      ast::Name rest;
+      for (std::size_t i = split; i < call.path.size(); ++i) rest.parts.push_back(call.path[i].name);
+      rest.span = call.span;
+      return in_.resolveShortClass(in_.memberClass(r.instances[0]->cls, rest));
+    }
+    return nullptr;
+  }
+
+  // The value of a parameter expression, or nullopt when it depends on variables or is unknown.
+  std::optional<Value> knownValue(const Expr& expr, const Env& env, const IteratorScope& iterators) {
+    try {
+      return in_.evaluate(expr, env, iterators);
+    } catch (const UserError&) {
+      return std::nullopt;
+    }
+  }
+
+  static bool numeric(const Value& value) {
+    if (value.kind != Value::Kind::Array) return value.isNumeric();
+    return std::all_of(value.elements.begin(), value.elements.end(), [](const Value& v) { return numeric(v); });
+  }
+
+  // der() of a constant or parameter expression is zero, of the expression's shape (MLS 3.7.4).
+  static ExprPtr zeroLike(const Value& value, const Span& span) {
+    std::function<Value(const Value&)> zero = [&](const Value& v) {
+      if (v.kind != Value::Kind::Array) return Value::ofReal(0.0);
+      std::vector<Value> elements;
+      for (const Value& x : v.elements) elements.push_back(zero(x));
+      return Value::ofArray(std::move(elements));
+    };
+    return instantiate::toExpr(zero(value), span);
   }
 
   void checkBuiltinCall(const Expr& e) {
@@ -579,6 +735,7 @@ class Flattener {
   }
 
   std::vector<Value> rangeValues(const ast::ForIterator& it, const Env& env, const IteratorScope& iterators) {
+    if (const ast::ClassDef* type = in_.indexType(*it.range, env)) return in_.indexTypeValues(type).elements;
     Value range = in_.evaluate(*it.range, env, iterators);
     if (range.kind != Value::Kind::Array)
       throw UserError{"T018", it.range->span, "the range of for-loop iterator '" + it.name + "' is not an array", ""};
@@ -641,13 +798,17 @@ class Flattener {
       }
       case ast::EquationKind::For: {
         if (!containsStructuralEquations(eq.body)) {
-          // Keep the loop: flatten the body once with symbolic iterators.
+          // Keep the loop: flatten the body once with symbolic iterators. Loops over Boolean or
+          // enumeration values are unrolled, so that subscripts become positions.
           try {
             ast::Equation loop = eq;
             loop.body.clear();
             IteratorScope inner = iterators;
             for (auto& it : loop.iterators) {
-              it.range = rangeExpression(rangeValues(it, env, inner), it.range->span);
+              std::vector<Value> values = rangeValues(it, env, inner);
+              if (!std::all_of(values.begin(), values.end(), [](const Value& v) { return v.kind == Value::Kind::Integer; }))
+                throw UserError{"F100", it.range->span, "the iterator '" + it.name + "' indexes by Boolean or enumeration values", ""};
+              it.range = rangeExpression(values, it.range->span);
               inner.emplace_back(it.name, std::nullopt);
             }
             for (const ast::Equation& body : eq.body) equation(body, env, inner, loop.body);

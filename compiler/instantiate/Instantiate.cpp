@@ -39,6 +39,33 @@ std::string joinIndex(const std::vector<long long>& index) {
 }
 
 
+bool sameModification(const ast::Modification* a, const ast::Modification* b) {
+  if (!a || !b) return a == b;
+  if (ast::toString(a->binding) != ast::toString(b->binding) || a->arguments.size() != b->arguments.size()) return false;
+  for (std::size_t i = 0; i < a->arguments.size(); ++i) {
+    const ast::ElementModification &x = a->arguments[i], &y = b->arguments[i];
+    if (x.each != y.each || x.final != y.final || x.path.str() != y.path.str() ||
+        !sameModification(x.modification.get(), y.modification.get()))
+      return false;
+  }
+  return true;
+}
+
+bool sameExpressions(const std::vector<ast::ExprPtr>& a, const std::vector<ast::ExprPtr>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const ast::ExprPtr& x, const ast::ExprPtr& y) { return ast::toString(x) == ast::toString(y); });
+}
+
+// Whether two declarations of one name are written the same (the prefixes, dimensions, modification
+// and condition), so that an element inherited and declared again is one element (MLS 7.1).
+bool sameDeclarationText(const ast::ComponentDecl& a, const ast::ComponentDecl& b) {
+  return a.prefix.flow == b.prefix.flow && a.prefix.variability == b.prefix.variability &&
+         a.prefix.causality == b.prefix.causality && a.final == b.final && a.inner == b.inner && a.outer == b.outer &&
+         a.visibility == b.visibility && sameExpressions(a.typeDimensions, b.typeDimensions) &&
+         sameExpressions(a.dimensions, b.dimensions) && sameModification(a.modification.get(), b.modification.get()) &&
+         ast::toString(a.condition) == ast::toString(b.condition);
+}
+
 }  // namespace
 
 const ModNode* ModNode::find(const std::string& childName) const {
@@ -225,6 +252,16 @@ const ClassDef* Instantiator::requireClass(const ast::Name& name, const ClassDef
                          ? "no class or library of this name is loaded; add the file, or the library with -L DIR or MODELICAPATH"
                          : "did you mean '" + suggestion + "'?";
   throw UserError{"N001", name.span, "undefined class '" + written + "'", help};
+}
+
+const ClassDef* Instantiator::memberClass(const ClassDef* cls, const ast::Name& rest) {
+  for (const std::string& part : rest.parts) {
+    const ClassDef* content = resolveShortClass(cls);
+    const ClassDef* member = content ? findMemberClass(content, part) : nullptr;
+    if (!member) throw UserError{"N001", rest.span, "'" + classPath(cls) + "' has no class named '" + part + "'", "check the spelling"};
+    cls = member;
+  }
+  return cls;
 }
 
 const ClassDef* Instantiator::resolveShortClass(const ClassDef* cls) {
@@ -505,6 +542,11 @@ void Instantiator::collect(Instance& instance, const ClassDef* cls, const ModNod
   for (const ast::ComponentDecl& decl : cls->components) {
     if (Element* existing = instance.find(decl.name)) {
       if (existing->decl == &decl) continue;  // the same declaration inherited twice
+      // An identical declaration, e.g. one local that repeats an inherited one, is the same
+      // element (MLS 7.1): its type must denote the same class.
+      if (sameDeclarationText(*existing->decl, decl) &&
+          lookupClass(existing->decl->typeName, existing->lexical) == lookupClass(decl.typeName, cls))
+        continue;
       sink_.error("N002", decl.span, "'" + decl.name + "' is declared twice",
                   "the other declaration is at " + std::to_string(existing->decl->span.begin.line) + ":" +
                       std::to_string(existing->decl->span.begin.column) + "; rename one of them");
@@ -666,6 +708,11 @@ void Instantiator::ensureInstantiated(Element& element, Instance& owner) {
       if (position >= boundDims.size())
         throw UserError{"T001", element.mod.binding->span, "the value of '" + decl.name + "' has too few dimensions", ""};
       element.dims.push_back(boundDims[position]);
+    } else if (const ClassDef* type = indexType(*expr, env)) {
+      // Real x[Boolean], Real z[E]: one element per value, indexed by those values (MLS 10.1).
+      element.dims.push_back(static_cast<long long>(indexTypeValues(type).elements.size()));
+      element.dimensionTypes.resize(element.dims.size());
+      element.dimensionTypes.back() = type;
     } else {
       long long size = evaluateInteger(*expr, env, {}, "an array dimension");
       if (size < 0) throw UserError{"T003", expr->span, "array dimension is negative (" + std::to_string(size) + ")", ""};
@@ -943,6 +990,7 @@ bool Instantiator::enumerationLiteral(const ClassDef* enumeration, const std::st
     value.kind = Value::Kind::Enumeration;
     value.integer = static_cast<long long>(k + 1);
     value.text = classPath(enumeration) + "." + literal;
+    value.enumeration = enumeration;
     return true;
   }
   return false;
@@ -1136,6 +1184,21 @@ Resolved Instantiator::resolve(const Expr& ref, const Env& env, const IteratorSc
   }
   walkRest(r, ref, 1, env, iterators);
   return r;
+}
+
+const ClassDef* Instantiator::indexType(const Expr& expr, const Env& env) {
+  if (expr.kind != ExprKind::Ref || !expr.path.back().subscripts.empty()) return nullptr;
+  Resolved r = resolve(expr, env, {});
+  if (r.kind != Resolved::Kind::Class) return nullptr;
+  const ClassDef* type = resolveShortClass(r.cls);
+  return type == builtinByName_.at("Boolean") || type->form == ast::ClassForm::Enumeration ? type : nullptr;
+}
+
+Value Instantiator::indexTypeValues(const ClassDef* type) {
+  if (type == builtinByName_.at("Boolean")) return Value::ofArray({Value::ofBoolean(false), Value::ofBoolean(true)});
+  std::vector<Value> literals;
+  for (const ast::EnumerationLiteral& literal : type->literals) enumerationLiteral(type, literal.name, literals.emplace_back());
+  return Value::ofArray(std::move(literals));
 }
 
 Value Instantiator::elementValue(Element& element) {
