@@ -19,7 +19,10 @@ constexpr int kInterior = 6;            // masses between the two ends
 constexpr double kStiffness = 1e6;      // [N/m], each spring, in each direction
 constexpr double kMass = 2.0;           // [kg], each node
 
-std::string path(const std::string& name) { return ::testing::TempDir() + name; }
+// Per test: ctest runs the tests of this file in parallel processes.
+std::string path(const std::string& name) {
+  return ::testing::TempDir() + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
+}
 
 void write(const std::string& name, const std::string& text) { std::ofstream(path(name)) << text; }
 
