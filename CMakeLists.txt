@@ -48,4 +48,4 @@ target_compile_definitions(vmtc PRIVATE
   # Searched for the Library annotations of external functions: libvmtmachining (the machining
   # engine's C API, library/VMT/Machining.mo) and every other library the build puts there.
   VMT_BUILD_LIBRARY_DIR="$<TARGET_FILE_DIR:vmtmachining>")
-add_dependencies(vmtc vmtrt vmtmachining)
+add_dependencies(vmtc vmtrt vmtmachining vmtstructure)

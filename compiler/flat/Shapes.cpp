@@ -8,7 +8,11 @@ using ast::Expr;
 using ast::ExprKind;
 
 ShapeInference::ShapeInference(const FlatModel& model) {
-  for (const Variable& v : model.variables) dims_[v.name] = v.dimensions;
+  for (const Variable& v : model.variables) {
+    dims_[v.name] = v.dimensions;
+    const bool fixed = v.variability == ast::Variability::Parameter || v.variability == ast::Variability::Constant;
+    if (fixed && v.typeName == "Integer" && v.dimensions.empty() && v.binding) integerBindings_[v.name] = v.binding.get();
+  }
   for (const Function& f : model.functions) {
     if (!f.outputs.empty()) functions_[f.name] = &f;
   }
@@ -46,6 +50,15 @@ std::optional<Shape> ShapeInference::of(const Expr& e) const {
     case ExprKind::If:
       return of(*e.children[1]);
     case ExprKind::Array: {
+      if (e.iterators.size() == 1) {
+        // {expr for i in a:b}: one element per value of the range (MLS 10.4.1).
+        auto count = e.iterators[0].range ? rangeCount(*e.iterators[0].range) : std::nullopt;
+        auto element = of(*e.children[0]);
+        if (!count || !element) return std::nullopt;
+        Shape shape{*count};
+        shape.insert(shape.end(), element->begin(), element->end());
+        return shape;
+      }
       if (!e.iterators.empty()) return std::nullopt;
       if (e.children.empty()) return Shape{0};
       auto inner = of(*e.children[0]);
@@ -89,15 +102,17 @@ std::optional<Shape> ShapeInference::of(const Expr& e) const {
   }
 }
 
-std::optional<long long> ShapeInference::rangeCount(const Expr& range) {
+std::optional<long long> ShapeInference::rangeCount(const Expr& range) const {
   if (range.kind != ExprKind::Range) return std::nullopt;
-  for (const auto& c : range.children) {
-    if (c->kind != ExprKind::Integer) return std::nullopt;
-  }
-  long long start = range.children.front()->intValue, stop = range.children.back()->intValue;
-  long long step = range.children.size() == 3 ? range.children[1]->intValue : 1;
-  if (step == 0) return std::nullopt;
-  long long count = (stop - start) / step + 1;
+  std::function<std::optional<long long>(const std::string&)> names = [&](const std::string& name) -> std::optional<long long> {
+    auto binding = integerBindings_.find(name);
+    if (binding == integerBindings_.end()) return std::nullopt;
+    return integerValue(*binding->second, {}, names);
+  };
+  auto start = integerValue(*range.children.front(), {}, names), stop = integerValue(*range.children.back(), {}, names);
+  auto step = range.children.size() == 3 ? integerValue(*range.children[1], {}, names) : std::optional<long long>(1);
+  if (!start || !stop || !step || *step == 0) return std::nullopt;
+  const long long count = (*stop - *start) / *step + 1;
   return count < 0 ? 0 : count;
 }
 
@@ -209,16 +224,20 @@ std::optional<Shape> FunctionShapes::of(const Variable& variable) const {
 
 std::optional<long long> FunctionShapes::dimension(const ast::Expr& d) const { return integerValue(d, inputs_); }
 
-std::optional<long long> integerValue(const ast::Expr& e, const std::map<std::string, Shape>& arrays) {
+std::optional<long long> integerValue(const ast::Expr& e, const std::map<std::string, Shape>& arrays,
+                                      const std::function<std::optional<long long>(const std::string&)>& names) {
   switch (e.kind) {
     case ExprKind::Integer: return e.intValue;
+    case ExprKind::Ref:
+      if (!names || e.path.size() != 1 || !e.path[0].subscripts.empty()) return std::nullopt;
+      return names(e.path[0].name);
     case ExprKind::Unary: {
-      auto x = integerValue(*e.children[0], arrays);
+      auto x = integerValue(*e.children[0], arrays, names);
       if (!x || e.op != ast::Op::Neg) return x;
       return -*x;
     }
     case ExprKind::Binary: {
-      auto a = integerValue(*e.children[0], arrays), b = integerValue(*e.children[1], arrays);
+      auto a = integerValue(*e.children[0], arrays, names), b = integerValue(*e.children[1], arrays, names);
       if (!a || !b) return std::nullopt;
       if (e.op == ast::Op::Add) return *a + *b;
       if (e.op == ast::Op::Sub) return *a - *b;
@@ -228,14 +247,14 @@ std::optional<long long> integerValue(const ast::Expr& e, const std::map<std::st
     case ExprKind::Call: {
       const std::string& name = e.path[0].name;
       if (name == "div" && e.children.size() == 2) {
-        auto a = integerValue(*e.children[0], arrays), b = integerValue(*e.children[1], arrays);
+        auto a = integerValue(*e.children[0], arrays, names), b = integerValue(*e.children[1], arrays, names);
         if (!a || !b || *b == 0) return std::nullopt;
         return *a / *b;
       }
       if (name != "size" || e.children.size() != 2 || e.children[0]->kind != ExprKind::Ref || e.children[0]->path.size() != 1)
         return std::nullopt;
       auto array = arrays.find(e.children[0]->path[0].name);
-      auto k = integerValue(*e.children[1], arrays);
+      auto k = integerValue(*e.children[1], arrays, names);
       if (array == arrays.end() || !k || *k < 1 || *k > static_cast<long long>(array->second.size())) return std::nullopt;
       return array->second[static_cast<std::size_t>(*k - 1)];
     }

@@ -24,7 +24,9 @@ class ShapeInference {
  public:
   explicit ShapeInference(const FlatModel& model);
   std::optional<Shape> of(const ast::Expr& e) const;
-  static std::optional<long long> rangeCount(const ast::Expr& range);
+  // The number of elements of a range whose bounds are Integer expressions of literals and
+  // Integer parameters or constants with such bindings.
+  std::optional<long long> rangeCount(const ast::Expr& range) const;
 
  private:
   std::optional<Shape> binary(const ast::Expr& e) const;
@@ -32,11 +34,14 @@ class ShapeInference {
 
   std::unordered_map<std::string, Shape> dims_;
   std::unordered_map<std::string, const Function*> functions_;  // those with an output
+  std::unordered_map<std::string, const ast::Expr*> integerBindings_;  // scalar Integer parameters and constants
 };
 
 // The value of an Integer expression of literals and size(a, k) of the arrays in `arrays` (by
 // name), with unary minus, + - * and div; nullopt for anything else.
-std::optional<long long> integerValue(const ast::Expr& e, const std::map<std::string, Shape>& arrays);
+// `names` (when given) gives the value of a scalar name (an Integer parameter, say).
+std::optional<long long> integerValue(const ast::Expr& e, const std::map<std::string, Shape>& arrays,
+                                      const std::function<std::optional<long long>(const std::string&)>& names = {});
 
 // The dimensions of a function's variables at one call (MLS 12.4.5): an input's `:` takes the size
 // of its argument, the other dimensions are Integer expressions of literals and size(input, k)

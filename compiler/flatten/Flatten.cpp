@@ -59,6 +59,25 @@ ExprPtr flatRef(const std::string& name, std::vector<ExprPtr> subscripts, const 
   return e;
 }
 
+// A connector leaf by its flat name: an element of a primitive array member, "c.f[2]", is the
+// variable c.f subscripted (component array elements, "p[1].v", are variables of their own).
+ExprPtr leafRef(const std::string& name, const Span& span) {
+  const std::size_t open = name.rfind('[');
+  if (name.empty() || name.back() != ']' || open == std::string::npos || name.find('.', open) != std::string::npos) return flatRef(name, {}, span);
+  std::vector<ExprPtr> subscripts;
+  std::string indices = name.substr(open + 1, name.size() - open - 2);
+  for (std::size_t start = 0; start <= indices.size();) {
+    const std::size_t comma = std::min(indices.find(',', start), indices.size());
+    auto index = std::make_shared<Expr>();
+    index->kind = ExprKind::Integer;
+    index->intValue = std::stoll(indices.substr(start, comma - start));
+    index->span = span;
+    subscripts.push_back(index);
+    start = comma + 1;
+  }
+  return flatRef(name.substr(0, open), std::move(subscripts), span);
+}
+
 bool containsStructuralEquations(const std::vector<ast::Equation>& body) {
   for (const ast::Equation& eq : body) {
     if (eq.kind == ast::EquationKind::Connect || eq.kind == ast::EquationKind::If) return true;
@@ -722,6 +741,9 @@ class Flattener {
     try {
       equation(eq, env, iterators, out);
     } catch (const UserError& err) {
+      // F100 asks an enclosing loop kept with a symbolic iterator to unroll instead.
+      const bool symbolic = std::any_of(iterators.begin(), iterators.end(), [](const auto& it) { return !it.second; });
+      if (err.code == "F100" && symbolic) throw;
       in_.report(err);
     }
   }
@@ -1170,8 +1192,8 @@ class Flattener {
           ast::Equation eq;
           eq.kind = ast::EquationKind::Simple;
           eq.span = elements_[members[k]].span;
-          eq.lhs = flatRef(first.name, {}, first.span);
-          eq.rhs = flatRef(elements_[members[k]].name, {}, elements_[members[k]].span);
+          eq.lhs = leafRef(first.name, first.span);
+          eq.rhs = leafRef(elements_[members[k]].name, elements_[members[k]].span);
           model_.equations.push_back(std::move(eq));
         }
         continue;
@@ -1179,7 +1201,7 @@ class Flattener {
       ExprPtr sum;
       for (std::size_t index : members) {
         const SetElement& m = elements_[index];
-        ExprPtr term = flatRef(m.name, {}, m.span);
+        ExprPtr term = leafRef(m.name, m.span);
         if (!sum) {
           if (m.inside) {
             sum = term;

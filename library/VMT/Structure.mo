@@ -1,0 +1,110 @@
+within VMT;
+package Structure "Flexible structure: Craig-Bampton super-elements reduced from FE models (docs/structure.md)"
+  connector Frame "A point of a flexible body: small displacements and rotations in the body's frame; forces and moments into the body as flows"
+    Units.Position u[3] "displacement (x, y, z)";
+    Units.Angle phi[3] "small rotation about x, y, z";
+    flow Units.Force f[3] "force on the body";
+    flow Units.Torque t[3] "moment on the body";
+  end Frame;
+
+  class SuperElementData "The reduced matrices of a .vmtse file (scripts/build-body, vmt-reduce), read once when the model starts"
+    extends ExternalObject;
+    function constructor "Opens the file; its sizes must be the ones the model declares"
+      input String file;
+      input Integer nodes;
+      input Integer modes;
+      output SuperElementData data;
+    external "C" data = vmt_superelement_open(file, nodes, modes) annotation(Library = "vmtstructure");
+    end constructor;
+
+    function destructor
+      input SuperElementData data;
+    external "C" vmt_superelement_close(data) annotation(Library = "vmtstructure");
+    end destructor;
+  end SuperElementData;
+
+  function boundaryStiffness "Entry (i, j) of the statically condensed stiffness Kbb~"
+    input SuperElementData data;
+    input Integer i;
+    input Integer j;
+    output Real value;
+  external "C" value = vmt_superelement_stiffness(data, i, j) annotation(Library = "vmtstructure");
+  end boundaryStiffness;
+
+  function boundaryMass "Entry (i, j) of the retained DOFs' mass Mbb~"
+    input SuperElementData data;
+    input Integer i;
+    input Integer j;
+    output Real value;
+  external "C" value = vmt_superelement_mass(data, i, j) annotation(Library = "vmtstructure");
+  end boundaryMass;
+
+  function couplingMass "Entry (i, k) of the mass coupling Mbm of retained DOF i and mode k"
+    input SuperElementData data;
+    input Integer i;
+    input Integer k;
+    output Real value;
+  external "C" value = vmt_superelement_coupling(data, i, k) annotation(Library = "vmtstructure");
+  end couplingMass;
+
+  function modalFrequency "The fixed-interface natural frequency of mode k [Hz]"
+    input SuperElementData data;
+    input Integer k;
+    output Real value;
+  external "C" value = vmt_superelement_frequency(data, k) annotation(Library = "vmtstructure");
+  end modalFrequency;
+
+  model SuperElement "A flexible body reduced by Craig-Bampton: retained 6-DOF frames and fixed-interface modes"
+    parameter String file "the super-element file (.vmtse)";
+    parameter Integer nNodes "retained nodes in the file";
+    parameter Integer nModes "modes in the file";
+    parameter Real zeta = 0.02 "modal damping ratio of every fixed-interface mode";
+    parameter Units.Time beta = 0 "stiffness-proportional (Rayleigh) damping of the retained DOFs, D = beta Kbb~: the modes the retained nodes carry get zeta = beta w / 2";
+    Frame frame[nNodes] "the retained nodes, in the file's order";
+  protected
+    parameter SuperElementData data = SuperElementData(file, nNodes, nModes);
+    constant Real pi = 3.14159265358979;
+    Real x[6 * nNodes] "retained DOFs: per node ux, uy, uz, rx, ry, rz";
+    Real v[6 * nNodes] "their velocities";
+    Real q[nModes] "modal coordinates (mass-normalized fixed-interface modes)";
+    Real qd[nModes];
+    Real load[6 * nNodes] "forces and moments into the body at the retained DOFs";
+  equation
+    for k in 1:nNodes loop
+      for d in 1:3 loop
+        x[6 * (k - 1) + d] = frame[k].u[d];
+        x[6 * (k - 1) + 3 + d] = frame[k].phi[d];
+        load[6 * (k - 1) + d] = frame[k].f[d];
+        load[6 * (k - 1) + 3 + d] = frame[k].t[d];
+      end for;
+    end for;
+    der(x) = v;
+    der(q) = qd;
+    // [Mbb~ Mbm; Mbm' I] [v'; qd'] + [beta Kbb~ 0; 0 2 zeta w] [v; qd] + [Kbb~ 0; 0 w^2] [x; q] = [load; 0]
+    for i in 1:6 * nNodes loop
+      sum({boundaryMass(data, i, j) * der(v[j]) for j in 1:6 * nNodes}) + sum({couplingMass(data, i, k) * der(qd[k]) for k in 1:nModes})
+        + sum({boundaryStiffness(data, i, j) * (x[j] + beta * v[j]) for j in 1:6 * nNodes}) = load[i];
+    end for;
+    for k in 1:nModes loop
+      sum({couplingMass(data, i, k) * der(v[i]) for i in 1:6 * nNodes}) + der(qd[k])
+        + 2 * zeta * (2 * pi * modalFrequency(data, k)) * qd[k] + (2 * pi * modalFrequency(data, k)) ^ 2 * q[k] = 0;
+    end for;
+    annotation(Documentation(info = "<html><p>M q'' + D q' + K q = B^T f in the Craig-Bampton coordinates of docs/structure.md; the entries are read from the file at run time, so a re-meshed body needs no change of the model (only nNodes and nModes, which the file must match).</p></html>"));
+  end SuperElement;
+
+  model FixedFrame "A frame held at rest (a clamp, or the ground without foundation stiffness)"
+    Frame frame;
+  equation
+    frame.u = zeros(3);
+    frame.phi = zeros(3);
+  end FixedFrame;
+
+  model FrameLoad "Applies a force and a moment, given as inputs in the body's frame, to a frame"
+    Frame frame;
+    input Units.Force force[3];
+    input Units.Torque torque[3];
+  equation
+    frame.f = -force;
+    frame.t = -torque;
+  end FrameLoad;
+end Structure;
