@@ -4,7 +4,7 @@ compared with references computed here, independently of the simulation (closed 
 recursions, each naming its source). Usage:
     run_library.py VMTC CASE [-p name=value ...]
 CASE: oscillators, transmissions, continuous_blocks, discrete_pi, scurve, prescribed_motion, motor_limit, cascade,
-fast_axis_move, spring_mass_example, gear_train_example, pi_speed_loop_example, notch.
+fast_axis_move, spring_mass_example, gear_train_example, pi_speed_loop_example, notch, frame_oscillator.
 Extra -p options go to `vmtc simulate` and change the simulated model but not the reference: a
 wrong parameter must make the case fail (e.g. `run_library.py vmtc oscillators -p m=2.02`).
 
@@ -530,7 +530,22 @@ def pi_speed_loop_example(vmtc, tmp):
     check("PISpeedLoop final speed", rows[-1]["motor.w"], 100.0, 0.5)
     return len(rows)
 
-CASES = {"oscillators": oscillators, "transmissions": transmissions, "continuous_blocks": continuous_blocks,
+def frame_oscillator(vmtc, tmp):
+    # Reference: an undamped mass on a spring, x(t) = x0 cos(sqrt(c / m) t) in each translation
+    # and phi(t) = phi0 cos(sqrt(c_rot / J) t) in each rotation (the Bushing's diagonal stiffness on
+    # the FrameMass's mass and principal inertias).
+    rows = simulate(vmtc, tmp, "FrameOscillator")
+    c, m, J = [1e6, 4e6, 9e6, 100, 200, 300], 2.0, [0.01, 0.02, 0.03]
+    start = [1e-3, 2e-3, 3e-3, 0.01, 0.02, 0.03]
+    for r in rows:
+        t = r["time"]
+        for i in range(3):
+            check(f"u[{i + 1}]({t})", r[f"body.frame.u[{i + 1}]"], start[i] * math.cos(math.sqrt(c[i] / m) * t), 1e-6 * start[i])
+            check(f"phi[{i + 1}]({t})", r[f"body.frame.phi[{i + 1}]"], start[3 + i] * math.cos(math.sqrt(c[3 + i] / J[i]) * t), 1e-6 * start[3 + i])
+    return len(rows)
+
+
+CASES = {"frame_oscillator": frame_oscillator, "oscillators": oscillators, "transmissions": transmissions, "continuous_blocks": continuous_blocks,
          "discrete_pi": discrete_pi, "scurve": scurve, "prescribed_motion": prescribed_motion, "notch": notch, "motor_limit": motor_limit, "cascade": cascade,
          "fast_axis_move": fast_axis_move, "spring_mass_example": spring_mass_example,
          "gear_train_example": gear_train_example, "pi_speed_loop_example": pi_speed_loop_example}
