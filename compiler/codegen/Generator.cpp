@@ -122,15 +122,21 @@ void Generator::externalObjects(std::ostream& out) {
 
 void Generator::usesLaterObject(NodeId id, std::size_t object, const std::string& name) const {
   const Node& n = d_.graph.node(id);
+  if (n.op == Op::Parameter && n.index < fromObject_.size() && fromObject_[n.index])
+    throw Unsupported{"the constructor of '" + name + "' uses the parameter '" + d_.parameters[n.index].name +
+                      "', which is computed from an external object (after the constructors)"};
   if (n.op == Op::Parameter && d_.parameters[n.index].externalObject >= static_cast<int>(object))
     throw Unsupported{"the constructor of '" + name + "' uses the external object '" + d_.parameters[n.index].name +
                       "', which is declared after it (objects are constructed in declaration order)"};
   for (NodeId c : n.args) usesLaterObject(c, object, name);
 }
 
-void Generator::parameters(std::ostream& out) const {
-  // Dependency order: a binding is computed after the parameters it uses.
+void Generator::parameters(std::ostream& out) {
+  // Dependency order: a binding is computed after the parameters it uses. A parameter computed
+  // from an external object (directly or through other parameters) waits for the objects:
+  // objectParameters(), after constructExternalObjects().
   std::vector<int> state(d_.parameters.size(), 0), order;
+  fromObject_.assign(d_.parameters.size(), false);
   std::function<void(std::size_t)> visit = [&](std::size_t i) {
     if (state[i] == 2) return;
     if (state[i] == 1) throw Unsupported{"the parameter bindings of '" + d_.parameters[i].name + "' form a cycle"};
@@ -143,10 +149,11 @@ void Generator::parameters(std::ostream& out) const {
         stack.pop_back();
         if (!seen.insert(id).second) continue;
         const Node& n = d_.graph.node(id);
-        if (n.op == Op::Parameter && d_.parameters[n.index].externalObject >= 0)
-          throw Unsupported{"parameter '" + d_.parameters[i].name + "' depends on the external object '" + d_.parameters[n.index].name +
-                            "' (parameters are computed before the external objects are constructed)"};
-        if (n.op == Op::Parameter) visit(n.index);
+        if (n.op == Op::Parameter && d_.parameters[n.index].externalObject >= 0) fromObject_[i] = true;
+        if (n.op == Op::Parameter && d_.parameters[n.index].externalObject < 0) {
+          visit(n.index);
+          if (fromObject_[n.index]) fromObject_[i] = true;
+        }
         if (n.op == Op::Variable) throw Unsupported{"parameter '" + d_.parameters[i].name + "' depends on a variable"};
         for (NodeId c : n.args) stack.push_back(c);
       }
@@ -158,19 +165,23 @@ void Generator::parameters(std::ostream& out) const {
     where_ = d_.parameters[i].span;
     visit(i);
   }
-  out << "  void parameters(ModelData& data, const bool* overridden) const override {\n";
-  if (numericParameters() == 0) out << "    (void)data;\n    (void)overridden;\n";
-  else out << "    double* p = data.parameters;\n";
-  RowWriter rows;
-  for (int i : order) {
-    const auto& parameter = d_.parameters[static_cast<std::size_t>(i)];
-    if (parameter.isString) continue;  // its value went to the constructors that use it
-    std::string value = parameter.binding == dae::kNoNode ? "0.0" : inlineExpression(parameter.binding);
-    const std::string slot = std::to_string(parameterSlot_[static_cast<std::size_t>(i)]);
-    rows.add({{"if (!overridden[" + slot + "]) p[" + slot + "] = " + value + ";"}, parameter.name});
-  }
-  rows.write(out, "    ");
-  out << "  }\n";
+  auto method = [&](const char* name, bool objects) {
+    out << "  void " << name << "(ModelData& data, const bool* overridden) const override {\n";
+    RowWriter rows;
+    for (int i : order) {
+      const auto& parameter = d_.parameters[static_cast<std::size_t>(i)];
+      if (parameter.isString || fromObject_[static_cast<std::size_t>(i)] != objects) continue;  // a String went to the constructors
+      std::string value = parameter.binding == dae::kNoNode ? "0.0" : inlineExpression(parameter.binding);
+      const std::string slot = std::to_string(parameterSlot_[static_cast<std::size_t>(i)]);
+      rows.add({{"if (!overridden[" + slot + "]) p[" + slot + "] = " + value + ";"}, parameter.name});
+    }
+    if (rows.empty()) out << "    (void)data;\n    (void)overridden;\n";
+    else out << "    double* p = data.parameters;\n";
+    rows.write(out, "    ");
+    out << "  }\n";
+  };
+  method("parameters", false);
+  if (std::any_of(numeric_.begin(), numeric_.end(), [&](std::uint32_t i) { return fromObject_[i]; })) method("objectParameters", true);
 }
 
 void Generator::initialValues() {

@@ -114,7 +114,7 @@ class Generator {
 
   void experiment(std::ostream& out) const;
 
-  void parameters(std::ostream& out) const;
+  void parameters(std::ostream& out);
 
   // Conditions that fix a state to an expression of parameters give its start value (the first
   // guess of the initialization system, or the value itself when that is all there is).
@@ -250,6 +250,7 @@ class Generator {
   mutable FunctionWriter functions_;  // the user functions the generated code calls
   std::vector<int> parameterSlot_;      // per DAE parameter: its index in p[], or -1 for an external object
   std::vector<std::uint32_t> numeric_;  // the DAE parameters in p[], in order
+  std::vector<bool> fromObject_;        // per DAE parameter: computed from an external object (objectParameters)
   // Which values a generated function reads: held relations and discrete values between events,
   // the new discrete values inside an event, when-conditions with their clocks, or relations
   // computed afresh (assertions).

@@ -30,6 +30,7 @@ class RowWriter {
   static constexpr std::size_t kWidestUnit = 4;  // rows per unit (a loop body), e.g. 2 Jacobian entries per column
 
   void add(Row row) { rows_.push_back(std::move(row)); }
+  bool empty() const { return rows_.empty(); }
   // Writes every row, rolled where possible, and forgets them.
   void write(std::ostream& out, const std::string& indent);
 

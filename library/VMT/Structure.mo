@@ -64,11 +64,17 @@ package Structure "Flexible structure: Craig-Bampton super-elements reduced from
   protected
     parameter SuperElementData data = SuperElementData(file, nNodes, nModes);
     constant Real pi = 3.14159265358979;
-    Real x[6 * nNodes] "retained DOFs: per node ux, uy, uz, rx, ry, rz";
-    Real v[6 * nNodes] "their velocities";
+    parameter Integer n = 6 * nNodes "retained DOFs";
+    // Read from the file once the object is constructed (the runtime's objectParameters).
+    parameter Real K[n, n] = {{boundaryStiffness(data, i, j) for j in 1:n} for i in 1:n} "Kbb~";
+    parameter Real M[n, n] = {{boundaryMass(data, i, j) for j in 1:n} for i in 1:n} "Mbb~";
+    parameter Real C[n, nModes] = {{couplingMass(data, i, k) for k in 1:nModes} for i in 1:n} "Mbm";
+    parameter Real w[nModes] = {2 * pi * modalFrequency(data, k) for k in 1:nModes} "fixed-interface circular frequencies";
+    Real x[n] "retained DOFs: per node ux, uy, uz, rx, ry, rz";
+    Real v[n] "their velocities";
     Real q[nModes] "modal coordinates (mass-normalized fixed-interface modes)";
     Real qd[nModes];
-    Real load[6 * nNodes] "forces and moments into the body at the retained DOFs";
+    Real load[n] "forces and moments into the body at the retained DOFs";
   equation
     for k in 1:nNodes loop
       for d in 1:3 loop
@@ -81,15 +87,9 @@ package Structure "Flexible structure: Craig-Bampton super-elements reduced from
     der(x) = v;
     der(q) = qd;
     // [Mbb~ Mbm; Mbm' I] [v'; qd'] + [beta Kbb~ 0; 0 2 zeta w] [v; qd] + [Kbb~ 0; 0 w^2] [x; q] = [load; 0]
-    for i in 1:6 * nNodes loop
-      sum({boundaryMass(data, i, j) * der(v[j]) for j in 1:6 * nNodes}) + sum({couplingMass(data, i, k) * der(qd[k]) for k in 1:nModes})
-        + sum({boundaryStiffness(data, i, j) * (x[j] + beta * v[j]) for j in 1:6 * nNodes}) = load[i];
-    end for;
-    for k in 1:nModes loop
-      sum({couplingMass(data, i, k) * der(v[i]) for i in 1:6 * nNodes}) + der(qd[k])
-        + 2 * zeta * (2 * pi * modalFrequency(data, k)) * qd[k] + (2 * pi * modalFrequency(data, k)) ^ 2 * q[k] = 0;
-    end for;
-    annotation(Documentation(info = "<html><p>M q'' + D q' + K q = B^T f in the Craig-Bampton coordinates of docs/structure.md; the entries are read from the file at run time, so a re-meshed body needs no change of the model (only nNodes and nModes, which the file must match).</p></html>"));
+    M * der(v) + C * der(qd) + K * (x + beta * v) = load;
+    transpose(C) * der(v) + der(qd) + 2 * zeta * w .* qd + w .* w .* q = zeros(nModes);
+    annotation(Documentation(info = "<html><p>M q'' + D q' + K q = B^T f in the Craig-Bampton coordinates of docs/structure.md; the matrices are parameters read from the file when the model starts, so a re-meshed body needs no change of the model (only nNodes and nModes, which the file must match).</p></html>"));
   end SuperElement;
 
   model FrameMass "A non-structural mass at a frame (a motor, a cover): point mass and principal moments of inertia about the frame's axes"

@@ -123,15 +123,25 @@ Overrides parseAssignments(const Model& model, const std::vector<std::string>& a
   return overrides;
 }
 
-// Fills data.parameters: the user's values, the model's for the others.
-void setParameters(const Model& model, ModelData& data, const Overrides& overrides) {
-  auto overridden = std::make_unique<bool[]>(model.parameterCount());  // std::vector<bool> has no data()
-  for (const auto& [i, value] : overrides) {
-    data.parameters[i] = value;
-    overridden[i] = true;
+// The parameters of one instance: the user's values, the model's for the others. Those computed
+// from external objects follow once the objects are constructed (withObjects).
+class InstanceParameters {
+ public:
+  InstanceParameters(const Model& model, ModelData& data, const Overrides& overrides)
+      : model_(model), data_(data), overridden_(std::make_unique<bool[]>(model.parameterCount())) {
+    for (const auto& [i, value] : overrides) {
+      data.parameters[i] = value;
+      overridden_[i] = true;  // std::vector<bool> has no data()
+    }
+    model.parameters(data, overridden_.get());
   }
-  model.parameters(data, overridden.get());
-}
+  void withObjects() const { model_.objectParameters(data_, overridden_.get()); }
+
+ private:
+  const Model& model_;
+  ModelData& data_;
+  std::unique_ptr<bool[]> overridden_;
+};
 
 const char* statusName(SimulationStatus status) {
   switch (status) {
@@ -199,8 +209,9 @@ struct InstanceOutcome {
 InstanceOutcome runInstance(const Model& model, const RunSettings& settings, const Overrides& overrides, const std::string& resultPath,
                             const std::atomic<bool>* stop, const Simulator::StepCallback& onStep) {
   ModelData data(model.dataSizes());
-  setParameters(model, data, overrides);
+  const InstanceParameters parameters(model, data, overrides);
   const ExternalObjectScope externalObjects(model, data);
+  parameters.withObjects();
   const OutputSelection selection(model, settings.pattern);
   const std::optional<OutputSelection> chosen = summarySelection(model, settings);
   auto writer = makeWriter(resultPath);
@@ -373,8 +384,9 @@ int runModel(const Model& model, int argc, char** argv) {
     }
     if (checkOnly) {
       ModelData data(model.dataSizes());
-      setParameters(model, data, overrides);
+      const InstanceParameters parameters(model, data, overrides);
       const ExternalObjectScope externalObjects(model, data);
+      parameters.withObjects();
       const JacobianCheckResult check = checkJacobian(model, data, options.startTime);
       std::printf("%s: Jacobian check %s: %s\n", program.c_str(), check.passed ? "passed" : "FAILED", check.report.c_str());
       const JacobianCheckResult initial = checkInitialJacobian(model, data, options.startTime);

@@ -127,6 +127,9 @@ class Model {
   virtual std::size_t parameterCount() const = 0;
   virtual const ParameterInfo* parameterInfo() const = 0;
   virtual void parameters(ModelData& data, const bool* overridden) const = 0;
+  // The parameters computed from external objects, after constructExternalObjects (the others are
+  // computed first, since the constructors take them).
+  virtual void objectParameters(ModelData& /*data*/, const bool* /*overridden*/) const {}
 
   // The DAE.
   virtual std::size_t size() const = 0;

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -19,9 +21,10 @@ constexpr int kInterior = 6;            // masses between the two ends
 constexpr double kStiffness = 1e6;      // [N/m], each spring, in each direction
 constexpr double kMass = 2.0;           // [kg], each node
 
-// Per test: ctest runs the tests of this file in parallel processes.
+// Per process and test: ctest runs the tests of this file in parallel processes.
 std::string path(const std::string& name) {
-  return ::testing::TempDir() + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
+  return ::testing::TempDir() + "vmt_structure_" + std::to_string(getpid()) + "_" +
+         ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
 }
 
 void write(const std::string& name, const std::string& text) { std::ofstream(path(name)) << text; }
