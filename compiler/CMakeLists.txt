@@ -18,6 +18,7 @@ add_library(vmtfrontend STATIC
   instantiate/Instantiate.cpp
   instantiate/ClassRestrictions.cpp
   flatten/Flatten.cpp
+  flatten/AlgorithmSections.cpp
   flatten/FunctionOutputs.cpp
   ast/Printer.cpp
   ast/ArrayIndices.cpp

@@ -279,6 +279,10 @@ struct ClassDef {
   std::vector<Equation> initialEquations;
   std::vector<std::vector<Statement>> algorithms;         // one entry per algorithm section
   std::vector<std::vector<Statement>> initialAlgorithms;
+  // Where each section's `algorithm` (`initial algorithm`) keyword is, parallel to the lists above:
+  // diagnostics about a whole section point there.
+  std::vector<Span> algorithmKeywords;
+  std::vector<Span> initialAlgorithmKeywords;
   std::optional<ExternalDecl> external;
   ModificationPtr annotation;  // class annotation (all annotation clauses merged), may be null
 

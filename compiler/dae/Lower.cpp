@@ -41,6 +41,7 @@ namespace {
 struct LowerError {
   Span span;
   std::string message;
+  std::string help = {};  // empty: the general one of its code
 };
 
 std::string indexSuffix(const std::vector<long long>& index) {
@@ -91,8 +92,15 @@ class Lowerer {
         dae_.equations.push_back({dae_.graph.sub(lhs, at(*v.binding, index)), v.span, false, text});
       });
     }
-    if (!model_.algorithms.empty() || !model_.initialAlgorithms.empty())
-      throw LowerError{{}, "not supported: algorithm sections in models (structural analysis handles equations only)"};
+    // The sections left are those flatten/AlgorithmSections could not turn into equations.
+    for (const auto* sections : {&model_.algorithms, &model_.initialAlgorithms}) {
+      if (sections->empty()) continue;
+      const flat::Algorithm& section = sections->front();
+      throw LowerError{section.unsupported.empty() ? section.span : section.unsupportedAt,
+                       section.unsupported.empty() ? "not supported: this algorithm section" : section.unsupported,
+                       "an algorithm section is one vector equation for the variables it assigns (MLS 11.1.2); vmtc computes "
+                       "those without when-statements, and when-statements at its top level, from scalar variables"};
+    }
     equations(model_.equations, dae_.equations, false);
     equations(model_.initialEquations, dae_.initialEquations, false);
   }
@@ -666,19 +674,35 @@ class Lowerer {
 
   // `v = expression` (v a scalar or array variable): one assignment per element, which is also
   // the variable its structural row determines.
+  // (a, b) = f(x) (scalar outputs): a = f(x), b = f$output2(x), as tupleEquation lowers it.
   void whenAssignment(const ast::Equation& body, std::vector<Equation>& rows, WhenBranch& branch) {
+    if (body.kind == ast::EquationKind::Simple && body.lhs->kind == ExprKind::Tuple && body.rhs->kind == ExprKind::Call) {
+      std::size_t row = 0;
+      for (std::size_t k = 0; k < body.lhs->children.size(); ++k) {
+        if (!body.lhs->children[k]) continue;
+        auto output = std::make_shared<Expr>(*body.rhs);
+        output->path[0].name = flat::outputFunctionName(body.rhs->path[0].name, k + 1);
+        whenTarget(*body.lhs->children[k], {}, at(*output, {}), row++ < rows.size() ? &rows[row - 1] : nullptr, branch);
+      }
+      return;
+    }
     if (body.kind != ast::EquationKind::Simple || body.lhs->kind != ExprKind::Ref) {
       branch.unsupported.push_back(ast::toString(body.lhs) + " = " + ast::toString(body.rhs));
       return;
     }
     std::size_t row = 0;
     forEachIndex(shapeOf(*body.lhs), [&](const std::vector<long long>& index) {
-      const symbolic::Node& target = dae_.graph.node(reference(*body.lhs, index));
-      if (target.op != Op::Variable) throw LowerError{body.lhs->span, "a when-equation assigns '" + ast::toString(*body.lhs) + "', which is not a variable"};
-      branch.assignments.emplace_back(target.index, at(*body.rhs, index));
-      if (row < rows.size()) rows[row].assigned = static_cast<int>(target.index);
+      whenTarget(*body.lhs, index, at(*body.rhs, index), row < rows.size() ? &rows[row] : nullptr, branch);
       ++row;
     });
+  }
+
+  // One assigned scalar of a when-branch, which is also the variable its structural row determines.
+  void whenTarget(const Expr& lhs, const std::vector<long long>& index, NodeId value, Equation* row, WhenBranch& branch) {
+    const symbolic::Node& target = dae_.graph.node(reference(lhs, index));
+    if (target.op != Op::Variable) throw LowerError{lhs.span, "a when-equation assigns '" + ast::toString(lhs) + "', which is not a variable"};
+    branch.assignments.emplace_back(target.index, value);
+    if (row) row->assigned = static_cast<int>(target.index);
   }
 
   void whenCall(const ast::Equation& body, WhenBranch& branch) {
@@ -742,8 +766,9 @@ std::optional<Dae> lower(const flat::FlatModel& model, DiagnosticSink& sink) {
   try {
     Lowerer(model, dae).run();
   } catch (const LowerError& e) {
-    if (e.message.rfind("not supported", 0) == 0) sink.error("U001", e.span, e.message, "structural analysis is a narrower subset for now; see docs/architecture.md");
-    else sink.error("S001", e.span, e.message, "");
+    if (e.message.rfind("not supported", 0) == 0)
+      sink.error("U001", e.span, e.message, e.help.empty() ? "structural analysis is a narrower subset for now; see docs/architecture.md" : e.help);
+    else sink.error("S001", e.span, e.message, e.help);
     return std::nullopt;
   } catch (const symbolic::DifferentiationError& e) {
     sink.error("S002", {}, e.message, "give the function a derivative annotation, or write the model without it");

@@ -91,6 +91,8 @@ constexpr DiagnosticCode kCodes[] = {
     {"F016", "a model-only operator or a when-statement in a function"},
     {"F017", "an assignment to a function input, parameter or constant"},
     {"F018", "an equation in a when-equation that assigns no variable"},
+    {"F019", "a return-statement outside a function"},
+    {"F020", "a when-statement nested in another statement or in an initial algorithm"},
     {"F100", "internal: a loop iterator's value is needed, so the for-equation is unrolled (never shown)"},
     // A: alias elimination (alias)
     {"A001", "aliased variables with different fixed start values"},

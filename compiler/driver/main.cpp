@@ -17,6 +17,7 @@
 #include "flat/Check.h"
 #include "flat/Printer.h"
 #include "differentiate/FunctionDerivatives.h"
+#include "flatten/AlgorithmSections.h"
 #include "flatten/Flatten.h"
 #include "flatten/FunctionOutputs.h"
 #include "instantiate/Instantiate.h"
@@ -36,8 +37,8 @@ struct Options {
 };
 
 // Runs the front end; returns the flat model, or nullopt when errors were reported.
-// With `functionDerivatives`, functions with several outputs are split and the derivatives of
-// function bodies added (for the passes after the flat model; `vmtc flatten` shows the model as
+// With `functionDerivatives`, algorithm sections become equations of generated functions,
+// functions with several outputs are split and the derivatives of function bodies added (for the passes after the flat model; `vmtc flatten` shows the model as
 // written).
 std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::SourceManager& sources, vmt::DiagnosticSink& sink,
                                              vmt::flat::ModelCounts& counts, bool functionDerivatives = true) {
@@ -59,6 +60,7 @@ std::optional<vmt::flat::FlatModel> frontEnd(const Options& options, vmt::Source
   counts = vmt::flat::checkModel(model, sink);
   if (sink.hasErrors()) return std::nullopt;
   if (functionDerivatives) {
+    vmt::flatten::algorithmsAsEquations(model);
     vmt::flatten::splitFunctionOutputs(model);
     vmt::differentiate::addFunctionDerivatives(model);
   }

@@ -655,7 +655,7 @@ ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink) {
   counts.initialEquations = counter.count(model.initialEquations, true);
   for (const auto& algorithm : model.algorithms) {
     std::set<std::string> assigned;
-    collectAssigned(algorithm, assigned);
+    collectAssigned(algorithm.statements, assigned);
     for (const std::string& name : assigned) counts.algorithmOutputs += sizes.count(name) ? sizes[name] : 1;
   }
   // Bindings of non-parameters are equations too (MLS 4.4.3).

@@ -81,6 +81,15 @@ struct ExternalObjectType {
   Function destructor;
 };
 
+// An algorithm section of the model (MLS 11.1), its statements flattened.
+struct Algorithm {
+  std::vector<ast::Statement> statements;
+  Span span;  // the `algorithm` (or `initial algorithm`) keyword
+  // Set by flatten/AlgorithmSections when the section cannot become equations: why, and where.
+  std::string unsupported;
+  Span unsupportedAt;
+};
+
 struct FlatModel {
   std::string name;
   // Per top-level class loaded: the directory that modelica://Name/ refers to (MLS 13.5), its
@@ -93,8 +102,8 @@ struct FlatModel {
   std::vector<Variable> variables;
   std::vector<ast::Equation> equations;
   std::vector<ast::Equation> initialEquations;
-  std::vector<std::vector<ast::Statement>> algorithms;
-  std::vector<std::vector<ast::Statement>> initialAlgorithms;
+  std::vector<Algorithm> algorithms;
+  std::vector<Algorithm> initialAlgorithms;
   ast::ModificationPtr experiment;  // the experiment(...) annotation of the top class, may be null
 };
 

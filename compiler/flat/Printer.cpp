@@ -250,7 +250,7 @@ void printModel(std::ostream& out, const FlatModel& model) {
   }
   for (const auto& algorithm : model.initialAlgorithms) {
     out << "initial algorithm\n";
-    writer.statements(algorithm, "  ");
+    writer.statements(algorithm.statements, "  ");
   }
   if (!model.equations.empty()) {
     out << "equation\n";
@@ -258,7 +258,7 @@ void printModel(std::ostream& out, const FlatModel& model) {
   }
   for (const auto& algorithm : model.algorithms) {
     out << "algorithm\n";
-    writer.statements(algorithm, "  ");
+    writer.statements(algorithm.statements, "  ");
   }
   if (model.experiment) out << "  annotation(experiment" << ModelWriter::modification(*model.experiment) << ");\n";
   out << "end " << model.name << ";\n";

@@ -546,19 +546,29 @@ class Flattener {
       flattenEquationReported(*eq.item, Env{&instance, eq.lexical}, {}, model_.initialEquations);
     }
     for (const auto& algorithm : instance.algorithms) {
-      std::vector<ast::Statement> body;
-      for (const ast::Statement& st : *algorithm.item) statementReported(st, Env{&instance, algorithm.lexical}, body);
-      model_.algorithms.push_back(std::move(body));
+      flat::Algorithm section;
+      section.span = keyword(algorithm, algorithm.lexical->algorithms, algorithm.lexical->algorithmKeywords);
+      for (const ast::Statement& st : *algorithm.item) statementReported(st, Env{&instance, algorithm.lexical}, section.statements);
+      model_.algorithms.push_back(std::move(section));
     }
     for (const auto& algorithm : instance.initialAlgorithms) {
-      std::vector<ast::Statement> body;
-      for (const ast::Statement& st : *algorithm.item) statementReported(st, Env{&instance, algorithm.lexical}, body);
-      model_.initialAlgorithms.push_back(std::move(body));
+      flat::Algorithm section;
+      section.span = keyword(algorithm, algorithm.lexical->initialAlgorithms, algorithm.lexical->initialAlgorithmKeywords);
+      ScopedValue initial(inInitialSection_, true);
+      for (const ast::Statement& st : *algorithm.item) statementReported(st, Env{&instance, algorithm.lexical}, section.statements);
+      model_.initialAlgorithms.push_back(std::move(section));
     }
     for (auto& element : instance.elements) {
       if (!element->enabled || element->decl->outer || element->leaf != LeafKind::None) continue;
       for (auto& child : element->children) equationsOf(*child);
     }
+  }
+
+  // The keyword of the algorithm section `algorithm` among `sections` of its class.
+  static Span keyword(const instantiate::InClass<std::vector<ast::Statement>>& algorithm, const std::vector<std::vector<ast::Statement>>& sections,
+                      const std::vector<Span>& keywords) {
+    const auto index = static_cast<std::size_t>(algorithm.item - sections.data());
+    return index < keywords.size() ? keywords[index] : Span{};
   }
 
   void flattenEquationReported(const ast::Equation& eq, const Env& env, const IteratorScope& iterators,
@@ -752,6 +762,9 @@ class Flattener {
         flatSt.rhs = expression(*st.rhs, env, iterators);
         break;
       case ast::StatementKind::Call:
+        if (!function_ && st.call->path.size() == 1 && st.call->path[0].name == "reinit")
+          throw UserError{"F015", st.span, "reinit() cannot be used in an algorithm section",
+                          "reinit belongs in a when-equation (MLS 8.3.6); assign the state's new value there"};
         flatSt.call = expression(*st.call, env, iterators);
         break;
       case ast::StatementKind::For: {
@@ -760,21 +773,42 @@ class Flattener {
           it.range = expression(*it.range, env, inner);
           inner.emplace_back(it.name, std::nullopt);
         }
+        ScopedValue nested(statementNesting_, statementNesting_ + 1);
         flatSt.body = flattenBody(st.body, inner);
         break;
       }
-      case ast::StatementKind::If: case ast::StatementKind::When: case ast::StatementKind::While:
-        if (st.kind == ast::StatementKind::When && function_)
-          throw UserError{"F016", st.span, "function '" + in_.classPath(function_) + "' cannot contain a when-statement",
-                          "events belong in models; compute the value in the model's when-equation (MLS 12.2)"};
+      case ast::StatementKind::If: case ast::StatementKind::When: case ast::StatementKind::While: {
+        if (st.kind == ast::StatementKind::When) whenStatementAllowed(st);
+        ScopedValue nested(statementNesting_, statementNesting_ + 1);
+        ScopedValue inWhen(inWhenStatement_, inWhenStatement_ || st.kind == ast::StatementKind::When);
         for (auto& branch : flatSt.branches) {
           if (branch.condition) branch.condition = expression(*branch.condition, env, iterators);
           branch.body = flattenBody(branch.body, iterators);
         }
         break;
-      case ast::StatementKind::Return: case ast::StatementKind::Break: break;
+      }
+      case ast::StatementKind::Return:
+        if (!function_)
+          throw UserError{"F019", st.span, "a return-statement is allowed only in a function",
+                          "an algorithm section of a model runs to its end (MLS 11.2.4, 12.1.2); use if-statements instead"};
+        break;
+      case ast::StatementKind::Break: break;
     }
     out.push_back(std::move(flatSt));
+  }
+
+  // Where a when-statement may be (MLS 11.2.7.1): in a model's algorithm section, at its top level.
+  void whenStatementAllowed(const ast::Statement& st) const {
+    if (function_)
+      throw UserError{"F016", st.span, "function '" + in_.classPath(function_) + "' cannot contain a when-statement",
+                      "events belong in models; compute the value in the model's when-equation (MLS 12.2)"};
+    const char* where = inWhenStatement_    ? "inside another when-statement"
+                        : inInitialSection_ ? "in an initial algorithm section"
+                        : statementNesting_ ? "inside a for-, while- or if-statement"
+                                            : nullptr;
+    if (where)
+      throw UserError{"F020", st.span, std::string("a when-statement cannot be ") + where,
+                      "when-statements belong at the top level of an algorithm section of a model (MLS 11.2.7.1)"};
   }
 
   // Function inputs are read-only (MLS 12.2); parameters and constants get their values from
@@ -1083,7 +1117,9 @@ class Flattener {
   DiagnosticSink& sink_;
   flat::FlatModel& model_;
   bool inWhen_ = false;                           // flattening the body of a when-equation
-  bool inInitialSection_ = false;                 // flattening an initial equation section
+  bool inWhenStatement_ = false;                  // flattening the body of a when-statement
+  int statementNesting_ = 0;                      // for-, while-, if- and when-statements around a statement
+  bool inInitialSection_ = false;                 // flattening an initial equation or algorithm section
   const ast::ClassDef* function_ = nullptr;       // the function whose body is flattened, if any
   std::set<std::string> registered_;
   std::vector<std::unique_ptr<Instance>> functionScopes_;

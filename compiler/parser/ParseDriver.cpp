@@ -339,8 +339,9 @@ void addEquations(ClassBody& body, bool initial, std::vector<ast::Equation> equa
   appendAll(initial ? body.cls->initialEquations : body.cls->equations, std::move(equations));
 }
 
-void addAlgorithm(ClassBody& body, bool initial, std::vector<ast::Statement> statements) {
+void addAlgorithm(ClassBody& body, bool initial, std::vector<ast::Statement> statements, const Span& keyword) {
   (initial ? body.cls->initialAlgorithms : body.cls->algorithms).push_back(std::move(statements));
+  (initial ? body.cls->initialAlgorithmKeywords : body.cls->algorithmKeywords).push_back(keyword);
 }
 
 ast::ClassDefPtr newClass(std::string name, const Span& span, ast::ClassForm form) {

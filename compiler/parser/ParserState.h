@@ -146,7 +146,7 @@ void addExtends(ClassBody& body, ast::ExtendsClause clause);
 void addImport(ClassBody& body, ast::ImportClause clause);
 void mergeAnnotation(ast::ClassDef& cls, const ast::ModificationPtr& annotation);
 void addEquations(ClassBody& body, bool initial, std::vector<ast::Equation> equations);
-void addAlgorithm(ClassBody& body, bool initial, std::vector<ast::Statement> statements);
+void addAlgorithm(ClassBody& body, bool initial, std::vector<ast::Statement> statements, const Span& keyword);
 // Names the class of a long body and checks `end Name;` (P002).
 ast::ClassDefPtr longClass(ParserState& state, std::string name, const Span& nameSpan, std::string description,
                            ClassBody body, const std::string& endName, const Span& endSpan);

@@ -283,9 +283,9 @@ equation_section
 
 algorithm_section
   : body ALGORITHM statement_list
-      { $$ = std::move($1); addAlgorithm($$, false, std::move($3)); }
+      { $$ = std::move($1); addAlgorithm($$, false, std::move($3), @2); }
   | body INITIAL ALGORITHM statement_list
-      { $$ = std::move($1); addAlgorithm($$, true, std::move($4)); }
+      { $$ = std::move($1); addAlgorithm($$, true, std::move($4), @2); }
   ;
 
 external_clause

@@ -634,6 +634,79 @@ def discrete_counters(vmtc, tmp):
     return 2
 
 
+def algorithm_loop(vmtc, tmp):
+    # Reference: the closed form of x' = -(a x)^2, x(0) = 1, i.e. x = 1 / (1 + a^2 t), with the
+    # section's outputs by hand (MLS 11.1.2): y = a x, z = y^2, s = (1 + 2 + 3) x, plus 1 while
+    # x > 0.5 (t < 0.25, the state event), acc = 10 + y (acc restarts from its start value 10 at
+    # every evaluation, so it does not accumulate).
+    a = 2.0
+    rows = simulate(vmtc, "AlgorithmLoop", os.path.join(tmp, "loop.csv"))
+    events = [i for i in range(len(rows) - 1) if rows[i + 1]["time"] == rows[i]["time"]]  # the rows before an event
+    if len(events) != 1:
+        sys.exit(f"expected one event (x = 0.5 at t = 0.25), got {[rows[i]['time'] for i in events]}")
+    check("event time", rows[events[0]]["time"], 0.25, 1e-6)
+    for i, r in enumerate(rows):
+        t = r["time"]
+        check(f"x({t})", r["x"], 1 / (1 + a * a * t), 1e-5)
+        check(f"y({t})", r["y"], a * r["x"], 1e-12)
+        check(f"z({t})", r["z"], (a * r["x"]) ** 2, 1e-12)
+        check(f"s({t}, row {i})", r["s"], 6 * r["x"] + (1 if i <= events[0] else 0), 1e-12)
+        check(f"acc({t})", r["acc"], 10 + a * r["x"], 1e-12)
+    return len(rows)
+
+
+def algorithm_state_machine(vmtc, tmp):
+    # Reference: the exact discrete recursion of the when-statements, run here sample by sample
+    # (the instants 0, 0.1, ..., 3, the first at the initial event): count += 1, on = not on,
+    # level = 2 level if on else level - 1, from the start values 0, false, 1 (MLS 11.1.2: level
+    # starts from pre(level)); crossings of x = sin(t): +1 at asin(0.5) = pi/6, +10 at
+    # pi - asin(0.25), where x falls below 0.25.
+    recursion = []
+    count, on, level = 0, False, 1.0
+    for k in range(31):
+        count, on = count + 1, not on
+        level = 2 * level if on else level - 1
+        recursion.append((count, on, level))
+    up, down = math.pi / 6, math.pi - math.asin(0.25)
+    rows = simulate(vmtc, "AlgorithmStateMachine", os.path.join(tmp, "machine.csv"))
+    for i, r in enumerate(rows):
+        t = r["time"]
+        before = i + 1 < len(rows) and rows[i + 1]["time"] == t
+        k = math.floor(t / 0.1 + 1e-9) - (1 if before and abs(t / 0.1 - round(t / 0.1)) < 1e-9 else 0)
+        count, on, level = recursion[k]
+        check(f"count({t}, row {i})", r["count"], count, 0)
+        check(f"on({t}, row {i})", r["on"], 1 if on else 0, 0)
+        check(f"level({t}, row {i})", r["level"], level, 0)
+        check(f"x({t})", r["x"], math.sin(t), 1e-4)  # the default tolerance
+    # crossings changes only at events (two rows at one time), at the two instants, by +1 and +10.
+    changes = [(rows[i]["time"], rows[i]["crossings"], rows[i + 1]["crossings"], rows[i + 1]["time"])
+               for i in range(len(rows) - 1) if rows[i + 1]["crossings"] != rows[i]["crossings"]]
+    if len(changes) != 2 or any(t != t_after for t, _, _, t_after in changes):
+        sys.exit(f"expected two changes of crossings at events, got {changes}")
+    for (t, old, new, _), (at, expected_old, expected_new) in zip(changes, [(up, 0, 1), (down, 1, 11)]):
+        check(f"crossings event time", t, at, 1e-4)
+        check(f"crossings before {t}", old, expected_old, 0)
+        check(f"crossings after {t}", new, expected_new, 0)
+    check("final count", rows[-1]["count"], 31, 0)
+    return len(rows)
+
+
+def algorithm_lever(vmtc, tmp):
+    # Reference: eliminating f, x2 = 2 x1 + 1 (the section) gives x2'' = 2 x1'', and
+    # m1 x1'' = F - 2 m2 x2'' = F - 4 m2 x1'', so from rest x1 = F / (m1 + 4 m2) t^2 / 2 and
+    # f = m2 x2'' = 2 m2 F / (m1 + 4 m2). Index 3: index reduction differentiates the section.
+    m1, m2, F = 1.0, 1.0, 1.0
+    acceleration = F / (m1 + 4 * m2)
+    rows = simulate(vmtc, "AlgorithmLever", os.path.join(tmp, "lever.csv"))
+    for r in rows:
+        t = r["time"]
+        check(f"x1({t})", r["x1"], acceleration * t * t / 2, 1e-7)
+        check(f"x2({t})", r["x2"], 2 * acceleration * t * t / 2 + 1, 1e-7)
+        check(f"v2({t})", r["v2"], 2 * acceleration * t, 1e-7)
+        check(f"f({t})", r["f"], 2 * m2 * acceleration, 1e-7)
+    return len(rows)
+
+
 def external_objects(vmtc, tmp):
     # Reference: der(x) = -k x through an external function of an external object
     # (ExternalCounter.cpp), x = exp(-k t) with k = 2; the constructor and the destructor each run
@@ -753,7 +826,8 @@ CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pe
          "user_functions": user_functions, "function_derivatives": function_derivatives,
          "torn_loop": torn_loop, "nominal": nominal,
          "discrete_counters": discrete_counters, "external_objects": external_objects, "machining_slot": machining_slot,
-         "awkward_units": awkward_units, "initial_failure": initial_failure}
+         "awkward_units": awkward_units, "initial_failure": initial_failure,
+         "algorithm_loop": algorithm_loop, "algorithm_state_machine": algorithm_state_machine, "algorithm_lever": algorithm_lever}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]

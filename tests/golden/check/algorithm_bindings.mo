@@ -2,8 +2,8 @@
 // Hand count: unknowns a, b, c, k = 4; the algorithm assigns a, b, k (3 equations, MLS 11.1.2),
 // the binding of c is 1 more; the constant m and the parameters p[3] are not unknowns, the binding
 // of w[2] counts 2. With w: unknowns 6, equations 6. Balanced.
-// vmtc check counts first and then rejects the algorithm section in the structural analysis
-// (U001, a documented subset limit of that phase), so the run ends with exit 1.
+// Structural analysis treats the section as one vector equation for a, b, k (MLS 11.1.2): the
+// BLT computes a, b and k from the generated function of the section, which reads time.
 model AlgorithmBindings
   constant Integer m = 2;
   parameter Real p[3] = {1, 2, 3};
@@ -24,8 +24,12 @@ end AlgorithmBindings;
 //   state candidates: 0
 //   equations:        6 (0 initial)
 //   balanced:         yes
-// vmtc: error[U001]: not supported: algorithm sections in models (structural analysis handles equations only)
-// help: structural analysis is a narrower subset for now; see docs/architecture.md
-// 1 error found
-// exit: 1
+//   aliases removed:  2
+//   index:            1 (0 equations differentiated)
+//   states:           0: none
+//   dummy derivatives: 0: none
+//   blocks:           4 (4 explicit assignments)
+//   implicit system:  0 equations, 0 algebraic loops (largest 0)
+//   initialization:   0 conditions (0 given, 0 states at their start values), start values of the states
+// exit: 0
 // endResult

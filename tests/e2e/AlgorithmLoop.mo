@@ -1,0 +1,26 @@
+// A continuous algorithm section inside the loop of a model (MLS 11.1.2): z is computed from x
+// by statements and der(x) = -z, so x' = -(a x)^2. acc is read before it is assigned, so each
+// evaluation starts it from its start value 10 (no memory: acc = 10 + y); s goes through a
+// for-loop and an if-statement whose relation x > 0.5 has its state event.
+model AlgorithmLoop
+  parameter Real a = 2;
+  Real x(start = 1, fixed = true);
+  Real y;
+  Real z;
+  Real s;
+  Real acc(start = 10);
+algorithm
+  y := a * x;
+  z := y ^ 2;
+  s := 0;
+  for i in 1:3 loop
+    s := s + i * x;
+  end for;
+  if x > 0.5 then
+    s := s + 1;
+  end if;
+  acc := acc + y;
+equation
+  der(x) = -z;
+  annotation(experiment(StopTime = 2, Interval = 0.05));
+end AlgorithmLoop;
