@@ -130,6 +130,48 @@ bool isCallStatement(const Statement& st, const char* name) {
 // algorithm, where pre(v) is v's start value.
 enum class StartFrom { Variability, Pre, Start };
 
+// The value an assigned variable starts the section from.
+ExprPtr startValue(const flat::Variable& v, StartFrom from) {
+  const bool fromPre = from == StartFrom::Variability ? v.typeName != "Real" || v.variability == ast::Variability::Discrete
+                                                      : from == StartFrom::Pre;
+  if (fromPre) return call("pre", {reference(v.name, v.span)}, v.span);
+  if (const flat::Attribute* start = v.attribute("start")) return start->value;
+  auto zero = std::make_shared<Expr>();  // the default start value (MLS 4.8)
+  zero->kind = v.typeName == "Boolean" ? ExprKind::Boolean : ExprKind::Real;
+  zero->span = v.span;
+  return zero;
+}
+
+// `e` with every read of the variable `name` (not those under pre()) replaced by `value`.
+ExprPtr replaceReads(const ExprPtr& e, const std::string& name, const ExprPtr& value) {
+  if (e->kind == ExprKind::Call && e->path.size() == 1 && e->path[0].name == "pre") return e;
+  if (e->kind == ExprKind::Ref && e->path[0].name == name) return value;
+  auto copy = std::make_shared<Expr>(*e);
+  for (auto& part : copy->path) {
+    for (auto& s : part.subscripts) s = replaceReads(s, name, value);
+  }
+  for (auto& c : copy->children) {
+    if (c) c = replaceReads(c, name, value);
+  }
+  for (auto& row : copy->rows) {
+    for (auto& c : row) c = replaceReads(c, name, value);
+  }
+  for (auto& a : copy->namedArgs) a.value = replaceReads(a.value, name, value);
+  return copy;
+}
+
+void replaceReads(Statement& st, const std::string& name, const ExprPtr& value) {
+  for (auto* e : {&st.rhs, &st.call}) {
+    if (*e) *e = replaceReads(*e, name, value);
+  }
+  for (auto& it : st.iterators) it.range = replaceReads(it.range, name, value);
+  for (Statement& s : st.body) replaceReads(s, name, value);
+  for (auto& b : st.branches) {
+    if (b.condition) b.condition = replaceReads(b.condition, name, value);
+    for (Statement& s : b.body) replaceReads(s, name, value);
+  }
+}
+
 // One generated function: the statements of (a part of) a section with its outputs renamed y1..yn,
 // its for-iterators k1.., and everything it reads from the model as inputs u1.. (all names its own,
 // so nothing in the body can collide with them).
@@ -163,7 +205,7 @@ class FunctionBuilder {
       initial.name = y.name + "_initial";
       initial.causality = ast::Causality::Input;
       f.inputs.push_back(initial);
-      arguments_.push_back(initialValue(v));
+      arguments_.push_back(startValue(v, startFrom_));
       Statement assign;
       assign.kind = StatementKind::Assign;
       assign.span = span;
@@ -180,20 +222,6 @@ class FunctionBuilder {
   const std::vector<ExprPtr>& arguments() const { return arguments_; }
 
  private:
-  bool fromPre(const flat::Variable& v) const {
-    if (startFrom_ != StartFrom::Variability) return startFrom_ == StartFrom::Pre;
-    return v.typeName != "Real" || v.variability == ast::Variability::Discrete;
-  }
-
-  ExprPtr initialValue(const flat::Variable& v) const {
-    if (fromPre(v)) return call("pre", {reference(v.name, v.span)}, v.span);
-    if (const flat::Attribute* start = v.attribute("start")) return start->value;
-    auto zero = std::make_shared<Expr>();  // the default start value (MLS 4.8)
-    zero->kind = v.typeName == "Boolean" ? ExprKind::Boolean : ExprKind::Real;
-    zero->span = v.span;
-    return zero;
-  }
-
   const std::string* iterator(const std::string& name) const {
     for (auto it = iterators_.rbegin(); it != iterators_.rend(); ++it) {
       if (it->first == name) return &it->second;
@@ -393,31 +421,28 @@ class SectionLowering {
   // The equations of `section`; its functions go to the model.
   std::vector<ast::Equation> lower(const flat::Algorithm& section, const std::string& name, bool initial) {
     // One part for the statements outside when-statements (part 0), one per when-statement.
+    std::vector<Statement> statements = section.statements;
     std::vector<std::size_t> partOf;
-    std::vector<const Statement*> whens;
+    std::size_t parts = 1;
+    for (const Statement& st : statements) partOf.push_back(st.kind == StatementKind::When ? parts++ : 0);
+    std::vector<std::vector<std::string>> assigned(parts);
+    for (std::size_t i = 0; i < statements.size(); ++i) collectAssigned({statements[i]}, variables_, assigned[partOf[i]]);
+    requireDisjointParts(statements, partOf, assigned);
+    readStartValuesAcrossParts(statements, partOf, initial);
     std::vector<Statement> continuous;
     std::vector<ast::Equation> equations;
-    for (const Statement& st : section.statements) {
-      if (st.kind == StatementKind::When) {
-        whens.push_back(&st);
-        partOf.push_back(whens.size());
-      } else if (isCallStatement(st, "assert")) {
-        equations.push_back(liftedCall(st, section.statements));
-        partOf.push_back(0);
-      } else {
-        continuous.push_back(st);
-        partOf.push_back(0);
-      }
+    for (std::size_t i = 0; i < statements.size(); ++i) {
+      const Statement& st = statements[i];
+      if (st.kind == StatementKind::When)
+        equations.push_back(whenEquation(st, assigned[partOf[i]], name + "$when" + std::to_string(partOf[i])));
+      else if (isCallStatement(st, "assert")) equations.push_back(liftedCall(st, statements));
+      else continuous.push_back(st);
     }
-    std::vector<std::vector<std::string>> assigned(whens.size() + 1);
-    for (std::size_t i = 0; i < section.statements.size(); ++i) collectAssigned({section.statements[i]}, variables_, assigned[partOf[i]]);
-    requireSeparableParts(section.statements, partOf, assigned);
     if (!continuous.empty()) {
       FunctionBuilder builder(variables_, assigned[0], initial ? StartFrom::Start : StartFrom::Variability);
       model_.functions.push_back(builder.build(name, continuous, section.span));
       equations.push_back(assignment(assigned[0], name, builder.arguments(), section.span));
     }
-    for (std::size_t j = 0; j < whens.size(); ++j) equations.push_back(whenEquation(*whens[j], assigned[j + 1], name + "$when" + std::to_string(j + 1)));
     return equations;
   }
 
@@ -439,24 +464,9 @@ class SectionLowering {
     return eq;
   }
 
-  // Splitting the section into parts keeps its meaning if no statement reads a variable that a
-  // later statement of another part assigns: in the section it would read the value the section
-  // started from, in the parts the value they compute.
-  void requireSeparableParts(const std::vector<Statement>& statements, const std::vector<std::size_t>& partOf,
-                             const std::vector<std::vector<std::string>>& assignedByPart) {
-    for (std::size_t i = 0; i < statements.size(); ++i) {
-      for (std::size_t j = i + 1; j < statements.size(); ++j) {
-        if (partOf[j] == partOf[i]) continue;
-        std::vector<std::string> later;
-        collectAssigned({statements[j]}, variables_, later);
-        forEachRead({statements[i]}, [&](const Expr& ref) {
-          if (std::find(later.begin(), later.end(), ref.path[0].name) != later.end())
-            throw Unsupported{ref.span, "not supported: '" + ref.path[0].name + "' is read here before the statement at line " +
-                              std::to_string(statements[j].span.begin.line) +
-                              " assigns it (a when-statement and the statements around it are computed separately)"};
-        });
-      }
-    }
+  // Each part becomes equations of its own, so no two may assign one variable.
+  static void requireDisjointParts(const std::vector<Statement>& statements, const std::vector<std::size_t>& partOf,
+                                   const std::vector<std::vector<std::string>>& assignedByPart) {
     for (std::size_t p = 0; p < assignedByPart.size(); ++p) {
       for (std::size_t q = p + 1; q < assignedByPart.size(); ++q) {
         for (const std::string& name : assignedByPart[q]) {
@@ -467,6 +477,37 @@ class SectionLowering {
                                 "', which another part of its algorithm section assigns too (give each when-statement the variables of its own)"};
         }
       }
+    }
+  }
+
+  // A statement that reads a variable which only a later statement of another part assigns reads
+  // the value the section started it from (MLS 11.1.2): its start value, pre(v) if it is
+  // discrete (every variable of a when-statement is). Computed apart, the part would read the value
+  // the other part computes, so such reads become that starting value. A variable that the other
+  // part also assigns before the read has a value in between, which the parts cannot give: U001.
+  void readStartValuesAcrossParts(std::vector<Statement>& statements, const std::vector<std::size_t>& partOf, bool initial) const {
+    for (std::size_t i = 0; i < statements.size(); ++i) {
+      std::map<std::string, bool> startValues;  // read before another part assigns it: whether a when-statement does
+      for (std::size_t j = i + 1; j < statements.size(); ++j) {
+        if (partOf[j] == partOf[i]) continue;
+        std::vector<std::string> later;
+        collectAssigned({statements[j]}, variables_, later);
+        forEachRead({statements[i]}, [&](const Expr& ref) {
+          const std::string& name = ref.path[0].name;
+          if (std::find(later.begin(), later.end(), name) == later.end()) return;
+          for (std::size_t k = 0; k < i; ++k) {
+            std::vector<std::string> earlier;
+            if (partOf[k] == partOf[j]) collectAssigned({statements[k]}, variables_, earlier);
+            if (std::find(earlier.begin(), earlier.end(), name) != earlier.end())
+              throw Unsupported{ref.span, "not supported: '" + name + "' is read here between the statements at lines " +
+                                std::to_string(statements[k].span.begin.line) + " and " + std::to_string(statements[j].span.begin.line) +
+                                " that assign it (a when-statement and the statements around it are computed separately)"};
+          }
+          startValues[name] = partOf[j] != 0;
+        });
+      }
+      for (const auto& [name, byWhen] : startValues)
+        replaceReads(statements[i], name, startValue(*variables_.at(name), initial ? StartFrom::Start : byWhen ? StartFrom::Pre : StartFrom::Variability));
     }
   }
 

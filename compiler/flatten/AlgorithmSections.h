@@ -12,10 +12,11 @@
 // A when-statement (MLS 11.2.7) becomes a when-equation whose branch k is
 // (a, b) = M$algorithm<n>$when<j>$branch<k>(...), every branch computing all the variables the
 // statement assigns, each starting from pre(v), so an unassigned one keeps its value. Statements
-// outside when-statements stay one function, which is exact as long as no statement reads a
-// variable that a later part of the section assigns. Top-level assert() and terminate() in a
-// when-branch are kept as equations of the section. What does not fit these forms stays in
-// FlatModel::algorithms with the reason, for dae/Lower to report (U001).
+// outside when-statements stay one function. A read of a variable that a later part of the
+// section assigns becomes the value the section starts it from, which is what it reads there.
+// A top-level assert() that reads nothing the section assigns becomes an assertion of the model,
+// a top-level terminate() of a when-branch an equation of its when-equation. What does not fit
+// these forms stays in FlatModel::algorithms with the reason, for dae/Lower to report (U001).
 #pragma once
 
 #include "flat/FlatModel.h"
