@@ -653,11 +653,16 @@ ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink) {
   EquationCounter counter(model, shapes, types, sink);
   counts.equations = counter.count(model.equations, false);
   counts.initialEquations = counter.count(model.initialEquations, true);
-  for (const auto& algorithm : model.algorithms) {
+  // An algorithm section is one equation per scalar of the variables it assigns (MLS 11.1.2).
+  auto assignedScalars = [&](const Algorithm& algorithm) {
     std::set<std::string> assigned;
     collectAssigned(algorithm.statements, assigned);
-    for (const std::string& name : assigned) counts.algorithmOutputs += sizes.count(name) ? sizes[name] : 1;
-  }
+    long long scalars = 0;
+    for (const std::string& name : assigned) scalars += sizes.count(name) ? sizes[name] : 1;
+    return scalars;
+  };
+  for (const auto& algorithm : model.algorithms) counts.algorithmOutputs += assignedScalars(algorithm);
+  for (const auto& algorithm : model.initialAlgorithms) counts.initialEquations += assignedScalars(algorithm);
   // Bindings of non-parameters are equations too (MLS 4.4.3).
   for (const Variable& v : model.variables) {
     if (v.binding && v.variability != ast::Variability::Parameter && v.variability != ast::Variability::Constant &&

@@ -707,6 +707,20 @@ def algorithm_lever(vmtc, tmp):
     return len(rows)
 
 
+def algorithm_initial(vmtc, tmp):
+    # Reference: the initial algorithm by hand (MLS 11.1.2: x starts the section from its start
+    # value 1, so x(0) = 1 + 1 = 2, v(0) = 3 x(0) + k = 7 with k at its start value 1), then the
+    # closed form of x'' = -x: x = 2 cos t + 7 sin t, v = 7 cos t - 2 sin t.
+    rows = simulate(vmtc, "AlgorithmInitial", os.path.join(tmp, "initial.csv"))
+    check("x(0)", rows[0]["x"], 2, 1e-12)
+    check("v(0)", rows[0]["v"], 7, 1e-12)
+    for r in rows:
+        t = r["time"]
+        check(f"x({t})", r["x"], 2 * math.cos(t) + 7 * math.sin(t), 1e-4)  # the default tolerance
+        check(f"v({t})", r["v"], 7 * math.cos(t) - 2 * math.sin(t), 1e-4)
+    return len(rows)
+
+
 def external_objects(vmtc, tmp):
     # Reference: der(x) = -k x through an external function of an external object
     # (ExternalCounter.cpp), x = exp(-k t) with k = 2; the constructor and the destructor each run
@@ -827,7 +841,8 @@ CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pe
          "torn_loop": torn_loop, "nominal": nominal,
          "discrete_counters": discrete_counters, "external_objects": external_objects, "machining_slot": machining_slot,
          "awkward_units": awkward_units, "initial_failure": initial_failure,
-         "algorithm_loop": algorithm_loop, "algorithm_state_machine": algorithm_state_machine, "algorithm_lever": algorithm_lever}
+         "algorithm_loop": algorithm_loop, "algorithm_state_machine": algorithm_state_machine, "algorithm_lever": algorithm_lever,
+         "algorithm_initial": algorithm_initial}
 
 if __name__ == "__main__":
     vmtc, case = sys.argv[1], sys.argv[2]
