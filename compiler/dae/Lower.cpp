@@ -493,6 +493,11 @@ class Lowerer {
     if (!e.namedArgs.empty() || !e.iterators.empty())
       throw LowerError{e.span, "not supported in equations: named arguments or reductions in " + ast::toString(e)};
     if (name == "der") return g.timeDerivative(at(arg(0), index));
+    if (name == flat::kStartValue) {
+      const symbolic::Node& v = g.node(at(arg(0), index));
+      const NodeId start = v.op == Op::Variable ? dae_.variables[v.index].start : kNoNode;
+      return start == kNoNode ? g.constant(0) : start;  // 0 (false) without a start attribute (MLS 4.8)
+    }
     if (name == "sum" || name == "product") {
       const Shape& s = shapeOf(arg(0));
       NodeId acc = g.constant(name == "sum" ? 0 : 1);

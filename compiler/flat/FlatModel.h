@@ -74,6 +74,11 @@ struct Function {
 // a = f(x), b = f$output2(x).
 std::string outputFunctionName(const std::string& function, std::size_t k);
 
+// `$start(v)`, written only by the compiler (it is no Modelica name): the start value of the
+// variable v, which dae/Lower makes the parameter v.start, so that it follows -p v.start=...
+// (flatten/AlgorithmSections: the value an algorithm section starts v from).
+inline constexpr const char* kStartValue = "$start";
+
 // A class extending ExternalObject: an opaque handle made by constructor, freed by destructor.
 struct ExternalObjectType {
   std::string name;

@@ -142,7 +142,7 @@ std::optional<Shape> ShapeInference::call(const Expr& e) const {
   static const std::set<std::string> elementWise = {
       "der",   "pre",  "noEvent", "abs",   "sign",     "sqrt", "sin",    "cos",       "tan",
       "asin",  "acos", "atan",    "sinh",  "cosh",     "tanh", "exp",    "log",       "log10",
-      "floor", "ceil", "integer", "delay", "homotopy", "edge", "change", "semiLinear"};
+      "floor", "ceil", "integer", "delay", "homotopy", "edge", "change", "semiLinear", kStartValue};
   static const std::set<std::string> scalar = {"sum",    "product", "scalar", "ndims", "initial", "terminal",
                                                "sample", "atan2",   "mod",    "rem",   "div",     "String"};
   if (elementWise.count(name)) return e.children.empty() ? std::optional<Shape>(Shape{}) : of(*e.children[0]);

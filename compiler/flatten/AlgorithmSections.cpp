@@ -48,14 +48,18 @@ bool isRelation(const Expr& e) {
 
 // Operators that only a model can evaluate (MLS 3.7.4, 3.7.5): the body gets their values as inputs.
 bool isModelOperator(const std::string& name) {
-  static const std::set<std::string> names = {"der", "pre", "edge", "change", "initial", "terminal", "sample", "delay"};
+  static const std::set<std::string> names = {"der", "pre", "edge", "change", "initial", "terminal", "sample", "delay", flat::kStartValue};
   return names.count(name) != 0;
 }
 
-// Calls `visit` for every reference an expression reads (not the variable of a pre(): that is
-// the value before the event).
+// pre(v) and $start(v): a value of v other than its current one, known before the section runs.
+bool isEarlierValue(const Expr& e) {
+  return e.kind == ExprKind::Call && e.path.size() == 1 && (e.path[0].name == "pre" || e.path[0].name == flat::kStartValue);
+}
+
+// Calls `visit` for every reference an expression reads (not the variable of a pre() or $start()).
 void forEachRead(const Expr& e, const std::function<void(const Expr&)>& visit) {
-  if (e.kind == ExprKind::Call && e.path.size() == 1 && e.path[0].name == "pre") return;
+  if (isEarlierValue(e)) return;
   if (e.kind == ExprKind::Ref) visit(e);
   for (const auto& part : e.path) {
     for (const auto& s : part.subscripts) forEachRead(*s, visit);
@@ -134,17 +138,12 @@ enum class StartFrom { Variability, Pre, Start };
 ExprPtr startValue(const flat::Variable& v, StartFrom from) {
   const bool fromPre = from == StartFrom::Variability ? v.typeName != "Real" || v.variability == ast::Variability::Discrete
                                                       : from == StartFrom::Pre;
-  if (fromPre) return call("pre", {reference(v.name, v.span)}, v.span);
-  if (const flat::Attribute* start = v.attribute("start")) return start->value;
-  auto zero = std::make_shared<Expr>();  // the default start value (MLS 4.8)
-  zero->kind = v.typeName == "Boolean" ? ExprKind::Boolean : ExprKind::Real;
-  zero->span = v.span;
-  return zero;
+  return call(fromPre ? "pre" : flat::kStartValue, {reference(v.name, v.span)}, v.span);
 }
 
 // `e` with every read of the variable `name` (not those under pre()) replaced by `value`.
 ExprPtr replaceReads(const ExprPtr& e, const std::string& name, const ExprPtr& value) {
-  if (e->kind == ExprKind::Call && e->path.size() == 1 && e->path[0].name == "pre") return e;
+  if (isEarlierValue(*e)) return e;
   if (e->kind == ExprKind::Ref && e->path[0].name == name) return value;
   auto copy = std::make_shared<Expr>(*e);
   for (auto& part : copy->path) {
@@ -283,16 +282,16 @@ class FunctionBuilder {
         const std::string& name = e->path[0].name;
         if (isModelOperator(name)) {
           // pre(y) of an output is the value before the event, known to the model (MLS 3.7.5).
-          const bool dependsOnBody = name == "pre" ? std::any_of(e->children.begin(), e->children.end(),
-                                                                 [&](const ExprPtr& c) { return local(*c, false); })
-                                                   : local(*e);
+          const bool dependsOnBody = isEarlierValue(*e) ? std::any_of(e->children.begin(), e->children.end(),
+                                                                      [&](const ExprPtr& c) { return local(*c, false); })
+                                                        : local(*e);
           if (dependsOnBody)
             throw Unsupported{e->span, "not supported: '" + ast::toString(*e) +
                               "' of a variable the algorithm section assigns, or of a for-iterator"};
-          const bool boolean = name != "der" && name != "pre" && name != "delay";
+          const bool boolean = name != "der" && name != "delay" && !isEarlierValue(*e);
           std::string typeName = "Real";
           if (boolean) typeName = "Boolean";
-          else if (name == "pre" && !e->children.empty() && e->children[0]->kind == ExprKind::Ref)
+          else if (isEarlierValue(*e) && !e->children.empty() && e->children[0]->kind == ExprKind::Ref)
             if (auto v = variables_.find(e->children[0]->path[0].name); v != variables_.end()) typeName = v->second->typeName;
           return input(e, typeName);
         }

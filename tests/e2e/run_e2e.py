@@ -473,7 +473,7 @@ def contradictory_starts(vmtc, tmp):
 NO_JACOBIAN = {"UserFunctions", "ExternalCounter"}
 # The models whose initialization system (initial equations beyond start values of states) has an
 # analytic Jacobian to check.
-INITIALIZATION_SYSTEMS = {"AwkwardUnits", "InitialFailure", "InitialSteadyState", "Oscillators", "PendulumCrossings"}
+INITIALIZATION_SYSTEMS = {"AlgorithmInitial", "AlgorithmLever", "AwkwardUnits", "InitialFailure", "InitialSteadyState", "Oscillators", "PendulumCrossings"}
 
 
 def jacobians(vmtc, tmp):
@@ -652,6 +652,9 @@ def algorithm_loop(vmtc, tmp):
         check(f"z({t})", r["z"], (a * r["x"]) ** 2, 1e-12)
         check(f"s({t}, row {i})", r["s"], 6 * r["x"] + (1 if i <= events[0] else 0), 1e-12)
         check(f"acc({t})", r["acc"], 10 + a * r["x"], 1e-12)
+    # The start value the section reads is the parameter acc.start, so a run can change it.
+    for r in simulate(vmtc, "AlgorithmLoop", os.path.join(tmp, "loop_start.csv"), "-p", "acc.start=20"):
+        check(f"acc({r['time']}) with acc.start = 20", r["acc"], 20 + a * r["x"], 1e-12)
     return len(rows)
 
 

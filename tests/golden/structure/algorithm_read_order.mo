@@ -1,7 +1,7 @@
 // vmtc: --dump=blt -m AlgorithmReadOrder
 // Statements that read a variable before another part of the section assigns it read the value
 // the section starts it from (MLS 11.1.2): y reads n before the when-statement assigns it, so
-// pre(n); the when-statement reads z before z := y assigns it, so z's start value 3. The
+// pre(n); the when-statement reads z before z := y assigns it, so z's start value z.start. The
 // when-statement and the statements around it become separate equations with those reads.
 model AlgorithmReadOrder
   discrete Integer n(start = 5);
@@ -19,8 +19,8 @@ end AlgorithmReadOrder;
 
 // Result:
 // blt of AlgorithmReadOrder: 4 blocks
-//   1: n := AlgorithmReadOrder$algorithm1$when1$branch1(pre(n))  // line 13
-//   2: w := AlgorithmReadOrder$algorithm1$when1$branch1$output2(pre(n))  // line 13
+//   1: n := AlgorithmReadOrder$algorithm1$when1$branch1(pre(n), z.start)  // line 13
+//   2: w := AlgorithmReadOrder$algorithm1$when1$branch1$output2(pre(n), z.start)  // line 13
 //   3: y := AlgorithmReadOrder$algorithm1(pre(n), time)  // line 11
 //   4: z := AlgorithmReadOrder$algorithm1$output2(pre(n), time)  // line 11
 // exit: 0
