@@ -11,6 +11,22 @@ std::string Name::str() const {
   return out;
 }
 
+ExprPtr integerLiteral(long long value, const Span& span) {
+  auto e = std::make_shared<Expr>();
+  e->kind = ExprKind::Integer;
+  e->intValue = value;
+  e->span = span;
+  return e;
+}
+
+ExprPtr flatRef(const std::string& name, std::vector<ExprPtr> subscripts, const Span& span) {
+  auto e = std::make_shared<Expr>();
+  e->kind = ExprKind::Ref;
+  e->path.push_back({name, std::move(subscripts)});
+  e->span = span;
+  return e;
+}
+
 const char* restrictionName(Restriction restriction) {
   switch (restriction) {
     case Restriction::Class: return "class";

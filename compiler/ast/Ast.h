@@ -90,6 +90,11 @@ struct Expr {
   std::vector<std::vector<ExprPtr>> rows;
 };
 
+// Expressions the compiler writes: an Integer literal, and a reference to the flat variable
+// `name` (one path part) with subscripts.
+ExprPtr integerLiteral(long long value, const Span& span);
+ExprPtr flatRef(const std::string& name, std::vector<ExprPtr> subscripts, const Span& span);
+
 // ---- modifications ---------------------------------------------------------------------------
 
 struct Modification;

@@ -8,6 +8,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "ast/ArrayIndices.h"
 #include "ast/Printer.h"
 
 namespace vmt::flatten {
@@ -25,13 +26,9 @@ struct Unsupported {
   std::string message;
 };
 
-ExprPtr reference(const std::string& name, const Span& span) {
-  auto ref = std::make_shared<Expr>();
-  ref->kind = ExprKind::Ref;
-  ref->path = {ast::RefPart{name, {}}};
-  ref->span = span;
-  return ref;
-}
+using ast::integerLiteral;
+
+ExprPtr reference(const std::string& name, const Span& span) { return ast::flatRef(name, {}, span); }
 
 ExprPtr call(const std::string& function, std::vector<ExprPtr> arguments, const Span& span) {
   auto c = std::make_shared<Expr>();
@@ -99,9 +96,8 @@ void forEachRead(const std::vector<Statement>& list, const std::function<void(co
 }
 
 // The variables a statement list assigns, in the order of their first assignment. MLS 11.1.2: an
-// assigned array element makes the whole array an output; arrays are not supported here.
-void collectAssigned(const std::vector<Statement>& list, const std::unordered_map<std::string, const flat::Variable*>& variables,
-                     std::vector<std::string>& out) {
+// assigned array element makes the whole array an output.
+void collectAssigned(const std::vector<Statement>& list, std::vector<std::string>& out) {
   for (const Statement& st : list) {
     if (st.kind == StatementKind::Assign) {
       std::vector<const Expr*> targets;
@@ -114,14 +110,11 @@ void collectAssigned(const std::vector<Statement>& list, const std::unordered_ma
       }
       for (const Expr* target : targets) {
         const std::string& name = target->path[0].name;
-        auto found = variables.find(name);
-        if (found != variables.end() && !found->second->dimensions.empty())
-          throw Unsupported{target->span, "not supported: assigning the array '" + name + "' (or its elements) in an algorithm section"};
         if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
       }
     }
-    collectAssigned(st.body, variables, out);
-    for (const auto& b : st.branches) collectAssigned(b.body, variables, out);
+    collectAssigned(st.body, out);
+    for (const auto& b : st.branches) collectAssigned(b.body, out);
   }
 }
 
@@ -134,41 +127,149 @@ bool isCallStatement(const Statement& st, const char* name) {
 // algorithm, where pre(v) is v's start value.
 enum class StartFrom { Variability, Pre, Start };
 
-// The value an assigned variable starts the section from.
-ExprPtr startValue(const flat::Variable& v, StartFrom from) {
+// The value an assigned variable (or element, `element`) starts the section from.
+ExprPtr startValue(const flat::Variable& v, const ExprPtr& element, StartFrom from) {
   const bool fromPre = from == StartFrom::Variability ? v.typeName != "Real" || v.variability == ast::Variability::Discrete
                                                       : from == StartFrom::Pre;
-  return call(fromPre ? "pre" : flat::kStartValue, {reference(v.name, v.span)}, v.span);
+  return call(fromPre ? "pre" : flat::kStartValue, {element}, element->span);
 }
 
-// `e` with every read of the variable `name` (not those under pre()) replaced by `value`.
-ExprPtr replaceReads(const ExprPtr& e, const std::string& name, const ExprPtr& value) {
-  if (isEarlierValue(*e)) return e;
-  if (e->kind == ExprKind::Ref && e->path[0].name == name) return value;
+// Every element of a variable as a reference with literal subscripts (the variable itself if scalar).
+std::vector<ExprPtr> elementsOf(const flat::Variable& v) {
+  std::vector<ExprPtr> elements;
+  ast::forEachIndex(v.dimensions, [&](const std::vector<long long>& index) {
+    std::vector<ExprPtr> subscripts;
+    for (long long i : index) subscripts.push_back(integerLiteral(i, v.span));
+    elements.push_back(ast::flatRef(v.name, std::move(subscripts), v.span));
+  });
+  return elements;
+}
+
+// Reads: the reads of a variable (not under pre() or $start(), not assignment targets);
+// Everywhere: an iterator, also in subscripts of targets and under pre().
+enum class Replace { Reads, Everywhere };
+
+// `e` with the variable `name` replaced by `value` and integer arithmetic of literals folded (so
+// that a subscript i + 1 becomes a literal once i is one).
+ExprPtr replace(const ExprPtr& e, const std::string& name, const ExprPtr& value, Replace where) {
+  if (where == Replace::Reads && isEarlierValue(*e)) return e;
+  if (e->kind == ExprKind::Ref && e->path.size() == 1 && e->path[0].name == name) return value;
   auto copy = std::make_shared<Expr>(*e);
   for (auto& part : copy->path) {
-    for (auto& s : part.subscripts) s = replaceReads(s, name, value);
+    for (auto& s : part.subscripts) s = replace(s, name, value, where);
   }
   for (auto& c : copy->children) {
-    if (c) c = replaceReads(c, name, value);
+    if (c) c = replace(c, name, value, where);
   }
   for (auto& row : copy->rows) {
-    for (auto& c : row) c = replaceReads(c, name, value);
+    for (auto& c : row) c = replace(c, name, value, where);
   }
-  for (auto& a : copy->namedArgs) a.value = replaceReads(a.value, name, value);
+  for (auto& a : copy->namedArgs) a.value = replace(a.value, name, value, where);
+  const auto literal = [](const ExprPtr& c) { return c && c->kind == ExprKind::Integer; };
+  if (copy->kind == ExprKind::Unary && copy->op == ast::Op::Neg && literal(copy->children[0]))
+    return integerLiteral(-copy->children[0]->intValue, e->span);
+  if (copy->kind == ExprKind::Binary && literal(copy->children[0]) && literal(copy->children[1])) {
+    const long long a = copy->children[0]->intValue, b = copy->children[1]->intValue;
+    if (copy->op == ast::Op::Add) return integerLiteral(a + b, e->span);
+    if (copy->op == ast::Op::Sub) return integerLiteral(a - b, e->span);
+    if (copy->op == ast::Op::Mul) return integerLiteral(a * b, e->span);
+  }
   return copy;
 }
 
-void replaceReads(Statement& st, const std::string& name, const ExprPtr& value) {
+void replace(Statement& st, const std::string& name, const ExprPtr& value, Replace where) {
+  if (st.lhs && where == Replace::Everywhere) st.lhs = replace(st.lhs, name, value, where);
   for (auto* e : {&st.rhs, &st.call}) {
-    if (*e) *e = replaceReads(*e, name, value);
+    if (*e) *e = replace(*e, name, value, where);
   }
-  for (auto& it : st.iterators) it.range = replaceReads(it.range, name, value);
-  for (Statement& s : st.body) replaceReads(s, name, value);
+  for (auto& it : st.iterators) it.range = replace(it.range, name, value, where);
+  // An inner for-statement with an iterator of this name hides it.
+  const bool hidden = std::any_of(st.iterators.begin(), st.iterators.end(), [&](const ast::ForIterator& it) { return it.name == name; });
+  if (!hidden) {
+    for (Statement& s : st.body) replace(s, name, value, where);
+  }
   for (auto& b : st.branches) {
-    if (b.condition) b.condition = replaceReads(b.condition, name, value);
-    for (Statement& s : b.body) replaceReads(s, name, value);
+    if (b.condition) b.condition = replace(b.condition, name, value, where);
+    for (Statement& s : b.body) replace(s, name, value, where);
   }
+}
+
+// The values of a literal range (a:b, a:s:b) or array of Integer literals.
+std::optional<std::vector<long long>> literalRange(const Expr& range) {
+  const bool literals = std::all_of(range.children.begin(), range.children.end(), [](const ExprPtr& c) { return c->kind == ExprKind::Integer; });
+  if (!literals) return std::nullopt;
+  std::vector<long long> values;
+  if (range.kind == ExprKind::Array && range.iterators.empty()) {
+    for (const auto& c : range.children) values.push_back(c->intValue);
+    return values;
+  }
+  if (range.kind != ExprKind::Range) return std::nullopt;
+  const long long start = range.children.front()->intValue, stop = range.children.back()->intValue;
+  const long long step = range.children.size() == 3 ? range.children[1]->intValue : 1;
+  if (step == 0) return std::nullopt;
+  for (long long v = start; step > 0 ? v <= stop : v >= stop; v += step) values.push_back(v);
+  return values;
+}
+
+bool subscriptsMention(const std::vector<Statement>& body, const std::string& name) {
+  bool found = false;
+  const std::function<void(const Expr&)> visit = [&](const Expr& ref) {
+    for (const auto& part : ref.path) {
+      for (const auto& s : part.subscripts) {
+        forEachRead(*s, [&](const Expr& inner) { found = found || inner.path[0].name == name; });
+      }
+    }
+  };
+  forEachRead(body, visit);
+  for (const Statement& st : body) {  // targets, whose subscripts forEachRead visits only as reads
+    if (st.lhs) forEachRead(*st.lhs, visit);
+  }
+  return found || std::any_of(body.begin(), body.end(), [&](const Statement& st) {
+    return subscriptsMention(st.body, name) ||
+           std::any_of(st.branches.begin(), st.branches.end(), [&](const auto& b) { return subscriptsMention(b.body, name); });
+  });
+}
+
+bool containsBreak(const std::vector<Statement>& body) {
+  return std::any_of(body.begin(), body.end(), [](const Statement& st) {
+    return st.kind == StatementKind::Break ||
+           (st.kind == StatementKind::If && std::any_of(st.branches.begin(), st.branches.end(), [](const auto& b) { return containsBreak(b.body); }));
+  });
+}
+
+// A for-statement whose iterator subscripts an array becomes one copy of its body per value, so
+// that every element it touches has literal subscripts (the generated functions have scalars only).
+void unrollIndexingLoops(std::vector<Statement>& list) {
+  std::vector<Statement> out;
+  for (Statement& st : list) {
+    unrollIndexingLoops(st.body);
+    for (auto& b : st.branches) unrollIndexingLoops(b.body);
+    const bool indexes = st.kind == StatementKind::For && std::any_of(st.iterators.begin(), st.iterators.end(), [&](const ast::ForIterator& it) {
+      return subscriptsMention(st.body, it.name);
+    });
+    if (!indexes) {
+      out.push_back(std::move(st));
+      continue;
+    }
+    if (containsBreak(st.body)) throw Unsupported{st.span, "not supported: break in a for-statement that indexes an array with its iterator"};
+    std::vector<Statement> copies = st.body;
+    for (auto it = st.iterators.rbegin(); it != st.iterators.rend(); ++it) {
+      auto values = literalRange(*it->range);
+      if (!values)
+        throw Unsupported{it->range->span, "not supported: an array indexed by the iterator of a for-statement whose range is not known "
+                                           "before simulation"};
+      std::vector<Statement> expanded;
+      for (long long v : *values) {
+        for (Statement copy : copies) {
+          replace(copy, it->name, integerLiteral(v, it->span), Replace::Everywhere);
+          expanded.push_back(std::move(copy));
+        }
+      }
+      copies = std::move(expanded);
+    }
+    out.insert(out.end(), std::make_move_iterator(copies.begin()), std::make_move_iterator(copies.end()));
+  }
+  list = std::move(out);
 }
 
 // One generated function: the statements of (a part of) a section with its outputs renamed y1..yn,
@@ -176,10 +277,14 @@ void replaceReads(Statement& st, const std::string& name, const ExprPtr& value) 
 // so nothing in the body can collide with them).
 class FunctionBuilder {
  public:
-  FunctionBuilder(const std::unordered_map<std::string, const flat::Variable*>& variables, const std::vector<std::string>& outputs,
+  // `outputs`: one reference per assigned scalar (elementsOf).
+  FunctionBuilder(const std::unordered_map<std::string, const flat::Variable*>& variables, const std::vector<ExprPtr>& outputs,
                   StartFrom startFrom)
       : variables_(variables), outputs_(outputs), startFrom_(startFrom) {
-    for (std::size_t k = 0; k < outputs.size(); ++k) outputNames_[outputs[k]] = "y" + std::to_string(k + 1);
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      outputNames_[ast::toString(*outputs[k])] = "y" + std::to_string(k + 1);
+      assignedVariables_.insert(outputs[k]->path[0].name);
+    }
   }
 
   flat::Function build(const std::string& name, const std::vector<Statement>& statements, const Span& span) {
@@ -188,10 +293,10 @@ class FunctionBuilder {
     f.name = name;
     f.description = "algorithm section";
     f.span = span;
-    f.inputs = inputs_;
     std::vector<Statement> initialization;
-    for (const std::string& output : outputs_) {
-      const flat::Variable& v = *variables_.at(output);
+    for (const ExprPtr& element : outputs_) {
+      const std::string output = ast::toString(*element);
+      const flat::Variable& v = *variables_.at(element->path[0].name);
       flat::Variable y;
       y.name = outputNames_.at(output);
       y.typeName = v.typeName;
@@ -199,19 +304,14 @@ class FunctionBuilder {
       y.span = v.span;
       f.outputs.push_back(y);
       if (assigned_.count(output) && !readBeforeAssigned_.count(output)) continue;
-      // MLS 11.1.2: the value the section starts from.
-      flat::Variable initial = y;
-      initial.name = y.name + "_initial";
-      initial.causality = ast::Causality::Input;
-      f.inputs.push_back(initial);
-      arguments_.push_back(startValue(v, startFrom_));
-      Statement assign;
+      Statement assign;  // MLS 11.1.2: from the value the section starts it from
       assign.kind = StatementKind::Assign;
       assign.span = span;
       assign.lhs = reference(y.name, span);
-      assign.rhs = reference(initial.name, span);
+      assign.rhs = input(startValue(v, element, startFrom_), v.typeName);
       initialization.push_back(std::move(assign));
     }
+    f.inputs = inputs_;
     f.algorithms.push_back(std::move(initialization));
     f.algorithms.back().insert(f.algorithms.back().end(), body.begin(), body.end());
     return f;
@@ -233,7 +333,7 @@ class FunctionBuilder {
     bool found = false;
     forEachRead(e, [&](const Expr& ref) {
       const std::string& name = ref.path[0].name;
-      if ((outputs && outputNames_.count(name)) || (ref.path.size() == 1 && iterator(name))) found = true;
+      if ((outputs && assignedVariables_.count(name)) || (ref.path.size() == 1 && iterator(name))) found = true;
     });
     return found;
   }
@@ -262,9 +362,10 @@ class FunctionBuilder {
         if (e->path.size() == 1 && part.subscripts.empty()) {
           if (const std::string* renamed = iterator(part.name)) return reference(*renamed, e->span);
         }
-        if (auto output = outputNames_.find(part.name); output != outputNames_.end()) {
-          if (!assigned_.count(part.name)) readBeforeAssigned_.insert(part.name);
-          return reference(output->second, e->span);
+        if (assignedVariables_.count(part.name)) {
+          const std::string element = ast::toString(*e);
+          if (!assigned_.count(element)) readBeforeAssigned_.insert(element);
+          return reference(output(*e), e->span);
         }
         if (part.name == "time" && part.subscripts.empty()) return input(e, "Real");
         auto found = variables_.find(part.name);
@@ -326,9 +427,17 @@ class FunctionBuilder {
       }
       return tuple;
     }
-    const std::string& name = lhs->path[0].name;
-    assigned_.insert(name);
-    return reference(outputNames_.at(name), lhs->span);
+    assigned_.insert(ast::toString(*lhs));
+    return reference(output(*lhs), lhs->span);
+  }
+
+  // The output that is the element `ref` of an assigned variable.
+  const std::string& output(const Expr& ref) const {
+    auto found = outputNames_.find(ast::toString(ref));
+    if (found == outputNames_.end())
+      throw Unsupported{ref.span, "not supported: '" + ast::toString(ref) + "' of an array that the algorithm section assigns (only its "
+                                  "elements, with subscripts known before simulation: literals or for-iterators over literal ranges)"};
+    return found->second;
   }
 
   std::vector<Statement> statements(const std::vector<Statement>& list) {
@@ -399,16 +508,17 @@ class FunctionBuilder {
   }
 
   const std::unordered_map<std::string, const flat::Variable*>& variables_;
-  const std::vector<std::string>& outputs_;
+  const std::vector<ExprPtr>& outputs_;
   const StartFrom startFrom_;
-  std::map<std::string, std::string> outputNames_;
+  std::map<std::string, std::string> outputNames_;  // assigned element as printed -> its output
+  std::set<std::string> assignedVariables_;
   std::vector<std::pair<std::string, std::string>> iterators_;  // in scope: name as written, name in the body
   int iteratorCount_ = 0;
   std::map<std::string, std::string> inputByText_;
   std::vector<flat::Variable> inputs_;
   std::vector<ExprPtr> arguments_;
-  std::set<std::string> assigned_;            // outputs assigned on every path so far
-  std::set<std::string> readBeforeAssigned_;  // outputs read where they may not be assigned yet
+  std::set<std::string> assigned_;            // elements assigned on every path so far
+  std::set<std::string> readBeforeAssigned_;  // elements read where they may not be assigned yet
 };
 
 class SectionLowering {
@@ -421,11 +531,12 @@ class SectionLowering {
   std::vector<ast::Equation> lower(const flat::Algorithm& section, const std::string& name, bool initial) {
     // One part for the statements outside when-statements (part 0), one per when-statement.
     std::vector<Statement> statements = section.statements;
+    unrollIndexingLoops(statements);
     std::vector<std::size_t> partOf;
     std::size_t parts = 1;
     for (const Statement& st : statements) partOf.push_back(st.kind == StatementKind::When ? parts++ : 0);
     std::vector<std::vector<std::string>> assigned(parts);
-    for (std::size_t i = 0; i < statements.size(); ++i) collectAssigned({statements[i]}, variables_, assigned[partOf[i]]);
+    for (std::size_t i = 0; i < statements.size(); ++i) collectAssigned({statements[i]}, assigned[partOf[i]]);
     requireDisjointParts(statements, partOf, assigned);
     readStartValuesAcrossParts(statements, partOf, initial);
     std::vector<Statement> continuous;
@@ -438,9 +549,10 @@ class SectionLowering {
       else continuous.push_back(st);
     }
     if (!continuous.empty()) {
-      FunctionBuilder builder(variables_, assigned[0], initial ? StartFrom::Start : StartFrom::Variability);
+      const std::vector<ExprPtr> outputs = elements(assigned[0]);
+      FunctionBuilder builder(variables_, outputs, initial ? StartFrom::Start : StartFrom::Variability);
       model_.functions.push_back(builder.build(name, continuous, section.span));
-      equations.push_back(assignment(assigned[0], name, builder.arguments(), section.span));
+      equations.push_back(assignment(outputs, name, builder.arguments(), section.span));
     }
     return equations;
   }
@@ -450,7 +562,7 @@ class SectionLowering {
   // computes (it then sees the same values wherever it stands).
   ast::Equation liftedCall(const Statement& st, const std::vector<Statement>& section) {
     std::vector<std::string> assigned;
-    collectAssigned(section, variables_, assigned);
+    collectAssigned(section, assigned);
     forEachRead(*st.call, [&](const Expr& ref) {
       if (std::find(assigned.begin(), assigned.end(), ref.path[0].name) != assigned.end())
         throw Unsupported{st.span, "not supported: an assert() in an algorithm section that reads '" + ref.path[0].name +
@@ -490,13 +602,13 @@ class SectionLowering {
       for (std::size_t j = i + 1; j < statements.size(); ++j) {
         if (partOf[j] == partOf[i]) continue;
         std::vector<std::string> later;
-        collectAssigned({statements[j]}, variables_, later);
+        collectAssigned({statements[j]}, later);
         forEachRead({statements[i]}, [&](const Expr& ref) {
           const std::string& name = ref.path[0].name;
           if (std::find(later.begin(), later.end(), name) == later.end()) return;
           for (std::size_t k = 0; k < i; ++k) {
             std::vector<std::string> earlier;
-            if (partOf[k] == partOf[j]) collectAssigned({statements[k]}, variables_, earlier);
+            if (partOf[k] == partOf[j]) collectAssigned({statements[k]}, earlier);
             if (std::find(earlier.begin(), earlier.end(), name) != earlier.end())
               throw Unsupported{ref.span, "not supported: '" + name + "' is read here between the statements at lines " +
                                 std::to_string(statements[k].span.begin.line) + " and " + std::to_string(statements[j].span.begin.line) +
@@ -505,23 +617,39 @@ class SectionLowering {
           startValues[name] = partOf[j] != 0;
         });
       }
-      for (const auto& [name, byWhen] : startValues)
-        replaceReads(statements[i], name, startValue(*variables_.at(name), initial ? StartFrom::Start : byWhen ? StartFrom::Pre : StartFrom::Variability));
+      for (const auto& [name, byWhen] : startValues) {
+        const flat::Variable& v = *variables_.at(name);
+        if (!v.dimensions.empty())
+          throw Unsupported{statements[i].span, "not supported: this statement reads the array '" + name +
+                            "' before another part of its algorithm section assigns it"};
+        replace(statements[i], name, startValue(v, reference(name, v.span), initial ? StartFrom::Start : byWhen ? StartFrom::Pre : StartFrom::Variability),
+                Replace::Reads);
+      }
     }
   }
 
-  static ast::Equation assignment(const std::vector<std::string>& targets, const std::string& function, const std::vector<ExprPtr>& arguments,
+  // Every element of the variables `names`, in order.
+  std::vector<ExprPtr> elements(const std::vector<std::string>& names) const {
+    std::vector<ExprPtr> all;
+    for (const std::string& name : names) {
+      std::vector<ExprPtr> of = elementsOf(*variables_.at(name));
+      all.insert(all.end(), of.begin(), of.end());
+    }
+    return all;
+  }
+
+  static ast::Equation assignment(const std::vector<ExprPtr>& targets, const std::string& function, const std::vector<ExprPtr>& arguments,
                                   const Span& span) {
     ast::Equation eq;
     eq.kind = ast::EquationKind::Simple;
     eq.span = span;
     if (targets.size() == 1) {
-      eq.lhs = reference(targets[0], span);
+      eq.lhs = targets[0];
     } else {
       auto tuple = std::make_shared<Expr>();
       tuple->kind = ExprKind::Tuple;
       tuple->span = span;
-      for (const std::string& t : targets) tuple->children.push_back(reference(t, span));
+      tuple->children = targets;
       eq.lhs = tuple;
     }
     eq.rhs = call(function, arguments, span);
@@ -529,7 +657,8 @@ class SectionLowering {
   }
 
   // Every branch computes all the variables the statement assigns, from their pre() values.
-  ast::Equation whenEquation(const Statement& st, const std::vector<std::string>& targets, const std::string& name) {
+  ast::Equation whenEquation(const Statement& st, const std::vector<std::string>& assigned, const std::string& name) {
+    const std::vector<ExprPtr> targets = elements(assigned);
     ast::Equation eq;
     eq.kind = ast::EquationKind::When;
     eq.span = st.span;

@@ -3,7 +3,9 @@
 // A section is one vector equation for the variables it assigns (MLS 11.1.2): its statements
 // become the body of a generated function M$algorithm<n> whose inputs are what the body reads from
 // the model (variables, time, der(), pre(), relations: so that relations keep their events) and
-// whose outputs are the assigned variables, and the section becomes (a, b) = M$algorithm<n>(...).
+// whose outputs are the elements of the assigned variables, and the section becomes
+// (a, b) = M$algorithm<n>(...). The functions have scalars only, so a for-statement whose iterator
+// subscripts an array is unrolled (its range a literal, as flatten evaluates parameter ranges).
 // flatten/FunctionOutputs then splits the function per output, so matching, BLT, index reduction
 // (through derivatives generated from the body) and code generation treat it like any function.
 // An assigned variable the body may read before assigning it, or may leave unassigned, starts

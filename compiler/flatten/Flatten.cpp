@@ -42,21 +42,8 @@ const std::vector<std::string>& attributeOrder() {
   return order;
 }
 
-ExprPtr integerLiteral(long long value, const Span& span) {
-  auto e = std::make_shared<Expr>();
-  e->kind = ExprKind::Integer;
-  e->intValue = value;
-  e->span = span;
-  return e;
-}
-
-ExprPtr flatRef(const std::string& name, std::vector<ExprPtr> subscripts, const Span& span) {
-  auto e = std::make_shared<Expr>();
-  e->kind = ExprKind::Ref;
-  e->path.push_back({name, std::move(subscripts)});
-  e->span = span;
-  return e;
-}
+using ast::flatRef;
+using ast::integerLiteral;
 
 bool containsStructuralEquations(const std::vector<ast::Equation>& body) {
   for (const ast::Equation& eq : body) {
@@ -595,6 +582,17 @@ class Flattener {
     return range.elements;
   }
 
+  // The range of a for-statement of a model: evaluated like a for-equation's when it is a
+  // parameter expression (so that an array indexed by the iterator has known elements,
+  // flatten/AlgorithmSections), else as written.
+  ExprPtr statementRange(const ast::ForIterator& it, const Env& env, const IteratorScope& iterators) {
+    try {
+      return rangeExpression(rangeValues(it, env, iterators), it.range->span);
+    } catch (const UserError&) {
+      return expression(*it.range, env, iterators);
+    }
+  }
+
   static ExprPtr rangeExpression(const std::vector<Value>& values, const Span& span) {
     bool consecutive = !values.empty() && std::all_of(values.begin(), values.end(), [](const Value& v) {
       return v.kind == Value::Kind::Integer;
@@ -770,7 +768,7 @@ class Flattener {
       case ast::StatementKind::For: {
         IteratorScope inner = iterators;
         for (auto& it : flatSt.iterators) {
-          it.range = expression(*it.range, env, inner);
+          it.range = function_ ? expression(*it.range, env, inner) : statementRange(it, env, inner);
           inner.emplace_back(it.name, std::nullopt);
         }
         ScopedValue nested(statementNesting_, statementNesting_ + 1);

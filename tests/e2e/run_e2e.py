@@ -663,7 +663,7 @@ def algorithm_state_machine(vmtc, tmp):
     # (the instants 0, 0.1, ..., 3, the first at the initial event): count += 1, on = not on,
     # level = 2 level if on else level - 1, from the start values 0, false, 1 (MLS 11.1.2: level
     # starts from pre(level)); crossings of x = sin(t): +1 at asin(0.5) = pi/6, +10 at
-    # pi - asin(0.25), where x falls below 0.25.
+    # pi - asin(0.25), where x falls below 0.25; history = the last three counts (0 before the first).
     recursion = []
     count, on, level = 0, False, 1.0
     for k in range(31):
@@ -680,6 +680,8 @@ def algorithm_state_machine(vmtc, tmp):
         check(f"count({t}, row {i})", r["count"], count, 0)
         check(f"on({t}, row {i})", r["on"], 1 if on else 0, 0)
         check(f"level({t}, row {i})", r["level"], level, 0)
+        for j in range(3):
+            check(f"history[{j + 1}]({t}, row {i})", r[f"history[{j + 1}]"], count - j if count - j > 0 else 0, 0)
         check(f"x({t})", r["x"], math.sin(t), 1e-4)  # the default tolerance
     # crossings changes only at events (two rows at one time), at the two instants, by +1 and +10.
     changes = [(rows[i]["time"], rows[i]["crossings"], rows[i + 1]["crossings"], rows[i + 1]["time"])
