@@ -80,17 +80,19 @@ void forEachTargetRead(const Expr& target, const std::function<void(const Expr&)
   }
 }
 
-void forEachRead(const std::vector<Statement>& list, const std::function<void(const Expr&)>& visit) {
+// With `targets`, the assigned references too.
+void forEachRead(const std::vector<Statement>& list, const std::function<void(const Expr&)>& visit, bool targets = false) {
   for (const Statement& st : list) {
-    if (st.lhs) forEachTargetRead(*st.lhs, visit);
+    if (st.lhs && targets) forEachRead(*st.lhs, visit);
+    else if (st.lhs) forEachTargetRead(*st.lhs, visit);
     for (const auto* e : {&st.rhs, &st.call}) {
       if (*e) forEachRead(**e, visit);
     }
     for (const auto& it : st.iterators) forEachRead(*it.range, visit);
-    forEachRead(st.body, visit);
+    forEachRead(st.body, visit, targets);
     for (const auto& b : st.branches) {
       if (b.condition) forEachRead(*b.condition, visit);
-      forEachRead(b.body, visit);
+      forEachRead(b.body, visit, targets);
     }
   }
 }
@@ -211,23 +213,17 @@ std::optional<std::vector<long long>> literalRange(const Expr& range) {
   return values;
 }
 
+// Whether a subscript of a reference in `body`, assigned ones included, reads `name`.
 bool subscriptsMention(const std::vector<Statement>& body, const std::string& name) {
   bool found = false;
-  const std::function<void(const Expr&)> visit = [&](const Expr& ref) {
+  forEachRead(body, [&](const Expr& ref) {
     for (const auto& part : ref.path) {
       for (const auto& s : part.subscripts) {
         forEachRead(*s, [&](const Expr& inner) { found = found || inner.path[0].name == name; });
       }
     }
-  };
-  forEachRead(body, visit);
-  for (const Statement& st : body) {  // targets, whose subscripts forEachRead visits only as reads
-    if (st.lhs) forEachRead(*st.lhs, visit);
-  }
-  return found || std::any_of(body.begin(), body.end(), [&](const Statement& st) {
-    return subscriptsMention(st.body, name) ||
-           std::any_of(st.branches.begin(), st.branches.end(), [&](const auto& b) { return subscriptsMention(b.body, name); });
-  });
+  }, true);
+  return found;
 }
 
 bool containsBreak(const std::vector<Statement>& body) {
@@ -523,7 +519,7 @@ class FunctionBuilder {
 
 class SectionLowering {
  public:
-  SectionLowering(flat::FlatModel& model) : model_(model) {
+  explicit SectionLowering(flat::FlatModel& model) : model_(model) {
     for (const flat::Variable& v : model.variables) variables_[v.name] = &v;
   }
 
@@ -548,7 +544,7 @@ class SectionLowering {
       else if (isCallStatement(st, "assert")) equations.push_back(liftedCall(st, statements));
       else continuous.push_back(st);
     }
-    if (!continuous.empty()) {
+    if (!assigned[0].empty()) {  // statements that assign nothing compute nothing
       const std::vector<ExprPtr> outputs = elements(assigned[0]);
       FunctionBuilder builder(variables_, outputs, initial ? StartFrom::Start : StartFrom::Variability);
       model_.functions.push_back(builder.build(name, continuous, section.span));
