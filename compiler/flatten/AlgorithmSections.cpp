@@ -397,7 +397,11 @@ class FunctionBuilder {
         break;
       }
       case ExprKind::Binary:
-        if (isRelation(*e) && !local(*e)) return input(e, "Boolean");  // evaluated by the model, so it has its event
+        // Evaluated by the model, so that it has its event (MLS 8.5).
+        if (isRelation(*e) && !local(*e)) return input(e, "Boolean");
+        if (isRelation(*e)) {
+          if (ExprPtr value = modelValue(e)) return input(value, "Boolean");
+        }
         break;
       case ExprKind::Array:
         if (!e->iterators.empty()) throw Unsupported{e->span, "not supported: an array constructor with iterators in an algorithm section"};
@@ -427,6 +431,41 @@ class FunctionBuilder {
     return reference(output(*lhs), lhs->span);
   }
 
+  // Relations on outputs get their events too where the output's value there is an expression of
+  // the model: after an unconditional assignment at the top of the body (y := 2 * x; if y > 1
+  // then ... is the relation 2 * x > 1), until a nested statement may assign it again.
+  struct ScopedNesting {
+    explicit ScopedNesting(int& depth) : depth_(depth) { ++depth_; }
+    ~ScopedNesting() { --depth_; }
+    int& depth_;
+  };
+
+  void remember(const Expr& lhs, const ExprPtr& rhs) {
+    if (lhs.kind == ExprKind::Tuple) {
+      for (const auto& c : lhs.children) {
+        if (c) known_.erase(c->path[0].name);
+      }
+      return;
+    }
+    const std::string& name = lhs.path[0].name;
+    ExprPtr value = lhs.path[0].subscripts.empty() && nesting_ == 0 ? modelValue(rhs) : nullptr;
+    if (value) known_[name] = value;
+    else known_.erase(name);
+  }
+
+  void forgetAssignedIn(const std::vector<Statement>& body) {
+    std::vector<std::string> assigned;
+    collectAssigned(body, assigned);
+    for (const std::string& name : assigned) known_.erase(name);
+  }
+
+  // `e` with the outputs of known value replaced by it, if that leaves nothing the body computes.
+  ExprPtr modelValue(const ExprPtr& e) const {
+    ExprPtr value = e;
+    for (const auto& [name, known] : known_) value = replace(value, name, known, Replace::Reads);
+    return local(*value) ? nullptr : value;
+  }
+
   // The output that is the element `ref` of an assigned variable.
   const std::string& output(const Expr& ref) const {
     auto found = outputNames_.find(ast::toString(ref));
@@ -450,6 +489,7 @@ class FunctionBuilder {
     switch (st.kind) {
       case StatementKind::Assign:
         out.rhs = expression(st.rhs);
+        remember(*st.lhs, st.rhs);
         out.lhs = target(st.lhs);
         break;
       case StatementKind::If: {
@@ -460,6 +500,7 @@ class FunctionBuilder {
         std::optional<std::set<std::string>> everyBranch;
         for (auto& branch : out.branches) {
           assigned_ = before;
+          ScopedNesting nested(nesting_);
           branch.body = statements(branch.body);
           if (!everyBranch) {
             everyBranch = assigned_;
@@ -480,6 +521,8 @@ class FunctionBuilder {
           iterators_.emplace_back(it.name, "k" + std::to_string(++iteratorCount_));
           it.name = iterators_.back().second;
         }
+        forgetAssignedIn(st.body);  // a later iteration reads what an earlier one assigned
+        ScopedNesting nested(nesting_);
         out.body = statements(st.body);
         iterators_.resize(scope);
         assigned_ = before;
@@ -487,7 +530,9 @@ class FunctionBuilder {
       }
       case StatementKind::While: {
         const std::set<std::string> before = assigned_;
+        forgetAssignedIn(st.branches[0].body);
         out.branches[0].condition = expression(st.branches[0].condition);
+        ScopedNesting nested(nesting_);
         out.branches[0].body = statements(st.branches[0].body);
         assigned_ = before;
         break;
@@ -513,6 +558,8 @@ class FunctionBuilder {
   std::map<std::string, std::string> inputByText_;
   std::vector<flat::Variable> inputs_;
   std::vector<ExprPtr> arguments_;
+  int nesting_ = 0;                           // if-, for- and while-statements around the statement
+  std::map<std::string, ExprPtr> known_;      // scalar outputs whose value here is this model expression
   std::set<std::string> assigned_;            // elements assigned on every path so far
   std::set<std::string> readBeforeAssigned_;  // elements read where they may not be assigned yet
 };

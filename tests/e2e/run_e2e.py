@@ -638,19 +638,21 @@ def algorithm_loop(vmtc, tmp):
     # Reference: the closed form of x' = -(a x)^2, x(0) = 1, i.e. x = 1 / (1 + a^2 t), with the
     # section's outputs by hand (MLS 11.1.2): y = a x, z = y^2, s = (1 + 2 + 3) x, plus 1 while
     # x > 0.5 (t < 0.25, the state event), acc = 10 + y (acc restarts from its start value 10 at
-    # every evaluation, so it does not accumulate).
+    # every evaluation, so it does not accumulate), fast = 1 while y > 1.5 (x > 0.75, t < 1/12).
     a = 2.0
     rows = simulate(vmtc, "AlgorithmLoop", os.path.join(tmp, "loop.csv"))
     events = [i for i in range(len(rows) - 1) if rows[i + 1]["time"] == rows[i]["time"]]  # the rows before an event
-    if len(events) != 1:
-        sys.exit(f"expected one event (x = 0.5 at t = 0.25), got {[rows[i]['time'] for i in events]}")
-    check("event time", rows[events[0]]["time"], 0.25, 1e-6)
+    if len(events) != 2:
+        sys.exit(f"expected two events (y = 1.5 at t = 1/12, x = 0.5 at t = 0.25), got {[rows[i]['time'] for i in events]}")
+    check("event time y = 1.5", rows[events[0]]["time"], 1 / 12, 1e-5)  # x is within 1e-5 (the default tolerance)
+    check("event time x = 0.5", rows[events[1]]["time"], 0.25, 1e-5)
     for i, r in enumerate(rows):
         t = r["time"]
         check(f"x({t})", r["x"], 1 / (1 + a * a * t), 1e-5)
         check(f"y({t})", r["y"], a * r["x"], 1e-12)
         check(f"z({t})", r["z"], (a * r["x"]) ** 2, 1e-12)
-        check(f"s({t}, row {i})", r["s"], 6 * r["x"] + (1 if i <= events[0] else 0), 1e-12)
+        check(f"s({t}, row {i})", r["s"], 6 * r["x"] + (1 if i <= events[1] else 0), 1e-12)
+        check(f"fast({t}, row {i})", r["fast"], 1 if i <= events[0] else 0, 0)
         check(f"acc({t})", r["acc"], 10 + a * r["x"], 1e-12)
     # The start value the section reads is the parameter acc.start, so a run can change it.
     for r in simulate(vmtc, "AlgorithmLoop", os.path.join(tmp, "loop_start.csv"), "-p", "acc.start=20"):
