@@ -43,6 +43,13 @@ bool isRelation(const Expr& e) {
   return e.kind == ExprKind::Binary && (e.op == ast::Op::Less || e.op == ast::Op::LessEq || e.op == ast::Op::Greater || e.op == ast::Op::GreaterEq);
 }
 
+// Whether `e` is a Boolean expression by its form (relations, logic, literals).
+bool isBoolean(const Expr& e) {
+  if (e.kind == ExprKind::Boolean || isRelation(e)) return true;
+  if (e.kind == ExprKind::Binary) return e.op == ast::Op::And || e.op == ast::Op::Or || e.op == ast::Op::Equal || e.op == ast::Op::NotEqual;
+  return e.kind == ExprKind::Unary && e.op == ast::Op::Not;
+}
+
 // Operators that only a model can evaluate (MLS 3.7.4, 3.7.5): the body gets their values as inputs.
 bool isModelOperator(const std::string& name) {
   static const std::set<std::string> names = {"der", "pre", "edge", "change", "initial", "terminal", "sample", "delay", flat::kStartValue};
@@ -392,14 +399,22 @@ class FunctionBuilder {
             if (auto v = variables_.find(e->children[0]->path[0].name); v != variables_.end()) typeName = v->second->typeName;
           return input(e, typeName);
         }
-        if (name == "noEvent" && e->children.size() == 1) return expression(e->children[0]);  // a function has no events
+        if (name == "noEvent" && e->children.size() == 1) {
+          // No event: the model evaluates it as it is, or the body (where there are none) does.
+          if (!local(*e)) return input(e, isBoolean(*e->children[0]) ? "Boolean" : "Real");
+          const bool outer = withoutEvents_;
+          withoutEvents_ = true;
+          ExprPtr inner = expression(e->children[0]);
+          withoutEvents_ = outer;
+          return inner;
+        }
         if (!e->iterators.empty()) throw Unsupported{e->span, "not supported: a reduction in an algorithm section"};
         break;
       }
       case ExprKind::Binary:
         // Evaluated by the model, so that it has its event (MLS 8.5).
-        if (isRelation(*e) && !local(*e)) return input(e, "Boolean");
-        if (isRelation(*e)) {
+        if (isRelation(*e) && !withoutEvents_ && !local(*e)) return input(e, "Boolean");
+        if (isRelation(*e) && !withoutEvents_) {
           if (ExprPtr value = modelValue(e)) return input(value, "Boolean");
         }
         break;
@@ -559,6 +574,7 @@ class FunctionBuilder {
   std::vector<flat::Variable> inputs_;
   std::vector<ExprPtr> arguments_;
   int nesting_ = 0;                           // if-, for- and while-statements around the statement
+  bool withoutEvents_ = false;                // inside noEvent()
   std::map<std::string, ExprPtr> known_;      // scalar outputs whose value here is this model expression
   std::set<std::string> assigned_;            // elements assigned on every path so far
   std::set<std::string> readBeforeAssigned_;  // elements read where they may not be assigned yet
