@@ -90,6 +90,11 @@ struct Expr {
   std::vector<std::vector<ExprPtr>> rows;
 };
 
+// Expressions the compiler writes: an Integer literal, and a reference to the flat variable
+// `name` (one path part) with subscripts.
+ExprPtr integerLiteral(long long value, const Span& span);
+ExprPtr flatRef(const std::string& name, std::vector<ExprPtr> subscripts, const Span& span);
+
 // ---- modifications ---------------------------------------------------------------------------
 
 struct Modification;
@@ -279,6 +284,10 @@ struct ClassDef {
   std::vector<Equation> initialEquations;
   std::vector<std::vector<Statement>> algorithms;         // one entry per algorithm section
   std::vector<std::vector<Statement>> initialAlgorithms;
+  // Where each section's `algorithm` (`initial algorithm`) keyword is, parallel to the lists above:
+  // diagnostics about a whole section point there.
+  std::vector<Span> algorithmKeywords;
+  std::vector<Span> initialAlgorithmKeywords;
   std::optional<ExternalDecl> external;
   ModificationPtr annotation;  // class annotation (all annotation clauses merged), may be null
 

@@ -74,11 +74,25 @@ struct Function {
 // a = f(x), b = f$output2(x).
 std::string outputFunctionName(const std::string& function, std::size_t k);
 
+// `$start(v)`, written only by the compiler (it is no Modelica name): the start value of the
+// variable v, which dae/Lower makes the parameter v.start, so that it follows -p v.start=...
+// (flatten/AlgorithmSections: the value an algorithm section starts v from).
+inline constexpr const char* kStartValue = "$start";
+
 // A class extending ExternalObject: an opaque handle made by constructor, freed by destructor.
 struct ExternalObjectType {
   std::string name;
   Function constructor;
   Function destructor;
+};
+
+// An algorithm section of the model (MLS 11.1), its statements flattened.
+struct Algorithm {
+  std::vector<ast::Statement> statements;
+  Span span;  // the `algorithm` (or `initial algorithm`) keyword
+  // Set by flatten/AlgorithmSections when the section cannot become equations: why, and where.
+  std::string unsupported;
+  Span unsupportedAt;
 };
 
 struct FlatModel {
@@ -93,8 +107,8 @@ struct FlatModel {
   std::vector<Variable> variables;
   std::vector<ast::Equation> equations;
   std::vector<ast::Equation> initialEquations;
-  std::vector<std::vector<ast::Statement>> algorithms;
-  std::vector<std::vector<ast::Statement>> initialAlgorithms;
+  std::vector<Algorithm> algorithms;
+  std::vector<Algorithm> initialAlgorithms;
   ast::ModificationPtr experiment;  // the experiment(...) annotation of the top class, may be null
 };
 
