@@ -334,6 +334,25 @@ int main(int argc, char** argv) {
   simulate->add_flag("--quiet", quiet, "no progress bar and statistics");
   simulate->add_flag("--difference-jacobian", differenceJacobian, "difference the residual instead of the analytic Jacobian");
   simulate->add_flag("--check-jacobian", checkJacobian, "compare the analytic Jacobian with central differences, do not simulate");
+  // Linear analysis at the consistent initial values: run by the model executable (--modes, --frf).
+  CLI::App* modes = app.add_subcommand("modes", "print the lowest natural frequencies and damping ratios of the linearized model");
+  addModelOptions(modes);
+  int modeCount = 10;
+  std::vector<std::string> linearParameters;
+  modes->add_option("-n", modeCount, "how many modes")->capture_default_str()->check(CLI::PositiveNumber);
+  modes->add_option("-p,--parameter", linearParameters, "name=value (repeatable)");
+  CLI::App* frf = app.add_subcommand("frf", "write the frequency response of an output to an input (a parameter) as CSV");
+  addModelOptions(frf);
+  std::string frfInput, frfOutput, frfResult = "frf.csv";
+  double frfFrom = 1, frfTo = 1000;
+  int frfPoints = 200;
+  frf->add_option("--input", frfInput, "the input: a top-level input or another parameter")->required();
+  frf->add_option("--output", frfOutput, "the output: a variable")->required();
+  frf->add_option("--from", frfFrom, "lowest frequency [Hz]")->capture_default_str();
+  frf->add_option("--to", frfTo, "highest frequency [Hz]")->capture_default_str();
+  frf->add_option("--points", frfPoints, "log-spaced frequencies")->capture_default_str();
+  frf->add_option("-r,--result", frfResult, "the CSV file (frequency [Hz], magnitude [output unit per input unit], phase [deg])")->capture_default_str();
+  frf->add_option("-p,--parameter", linearParameters, "name=value (repeatable)");
   CLI::App* check = app.add_subcommand("check", "report counts, balance, index, states and system sizes");
   addModelOptions(check);
   check->add_flag("--timings", options.timings, "print the time of each structural analysis pass");
@@ -360,6 +379,14 @@ int main(int argc, char** argv) {
       if (quiet) options.runArguments.push_back("--quiet");
       if (differenceJacobian) options.runArguments.push_back("--difference-jacobian");
       if (checkJacobian) options.runArguments.push_back("--check-jacobian");
+      return runSimulate(options);
+    }
+    if (*modes || *frf) {
+      for (const std::string& assignment : linearParameters) options.runArguments.insert(options.runArguments.end(), {"-p", assignment});
+      if (*modes) options.runArguments.insert(options.runArguments.end(), {"--modes", std::to_string(modeCount)});
+      if (*frf)
+        options.runArguments.insert(options.runArguments.end(), {"--frf", frfInput + "," + frfOutput, "--from", std::to_string(frfFrom), "--to",
+                                                                 std::to_string(frfTo), "--points", std::to_string(frfPoints), "-r", frfResult});
       return runSimulate(options);
     }
     if (*check) return runCheck(options);

@@ -31,6 +31,9 @@ add_library(vmtrt STATIC
   EventIteration.cpp
   Sweep.cpp
   SummaryWriter.cpp
+  # Linear analysis: its own folder, in this library because the model executable's command line
+  # (runModel) offers it.
+  ../linear/Linearization.cpp
 )
 # Generated code includes "solver/Model.h".
 target_include_directories(vmtrt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -4,6 +4,7 @@
 #include "solver/CommandLine.h"
 
 #include "solver/JacobianCheck.h"
+#include "linear/Linearization.h"
 
 #include "solver/CsvWriter.h"
 #include "solver/ExternalObjectScope.h"
@@ -22,6 +23,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cmath>
+#include <complex>
 #include <cstdlib>
 #include <memory>
 #include <optional>
@@ -310,6 +313,59 @@ int runSweep(const Model& model, const RunSettings& settings, const Overrides& f
   return completed == rows ? 0 : 1;
 }
 
+// What --modes and --frf ask for: the linearization at the consistent initial values.
+struct LinearAnalysis {
+  int modes = 0;                    // --modes N: the N lowest
+  std::string frf;                  // --frf INPUT,OUTPUT: a parameter (input) and an output by name
+  double from = 1, to = 1000;       // [Hz]
+  int points = 200;                 // log-spaced
+};
+
+std::size_t outputIndex(const Model& model, const std::string& name) {
+  const OutputInfo* info = model.outputInfo();
+  for (std::size_t k = 0; k < model.outputCount(); ++k)
+    if (name == info[k].name) return k;
+  throw UsageError{"--frf: unknown output '" + name + "'"};
+}
+
+int runLinearAnalysis(const Model& model, const RunSettings& settings, const Overrides& overrides, const LinearAnalysis& analysis,
+                      const std::string& resultPath) {
+  ModelData data(model.dataSizes());
+  const InstanceParameters parameters(model, data, overrides);
+  const ExternalObjectScope externalObjects(model, data);
+  parameters.withObjects();
+  const Simulator::State state = Simulator(model, data, settings.options).initialState();
+  std::vector<std::size_t> inputs, outputs;
+  if (!analysis.frf.empty()) {
+    const std::size_t comma = analysis.frf.find(',');
+    if (comma == std::string::npos) throw UsageError{"--frf " + analysis.frf + ": expected INPUT,OUTPUT"};
+    inputs.push_back(parameterIndex(model, analysis.frf.substr(0, comma), "--frf"));
+    outputs.push_back(outputIndex(model, analysis.frf.substr(comma + 1)));
+  }
+  const linear::LinearSystem system = linear::linearize(model, data, settings.options.startTime, state.y, state.yp, inputs, outputs);
+  if (analysis.modes > 0) {
+    const std::vector<linear::Mode> modes = linear::modes(system);
+    std::printf("%s: modes at t = %g (%zu unknowns)\n%6s %16s %14s\n", model.name(), settings.options.startTime, model.size(), "mode",
+                "frequency [Hz]", "damping ratio");
+    for (std::size_t k = 0; k < modes.size() && k < static_cast<std::size_t>(analysis.modes); ++k)
+      std::printf("%6zu %16.6f %14.6g\n", k + 1, modes[k].frequency, modes[k].damping);
+  }
+  if (!inputs.empty()) {
+    if (!(analysis.from > 0) || !(analysis.to > analysis.from) || analysis.points < 2)
+      throw UsageError{"--from, --to, --points: need 0 < from < to and at least 2 points"};
+    std::FILE* file = std::fopen(resultPath.c_str(), "w");
+    if (file == nullptr) throw UsageError{"-r " + resultPath + ": cannot be written"};
+    std::fprintf(file, "\"frequency\",\"magnitude\",\"phase\"\n");
+    for (int k = 0; k < analysis.points; ++k) {
+      const double f = analysis.from * std::pow(analysis.to / analysis.from, static_cast<double>(k) / (analysis.points - 1));
+      const std::complex<double> h = linear::frequencyResponse(system, f, 0, 0);
+      std::fprintf(file, "%.17g,%.17g,%.17g\n", f, std::abs(h), std::arg(h) * 180 / 3.14159265358979323846);
+    }
+    std::fclose(file);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int runModel(const Model& model, int argc, char** argv) {
@@ -348,6 +404,14 @@ int runModel(const Model& model, int argc, char** argv) {
                                      "CSV table of parameter sets (a header of names, one row per run): one run per row, in this process");
   app.add_option("--jobs", jobs, "Runs of a sweep at a time (default: the number of cores)")->check(CLI::PositiveNumber)->needs(sweepOption);
   app.add_option("--summary", summaryPath, "The sweep's summary CSV (default: the result file's name with _summary.csv)")->needs(sweepOption);
+  LinearAnalysis linearAnalysis;
+  app.add_option("--modes", linearAnalysis.modes, "Print the N lowest modes (frequency, damping ratio) of the linearization at the start, instead of simulating")
+      ->check(CLI::PositiveNumber);
+  auto* frf = app.add_option("--frf", linearAnalysis.frf,
+                             "INPUT,OUTPUT: write the frequency response of an output to a parameter (an input) at the start to -r (CSV), instead of simulating");
+  app.add_option("--from", linearAnalysis.from, "--frf: lowest frequency [Hz]")->needs(frf)->capture_default_str();
+  app.add_option("--to", linearAnalysis.to, "--frf: highest frequency [Hz]")->needs(frf)->capture_default_str();
+  app.add_option("--points", linearAnalysis.points, "--frf: log-spaced frequencies")->needs(frf)->capture_default_str();
   app.add_option("--summary-vars", settings.summaryPattern,
                  "Regular expression choosing the variables whose final, min and max go into the summary")->needs(sweepOption);
   try {
@@ -381,6 +445,11 @@ int runModel(const Model& model, int argc, char** argv) {
       }
       if (summaryPath.empty()) summaryPath = resultPath.substr(0, resultPath.rfind('.')) + "_summary.csv";  // checkResultPath: it has one
       return runSweep(model, settings, overrides, table, resultPath, summaryPath, jobs, quiet);
+    }
+    if (linearAnalysis.modes > 0 || !linearAnalysis.frf.empty()) {
+      if (!linearAnalysis.frf.empty() && resultPath.size() > 4 && resultPath.compare(resultPath.size() - 4, 4, ".csv") != 0)
+        throw UsageError{"--frf: the frequency response is written as CSV: give -r frf.csv"};
+      return runLinearAnalysis(model, settings, overrides, linearAnalysis, resultPath);
     }
     if (checkOnly) {
       ModelData data(model.dataSizes());

@@ -129,6 +129,11 @@ class SimulationRun {
   std::string initializationReport(const std::string& error) const;
   std::string integrationReport(double time, const std::string& error);
   void collect(SimulationStatistics& statistics) const;
+  Simulator::State state() const {
+    const double* y = N_VGetArrayPointer(session_.y);
+    const double* yp = N_VGetArrayPointer(session_.yp);
+    return {std::vector<double>(y, y + model_.size()), std::vector<double>(yp, yp + model_.size())};
+  }
   // Runs the model's event iteration at `time` and restarts IDA when something changed; returns
   // the outcome (terminate requests pass through).
   EventOutcome handleEvent(double time, const int* crossed, EventKind kind, SimulationStatistics& statistics);
@@ -664,6 +669,26 @@ Simulator::Simulator(const Model& model, ModelData& data, SimulationOptions opti
   if (data.sizes().parameters != model.parameterCount())
     throw std::invalid_argument("Simulator: the model data has " + std::to_string(data.sizes().parameters) + " parameter values for " +
                                 std::to_string(model.parameterCount()) + " parameters");
+}
+
+Simulator::State Simulator::initialState() {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument(error);
+  class Discarding final : public ResultWriter {
+    void begin(const OutputSelection&, const double*, double, double) override {}
+    void write(double, const double*) override {}
+    void flush() override {}
+  } discarding;
+  SimulationRun run(model_, data_, options_, discarding);
+  SimulationStatistics statistics;
+  std::vector<std::string> warnings;
+  try {
+    run.setUp(statistics);
+    run.initialize(statistics, warnings);
+  } catch (const SolverError& e) {
+    throw SolverError(run.initializationReport(e.what()));
+  }
+  return run.state();
 }
 
 SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* stop, const StepCallback& onStep) {

@@ -99,6 +99,14 @@ class Simulator {
   SimulationResult run(ResultWriter& writer, const std::atomic<bool>* stop = nullptr,
                        const StepCallback& onStep = {});
 
+  // The consistent values at the start time, initialized as run() does (initialization system or
+  // IDACalcIC, the initial event), without integrating: the operating point of a linearization.
+  // Throws SolverError with the initialization report when initialization fails.
+  struct State {
+    std::vector<double> y, yp;
+  };
+  State initialState();
+
  private:
   const Model& model_;
   ModelData& data_;

@@ -1,6 +1,7 @@
 #include "structure/CraigBampton.h"
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/Eigenvalues>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
@@ -16,6 +17,8 @@ namespace {
 using Sparse = Eigen::SparseMatrix<double>;
 using Cholesky = Eigen::CholmodSupernodalLLT<Sparse>;
 constexpr double kPi = 3.14159265358979323846;
+// Up to this many interior DOFs the modes come from a dense solve (below); above, from Lanczos.
+constexpr Eigen::Index kDenseInterior = 400;
 
 // Spectra's shift-invert operator y = (K - sigma M)^-1 x with sigma = 0, on the factorization of
 // Kii the constraint modes use.
@@ -129,17 +132,32 @@ SuperElement reduce(const FeModel& model, const MeshNodes& mesh, const std::vect
   const int count = std::min<int>(modes, static_cast<int>(interior) - 1);
   Eigen::MatrixXd phi(interior, std::max(0, count));
   Eigen::VectorXd omega2(std::max(0, count));
-  if (count > 0) {
+  if (count > 0 && interior <= kDenseInterior) {
+    // Small interiors (test bodies, chains): Eigen's dense generalized solver, which needs no
+    // start vector and so finds repeated eigenvalues (a square section's two bending planes) as
+    // surely as the others.
+    const Eigen::MatrixXd stiffness(Kii), mass(Mii);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense(stiffness, mass);
+    if (dense.info() != Eigen::Success) throw FeInputError("the fixed-interface modes could not be computed (Mii is not positive definite?)");
+    omega2 = dense.eigenvalues().head(count);
+    phi = dense.eigenvectors().leftCols(count);  // rising, normalized with Mii
+  } else if (count > 0) {
     FactoredInverse op(factor, interior);
     Spectra::SparseSymMatProd<double> massOp(Mii);
-    const Eigen::Index ncv = std::min<Eigen::Index>(interior, std::max<Eigen::Index>(2 * count + 1, 20));
-    Spectra::SymGEigsShiftSolver<FactoredInverse, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert> eigen(op, massOp, count, ncv, 0.0);
-    eigen.init();
-    eigen.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12);
-    if (eigen.info() != Spectra::CompInfo::Successful) throw FeInputError("the fixed-interface modes did not converge (Spectra)");
+    // A Krylov space from one start vector holds one vector per distinct eigenvalue: repeated
+    // ones (symmetric bodies) converge through rounding, so a failure is retried with more room.
+    for (Eigen::Index ncv = std::min<Eigen::Index>(interior, std::max<Eigen::Index>(2 * count + 1, 20));; ncv = std::min<Eigen::Index>(interior, 2 * ncv)) {
+      Spectra::SymGEigsShiftSolver<FactoredInverse, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert> eigen(op, massOp, count, ncv, 0.0);
+      eigen.init();
+      eigen.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12);
+      if (eigen.info() == Spectra::CompInfo::Successful) {
+        omega2 = eigen.eigenvalues();
+        phi = eigen.eigenvectors();
+        break;
+      }
+      if (ncv == interior) throw FeInputError("the fixed-interface modes did not converge (Spectra); ask for fewer --modes");
+    }
     // Spectra returns the largest 1/w^2 first, i.e. the lowest modes first.
-    omega2 = eigen.eigenvalues();
-    phi = eigen.eigenvectors();
     std::vector<int> order(static_cast<std::size_t>(count));
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int c) { return omega2[a] < omega2[c]; });

@@ -8,7 +8,7 @@
 //   2. b: the retained nodes' DOFs, i: the others. Constraint modes Psi = -Kii^-1 Kib (one sparse
 //      Cholesky factorization of Kii, CHOLMOD); fixed-interface normal modes Phi, the lowest of
 //      Kii phi = w^2 Mii phi, by shift-invert Lanczos (Spectra) on the same factorization,
-//      mass-normalized.
+//      mass-normalized (interiors of at most 400 DOFs: Eigen's dense generalized solver).
 //   3. With x = [u_b; q]: K_red = [Kbb~ 0; 0 diag(w^2)], M_red = [Mbb~ Mbm; Mbm^T I] where
 //      Kbb~ = Kbb + Kbi Psi (the static condensation: exact for loads at the retained nodes),
 //      Mbb~ = Mbb + Mbi Psi + Psi^T Mib + Psi^T Mii Psi and Mbm = (Mbi + Psi^T Mii) Phi.

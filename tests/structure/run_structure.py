@@ -178,7 +178,68 @@ def simulated(tmp):
     return f"simulated: deflection {damped[-1] * 1e6:.4f} um at 0.1 s (static 94.6962 um); free vibration {frequency:.2f} Hz (CalculiX 418.25 Hz)"
 
 
-CASES = {"cantilever": cantilever, "static_tip": static_tip, "bad_input": bad_input, "simulated": simulated}
+HAMMER = """
+model Hammer
+  "The cantilever's super-element, clamped, with the force at its tip in y as a top-level input"
+  import VMT.Structure;
+  input Real F "force at the tip in y [N]";
+  Structure.SuperElement beam(file = "{file}", nNodes = 2, nModes = 4, zeta = 0.02, beta = 1e-5);
+  Structure.FixedFrame root;
+  Structure.FrameLoad tip(force = {{0, F, 0}}, torque = {{0, 0, 0}});
+  Real deflection = beam.frame[2].u[2];
+equation
+  connect(root.frame, beam.frame[1]);
+  connect(tip.frame, beam.frame[2]);
+end Hammer;
+"""
+
+
+def hammer(tmp):
+    # vmtc modes and vmtc frf (the descriptor pencil of the linearized DAE) against an independent
+    # solve of the same super-element in second-order form, H(w) = e^T (K - w^2 M + j w D)^-1 e
+    # with the root clamped, D = [beta Kbb~, 0; 0, 2 zeta w_k] (numpy, from the .vmtse matrices),
+    # to 1e-5; its first mode against the full CalculiX model's 418.2 Hz within 0.5 %; and the
+    # low-frequency compliance against the full model's static deflection, 94.6962 um / 100 N.
+    vmtc = sys.argv[3]
+    _, path = build(tmp, 4)
+    model = os.path.join(tmp, "Hammer.mo")
+    with open(model, "w") as f:
+        f.write(HAMMER.format(file=path))
+    run = subprocess.run([vmtc, "modes", model, "-m", "Hammer", "-n", "2", "-p", "beam.zeta=0", "-p", "beam.beta=0"], capture_output=True,
+                         text=True, timeout=600)
+    if run.returncode != 0:
+        sys.exit(f"vmtc modes failed:\n{run.stdout}\n{run.stderr}")
+    first = float(run.stdout.strip().split("\n")[-2].split()[1])
+    Kr, Mr, _ = read_super_element(path)
+    held = list(range(6, Kr.shape[0]))
+    K, M = Kr[np.ix_(held, held)], Mr[np.ix_(held, held)]
+    reduced = math.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True)[0]) / (2 * math.pi)
+    check("first mode of vmtc modes against the reduced model", first, reduced, 1e-6)
+    check("first mode against the full CalculiX model", first, 418.2453, 0.005)
+    result = os.path.join(tmp, "frf.csv")
+    run = subprocess.run([vmtc, "frf", model, "-m", "Hammer", "--input", "F", "--output", "deflection", "--from", "1", "--to", "5000",
+                          "--points", "60", "-r", result], capture_output=True, text=True, timeout=600)
+    if run.returncode != 0:
+        sys.exit(f"vmtc frf failed:\n{run.stdout}\n{run.stderr}")
+    rows = [[float(x) for x in line.split(",")] for line in open(result).read().split("\n")[1:] if line]
+    n = K.shape[0]
+    D = np.zeros((n, n))
+    D[:6, :6] = 1e-5 * K[:6, :6]
+    omega = np.sqrt(np.diag(K)[6:])
+    D[6:, 6:] = np.diag(2 * 0.02 * omega)
+    e = np.zeros(n); e[1] = 1.0  # the tip's uy, after the root's six DOFs are removed
+    for f, magnitude, phase in rows:
+        w = 2 * math.pi * f
+        h = e @ np.linalg.solve(K - w * w * M + 1j * w * D, e)
+        check(f"|H({f:.1f} Hz)|", magnitude, abs(h), 1e-5)
+        if abs(h) > 1e-9:
+            check(f"phase({f:.1f} Hz)", math.radians(phase), np.angle(h), 1e-4)
+    check("compliance at 1 Hz against the full model's static deflection", rows[0][1], 94.6962e-6 / 100, 1e-3)
+    peak = max(rows, key=lambda r: r[1])
+    return f"hammer: first mode {first:.3f} Hz (reduced {reduced:.3f}, CalculiX 418.245); compliance {rows[0][1]:.6g} m/N at 1 Hz; peak {peak[1]:.4g} m/N near {peak[0]:.0f} Hz"
+
+
+CASES = {"cantilever": cantilever, "static_tip": static_tip, "bad_input": bad_input, "simulated": simulated, "hammer": hammer}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:

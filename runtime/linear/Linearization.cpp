@@ -1,0 +1,123 @@
+#include "linear/Linearization.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace vmt::linear {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// d f / d value by central differences, f writing `size` values; `value` is restored.
+template <typename Evaluate>
+Eigen::VectorXd centralDifference(double& value, Eigen::Index size, Evaluate&& evaluate) {
+  const double kept = value, h = 1e-6 * std::max(1.0, std::fabs(value));
+  Eigen::VectorXd plus(size), minus(size);
+  value = kept + h;
+  evaluate(plus);
+  value = kept - h;
+  evaluate(minus);
+  value = kept;
+  return (plus - minus) / (2 * h);
+}
+
+// dF/dx (cj = 0) or dF/dx' (the difference of cj = 1 and cj = 0) from the model's CSC Jacobian.
+Eigen::MatrixXd analyticPart(const runtime::Model& model, runtime::ModelData& data, double t, const std::vector<double>& x,
+                             const std::vector<double>& xp, bool derivative) {
+  const std::size_t n = model.size();
+  std::vector<double> j0(model.jacobianNonZeros()), j1(model.jacobianNonZeros());
+  if (model.jacobian(data, t, x.data(), xp.data(), 0.0, j0.data()) != 0 || model.jacobian(data, t, x.data(), xp.data(), 1.0, j1.data()) != 0)
+    throw std::runtime_error("the Jacobian cannot be evaluated at the operating point");
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  const int* starts = model.jacobianColumnStarts();
+  const int* rows = model.jacobianRows();
+  for (std::size_t c = 0; c < n; ++c)
+    for (int k = starts[c]; k < starts[c + 1]; ++k)
+      m(rows[k], static_cast<Eigen::Index>(c)) = derivative ? j1[static_cast<std::size_t>(k)] - j0[static_cast<std::size_t>(k)] : j0[static_cast<std::size_t>(k)];
+  return m;
+}
+
+}  // namespace
+
+LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, double t, const std::vector<double>& x,
+                       const std::vector<double>& xp, const std::vector<std::size_t>& inputs, const std::vector<std::size_t>& outputs) {
+  const auto n = static_cast<Eigen::Index>(model.size());
+  LinearSystem s;
+  std::vector<double> r(model.size()), r2(model.size());
+  auto residual = [&](const std::vector<double>& y, const std::vector<double>& yp, std::vector<double>& out) {
+    if (model.residual(data, t, y.data(), yp.data(), out.data()) != 0) throw std::runtime_error("the residual cannot be evaluated at the operating point");
+  };
+  std::vector<double> y = x, yp = xp;
+  auto residualInto = [&](Eigen::VectorXd& out) {
+    residual(y, yp, r);
+    out = Eigen::Map<Eigen::VectorXd>(r.data(), n);
+  };
+  if (model.hasJacobian()) {
+    s.A = -analyticPart(model, data, t, x, xp, false);
+    s.E = analyticPart(model, data, t, x, xp, true);
+  } else {
+    s.A.resize(n, n);
+    s.E.resize(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      s.A.col(j) = -centralDifference(y[static_cast<std::size_t>(j)], n, residualInto);
+      s.E.col(j) = centralDifference(yp[static_cast<std::size_t>(j)], n, residualInto);
+    }
+  }
+  // Inputs are parameters: B = -dF/du, D = dy/du; C = dy/dx.
+  const runtime::OutputInfo* info = model.outputInfo();
+  std::vector<double> all(model.outputCount());
+  auto outputValues = [&](const std::vector<double>& y, Eigen::VectorXd& out) {
+    model.outputs(data, t, y.data(), xp.data(), all.data());
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      std::size_t o = outputs[k];
+      double sign = 1;
+      while (info[o].aliasOf >= 0) {
+        sign *= info[o].negated ? -1 : 1;
+        o = static_cast<std::size_t>(info[o].aliasOf);
+      }
+      out[static_cast<Eigen::Index>(k)] = sign * all[o];
+    }
+  };
+  const auto m = static_cast<Eigen::Index>(outputs.size()), u = static_cast<Eigen::Index>(inputs.size());
+  s.B.resize(n, u);
+  s.D.resize(m, u);
+  s.C.resize(m, n);
+  auto outputsInto = [&](Eigen::VectorXd& out) { outputValues(y, out); };
+  for (Eigen::Index k = 0; k < u; ++k) {
+    double& value = data.parameters[inputs[static_cast<std::size_t>(k)]];
+    s.B.col(k) = -centralDifference(value, n, residualInto);
+    s.D.col(k) = centralDifference(value, m, outputsInto);
+  }
+  for (Eigen::Index j = 0; j < n; ++j) s.C.col(j) = centralDifference(y[static_cast<std::size_t>(j)], m, outputsInto);
+  return s;
+}
+
+std::vector<Mode> modes(const LinearSystem& system) {
+  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> solver(system.A, system.E, false);
+  std::vector<Mode> result;
+  const double scale = std::max(1.0, system.A.cwiseAbs().maxCoeff());
+  for (Eigen::Index k = 0; k < solver.alphas().size(); ++k) {
+    const std::complex<double> alpha = solver.alphas()[k];
+    const double beta = solver.betas()[k];
+    if (std::abs(beta) <= 1e-12 * std::abs(alpha) || beta == 0) continue;  // infinite: an algebraic unknown
+    const std::complex<double> lambda = alpha / beta;
+    const double magnitude = std::abs(lambda);
+    if (magnitude <= 1e-9 * scale || lambda.imag() < 0) continue;  // rigid or integrating; one of each pair
+    result.push_back({magnitude / (2 * kPi), -lambda.real() / magnitude});
+  }
+  std::sort(result.begin(), result.end(), [](const Mode& a, const Mode& b) { return a.frequency < b.frequency; });
+  return result;
+}
+
+std::complex<double> frequencyResponse(const LinearSystem& system, double frequency, std::size_t input, std::size_t output) {
+  const std::complex<double> jw(0, 2 * kPi * frequency);
+  const Eigen::MatrixXcd pencil = jw * system.E.cast<std::complex<double>>() - system.A.cast<std::complex<double>>();
+  const Eigen::VectorXcd x = pencil.partialPivLu().solve(system.B.col(static_cast<Eigen::Index>(input)).cast<std::complex<double>>());
+  return (system.C.row(static_cast<Eigen::Index>(output)).cast<std::complex<double>>() * x)(0) +
+         system.D(static_cast<Eigen::Index>(output), static_cast<Eigen::Index>(input));
+}
+
+}  // namespace vmt::linear

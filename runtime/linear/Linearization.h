@@ -1,0 +1,45 @@
+// Linear analysis of a simulated model at an operating point (issue #13): the descriptor system
+//   E dx' = A dx + B du,   dy = C dx + D du
+// of the DAE F(t, x, x', p) = 0 around consistent values (x, x'), with the model's top-level
+// inputs u (parameters flagged as inputs) and chosen outputs y:
+//   E = dF/dx', A = -dF/dx (from the model's analytic Jacobian J = dF/dx + cj dF/dx' at cj = 0
+//   and 1, or central differences of F without one), B = -dF/du and C, D from the outputs, by
+//   central differences (they are linear in the inputs for the models this serves; the step is
+//   1e-6 of the value's magnitude).
+// Modes are the finite eigenvalues of the pencil (A, E) (Eigen's generalized eigensolver, dense:
+// for systems of some hundreds of unknowns); the frequency response is C (j w E - A)^-1 B + D by a
+// dense complex LU per frequency.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "solver/Model.h"
+
+namespace vmt::linear {
+
+struct LinearSystem {
+  Eigen::MatrixXd E, A, B, C, D;
+};
+
+// `inputs`: parameter indices; `outputs`: output indices (aliases resolved).
+LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, double t, const std::vector<double>& x,
+                       const std::vector<double>& xp, const std::vector<std::size_t>& inputs, const std::vector<std::size_t>& outputs);
+
+struct Mode {
+  double frequency;  // [Hz], |lambda| / (2 pi)
+  double damping;    // ratio, -Re(lambda) / |lambda|
+};
+
+// The oscillating and the real decaying modes, one per conjugate pair, lowest frequency first;
+// eigenvalues at zero (rigid-body motion, integrators) and infinite ones (algebraic unknowns) are
+// left out.
+std::vector<Mode> modes(const LinearSystem& system);
+
+// Output `output` per unit of input `input` at `frequency` [Hz] (indices into the lists given to linearize).
+std::complex<double> frequencyResponse(const LinearSystem& system, double frequency, std::size_t input, std::size_t output);
+
+}  // namespace vmt::linear
