@@ -128,7 +128,8 @@ class Lowerer {
     };
     std::size_t parameterCount = 0, variableCount = 0;
     for (const flat::Variable& v : model_.variables) {
-      bool known = isParameter(v) || v.causality == ast::Causality::Input || isExternalObject(v);
+      // A top-level input is given from outside, unless its declaration binds it (then it is a variable).
+      bool known = isParameter(v) || (v.causality == ast::Causality::Input && !v.binding) || isExternalObject(v);
       std::size_t& count = known ? parameterCount : variableCount;
       scalars_.push_back({known, static_cast<std::uint32_t>(isExternalObject(v) ? 0 : count)});
       if (!isExternalObject(v)) count += static_cast<std::size_t>(ast::product(v.dimensions));

@@ -642,7 +642,7 @@ ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink) {
     counts.variables += n;
     if (v.variability == ast::Variability::Parameter) counts.parameters += n;
     else if (v.variability == ast::Variability::Constant) counts.constants += n;
-    else if (v.causality == ast::Causality::Input) counts.topLevelInputs += n;
+    else if (v.causality == ast::Causality::Input && !v.binding) counts.topLevelInputs += n;  // a bound input is a variable
     else counts.unknowns += n;
     if (v.flow && v.inTopLevelConnector) counts.topLevelFlows += n;
     if (derivatives.count(v.name)) counts.stateCandidates += n;
@@ -665,8 +665,7 @@ ModelCounts checkModel(const FlatModel& model, DiagnosticSink& sink) {
   for (const auto& algorithm : model.initialAlgorithms) counts.initialEquations += assignedScalars(algorithm);
   // Bindings of non-parameters are equations too (MLS 4.4.3).
   for (const Variable& v : model.variables) {
-    if (v.binding && v.variability != ast::Variability::Parameter && v.variability != ast::Variability::Constant &&
-        v.causality != ast::Causality::Input)
+    if (v.binding && v.variability != ast::Variability::Parameter && v.variability != ast::Variability::Constant)
       counts.equations += v.scalarCount();
   }
   return counts;

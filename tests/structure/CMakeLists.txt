@@ -5,7 +5,7 @@ add_executable(structure_tests StructureTest.cpp)
 target_link_libraries(structure_tests PRIVATE vmtstructure GTest::gtest_main)
 gtest_discover_tests(structure_tests)
 
-foreach(case cantilever static_tip bad_input simulated hammer)
+foreach(case cantilever static_tip bad_input simulated hammer hammer_impact)
   add_test(NAME structure/${case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_structure.py $<TARGET_FILE:vmt-reduce> ${case}
            $<TARGET_FILE:vmtc>)
   set_tests_properties(structure/${case} PROPERTIES ENVIRONMENT "VMT_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache" TIMEOUT 300)

@@ -239,7 +239,24 @@ def hammer(tmp):
     return f"hammer: first mode {first:.3f} Hz (reduced {reduced:.3f}, CalculiX 418.245); compliance {rows[0][1]:.6g} m/N at 1 Hz; peak {peak[1]:.4g} m/N near {peak[0]:.0f} Hz"
 
 
-CASES = {"cantilever": cantilever, "static_tip": static_tip, "bad_input": bad_input, "simulated": simulated, "hammer": hammer}
+def hammer_impact(tmp):
+    # The paper's two ways of a hammer test agree (examples/HammerTest): the FRF by linearization
+    # (vmtc frf) and by an impact simulated for 1 s (a 0.2 ms half-sine, FFT of the deflection over
+    # FFT of the force, 1 Hz bins): the first peak within 2 Hz, |H| at 100 Hz within 1 %.
+    run = subprocess.run([sys.executable, os.path.join(HERE, "../../examples/HammerTest/run.py"), sys.argv[3]], capture_output=True,
+                         text=True, timeout=600, env=dict(os.environ, VMT_REDUCE=sys.argv[1]))
+    if run.returncode != 0:
+        sys.exit(f"examples/HammerTest/run.py failed:\n{run.stdout}\n{run.stderr}")
+    line = [l for l in run.stdout.split("\n") if l.startswith("hammer test:")][0]
+    numbers = [float(x) for x in re.findall(r"(\d+\.\d+(?:e-?\d+)?) (?:Hz|and|m/N)", line)]
+    linear_peak, impact_peak, linear100, impact100 = numbers[0], numbers[1], numbers[2], numbers[3]
+    if abs(linear_peak - impact_peak) > 2:
+        sys.exit(f"peaks {linear_peak} Hz (linearization) and {impact_peak} Hz (impact) differ by more than 2 Hz")
+    check("|H(100 Hz)| of the impact against the linearization", impact100, linear100, 0.01)
+    return line
+
+
+CASES = {"hammer_impact": hammer_impact, "cantilever": cantilever, "static_tip": static_tip, "bad_input": bad_input, "simulated": simulated, "hammer": hammer}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:
