@@ -353,6 +353,14 @@ int main(int argc, char** argv) {
   frf->add_option("--points", frfPoints, "log-spaced frequencies")->capture_default_str();
   frf->add_option("-r,--result", frfResult, "the CSV file (frequency [Hz], magnitude [output unit per input unit], phase [deg])")->capture_default_str();
   frf->add_option("-p,--parameter", linearParameters, "name=value (repeatable)");
+  CLI::App* linearize = app.add_subcommand("linearize", "write E, A, B, C, D of the model linearized at its consistent initial values (MAT v4)");
+  addModelOptions(linearize);
+  std::string linearFile = "lin.mat";
+  std::vector<std::string> linearInputs, linearOutputs;
+  linearize->add_option("-o,--output-file", linearFile, "the MAT v4 file")->capture_default_str();
+  linearize->add_option("--input", linearInputs, "an input (a top-level input or another parameter) of B and D (repeatable)");
+  linearize->add_option("--output", linearOutputs, "an output variable of C and D (repeatable)");
+  linearize->add_option("-p,--parameter", linearParameters, "name=value (repeatable)");
   CLI::App* check = app.add_subcommand("check", "report counts, balance, index, states and system sizes");
   addModelOptions(check);
   check->add_flag("--timings", options.timings, "print the time of each structural analysis pass");
@@ -379,6 +387,13 @@ int main(int argc, char** argv) {
       if (quiet) options.runArguments.push_back("--quiet");
       if (differenceJacobian) options.runArguments.push_back("--difference-jacobian");
       if (checkJacobian) options.runArguments.push_back("--check-jacobian");
+      return runSimulate(options);
+    }
+    if (*linearize) {
+      for (const std::string& assignment : linearParameters) options.runArguments.insert(options.runArguments.end(), {"-p", assignment});
+      options.runArguments.insert(options.runArguments.end(), {"--linearize", linearFile});
+      for (const std::string& u : linearInputs) options.runArguments.insert(options.runArguments.end(), {"--linear-input", u});
+      for (const std::string& y : linearOutputs) options.runArguments.insert(options.runArguments.end(), {"--linear-output", y});
       return runSimulate(options);
     }
     if (*modes || *frf) {

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <cstdio>
 #include <stdexcept>
 
 namespace vmt::linear {
@@ -118,6 +121,48 @@ std::complex<double> frequencyResponse(const LinearSystem& system, double freque
   const Eigen::VectorXcd x = pencil.partialPivLu().solve(system.B.col(static_cast<Eigen::Index>(input)).cast<std::complex<double>>());
   return (system.C.row(static_cast<Eigen::Index>(output)).cast<std::complex<double>>() * x)(0) +
          system.D(static_cast<Eigen::Index>(output), static_cast<Eigen::Index>(input));
+}
+
+namespace {
+
+// One MAT v4 matrix: header (type 0: full double, 1: text stored as doubles), rows, columns, no imaginary
+// part, the name's length with its NUL; the name; the values column by column.
+void writeMatrix(std::FILE* file, const char* name, const Eigen::MatrixXd& m, bool text) {
+  const std::int32_t header[5] = {text ? 1 : 0, static_cast<std::int32_t>(m.rows()), static_cast<std::int32_t>(m.cols()), 0,
+                                  static_cast<std::int32_t>(std::strlen(name) + 1)};
+  std::fwrite(header, sizeof header, 1, file);
+  std::fwrite(name, 1, std::strlen(name) + 1, file);
+  for (Eigen::Index c = 0; c < m.cols(); ++c)
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+      const double value = m(r, c);
+      std::fwrite(&value, sizeof value, 1, file);
+    }
+}
+
+Eigen::MatrixXd textMatrix(const std::vector<std::string>& names) {
+  std::size_t width = 1;
+  for (const auto& name : names) width = std::max(width, name.size());
+  Eigen::MatrixXd m = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(names.size()), static_cast<Eigen::Index>(width), ' ');
+  for (std::size_t r = 0; r < names.size(); ++r)
+    for (std::size_t c = 0; c < names[r].size(); ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = static_cast<unsigned char>(names[r][c]);
+  return m;
+}
+
+}  // namespace
+
+void writeMat(const std::string& path, const LinearSystem& system, const std::vector<std::string>& unknowns,
+              const std::vector<std::string>& inputs, const std::vector<std::string>& outputs) {
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (file == nullptr) throw std::runtime_error(path + ": cannot be written");
+  writeMatrix(file, "E", system.E, false);
+  writeMatrix(file, "A", system.A, false);
+  writeMatrix(file, "B", system.B, false);
+  writeMatrix(file, "C", system.C, false);
+  writeMatrix(file, "D", system.D, false);
+  writeMatrix(file, "xNames", textMatrix(unknowns), true);
+  writeMatrix(file, "uNames", textMatrix(inputs), true);
+  writeMatrix(file, "yNames", textMatrix(outputs), true);
+  if (std::fclose(file) != 0) throw std::runtime_error(path + ": cannot be written completely");
 }
 
 }  // namespace vmt::linear

@@ -42,4 +42,10 @@ std::vector<Mode> modes(const LinearSystem& system);
 // Output `output` per unit of input `input` at `frequency` [Hz] (indices into the lists given to linearize).
 std::complex<double> frequencyResponse(const LinearSystem& system, double frequency, std::size_t input, std::size_t output);
 
+// Writes E, A, B, C, D as MAT v4 matrices (readable by scipy.io.loadmat, Octave, MATLAB), and
+// the names of the unknowns, inputs and outputs as text matrices xNames, uNames, yNames (one
+// row per name, blank-padded). Throws std::runtime_error when the file cannot be written.
+void writeMat(const std::string& path, const LinearSystem& system, const std::vector<std::string>& unknowns,
+              const std::vector<std::string>& inputs, const std::vector<std::string>& outputs);
+
 }  // namespace vmt::linear

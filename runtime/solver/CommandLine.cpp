@@ -315,6 +315,8 @@ int runSweep(const Model& model, const RunSettings& settings, const Overrides& f
 
 // What --modes and --frf ask for: the linearization at the consistent initial values.
 struct LinearAnalysis {
+  std::string matrices;             // --linearize lin.mat: E, A, B, C, D
+  std::vector<std::string> inputs, outputs;  // --linear-input, --linear-output (for --linearize)
   int modes = 0;                    // --modes N: the N lowest
   std::string frf;                  // --frf INPUT,OUTPUT: a parameter (input) and an output by name
   double from = 1, to = 1000;       // [Hz]
@@ -336,6 +338,8 @@ int runLinearAnalysis(const Model& model, const RunSettings& settings, const Ove
   parameters.withObjects();
   const Simulator::State state = Simulator(model, data, settings.options).initialState();
   std::vector<std::size_t> inputs, outputs;
+  for (const std::string& name : analysis.inputs) inputs.push_back(parameterIndex(model, name, "--linear-input"));
+  for (const std::string& name : analysis.outputs) outputs.push_back(outputIndex(model, name));
   if (!analysis.frf.empty()) {
     const std::size_t comma = analysis.frf.find(',');
     if (comma == std::string::npos) throw UsageError{"--frf " + analysis.frf + ": expected INPUT,OUTPUT"};
@@ -343,6 +347,13 @@ int runLinearAnalysis(const Model& model, const RunSettings& settings, const Ove
     outputs.push_back(outputIndex(model, analysis.frf.substr(comma + 1)));
   }
   const linear::LinearSystem system = linear::linearize(model, data, settings.options.startTime, state.y, state.yp, inputs, outputs);
+  if (!analysis.matrices.empty()) {
+    std::vector<std::string> unknowns;
+    for (std::size_t i = 0; i < model.size(); ++i) unknowns.push_back("x[" + std::to_string(i + 1) + "]");
+    linear::writeMat(analysis.matrices, system, unknowns, analysis.inputs, analysis.outputs);
+    std::printf("%s: E, A (%zu x %zu), B, C, D at t = %g -> %s\n", model.name(), model.size(), model.size(), settings.options.startTime,
+                analysis.matrices.c_str());
+  }
   if (analysis.modes > 0) {
     const std::vector<linear::Mode> modes = linear::modes(system);
     std::printf("%s: modes at t = %g (%zu unknowns)\n%6s %16s %14s\n", model.name(), settings.options.startTime, model.size(), "mode",
@@ -405,6 +416,10 @@ int runModel(const Model& model, int argc, char** argv) {
   app.add_option("--jobs", jobs, "Runs of a sweep at a time (default: the number of cores)")->check(CLI::PositiveNumber)->needs(sweepOption);
   app.add_option("--summary", summaryPath, "The sweep's summary CSV (default: the result file's name with _summary.csv)")->needs(sweepOption);
   LinearAnalysis linearAnalysis;
+  auto* linearize = app.add_option("--linearize", linearAnalysis.matrices,
+                                   "Write the linearization at the start (E, A, B, C, D; MAT v4) to this file, instead of simulating");
+  app.add_option("--linear-input", linearAnalysis.inputs, "--linearize: an input (a parameter) of B and D (repeatable)")->needs(linearize);
+  app.add_option("--linear-output", linearAnalysis.outputs, "--linearize: an output of C and D (repeatable)")->needs(linearize);
   app.add_option("--modes", linearAnalysis.modes, "Print the N lowest modes (frequency, damping ratio) of the linearization at the start, instead of simulating")
       ->check(CLI::PositiveNumber);
   auto* frf = app.add_option("--frf", linearAnalysis.frf,
@@ -446,7 +461,7 @@ int runModel(const Model& model, int argc, char** argv) {
       if (summaryPath.empty()) summaryPath = resultPath.substr(0, resultPath.rfind('.')) + "_summary.csv";  // checkResultPath: it has one
       return runSweep(model, settings, overrides, table, resultPath, summaryPath, jobs, quiet);
     }
-    if (linearAnalysis.modes > 0 || !linearAnalysis.frf.empty()) {
+    if (!linearAnalysis.matrices.empty() || linearAnalysis.modes > 0 || !linearAnalysis.frf.empty()) {
       if (!linearAnalysis.frf.empty() && resultPath.size() > 4 && resultPath.compare(resultPath.size() - 4, 4, ".csv") != 0)
         throw UsageError{"--frf: the frequency response is written as CSV: give -r frf.csv"};
       return runLinearAnalysis(model, settings, overrides, linearAnalysis, resultPath);

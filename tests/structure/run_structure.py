@@ -11,6 +11,7 @@ import sys
 import tempfile
 
 import numpy as np
+import scipy.io
 import scipy.linalg
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -235,6 +236,18 @@ def hammer(tmp):
         if abs(h) > 1e-9:
             check(f"phase({f:.1f} Hz)", math.radians(phase), np.angle(h), 1e-4)
     check("compliance at 1 Hz against the full model's static deflection", rows[0][1], 94.6962e-6 / 100, 1e-3)
+    # vmtc linearize: E, A, B, C, D in MAT v4, read by scipy; the static gain -C A^-1 B + D is the
+    # full model's static compliance, and the pencil's lowest frequency is vmtc modes' (damped here).
+    matrices = os.path.join(tmp, "lin.mat")
+    run = subprocess.run([vmtc, "linearize", model, "-m", "Hammer", "--input", "F", "--output", "deflection", "-o", matrices],
+                         capture_output=True, text=True, timeout=600)
+    if run.returncode != 0:
+        sys.exit(f"vmtc linearize failed:\n{run.stdout}\n{run.stderr}")
+    m = scipy.io.loadmat(matrices)
+    gain = (-m["C"] @ np.linalg.solve(m["A"], m["B"]) + m["D"])[0, 0]
+    check("static gain of the linearization against the full model", gain, 94.6962e-6 / 100, 1e-3)
+    if list(m["uNames"]) != ["F"] or list(m["yNames"]) != ["deflection"]:
+        sys.exit(f"names in lin.mat: {m['uNames']}, {m['yNames']}")
     peak = max(rows, key=lambda r: r[1])
     return f"hammer: first mode {first:.3f} Hz (reduced {reduced:.3f}, CalculiX 418.245); compliance {rows[0][1]:.6g} m/N at 1 Hz; peak {peak[1]:.4g} m/N near {peak[0]:.0f} Hz"
 
