@@ -133,52 +133,6 @@ def bad_input(tmp):
     return "bad_input: 4 errors named"
 
 
-MODEL = """
-model CantileverSuperElement
-  "The cantilever's super-element clamped at its root frame, 100 N in y at its tip frame"
-  import VMT.Structure;
-  Structure.SuperElement beam(file = "{file}", nNodes = 2, nModes = 4, zeta = 0.05, beta = 4e-5);
-  Structure.FixedFrame root;
-  Structure.FrameLoad tip(force = {{0, 100, 0}}, torque = {{0, 0, 0}});
-  Real deflection = beam.frame[2].u[2];
-equation
-  connect(root.frame, beam.frame[1]);
-  connect(tip.frame, beam.frame[2]);
-end CantileverSuperElement;
-"""
-
-
-def simulated(tmp):
-    # The super-element as a Modelica component (VMT.Structure.SuperElement reads the file when
-    # the model starts), simulated by vmtc. References: (1) damped (zeta = 0.05 on the modes,
-    # stiffness-proportional beta = 4e-5 s on the retained DOFs), the deflection at 0.1 s is the
-    # static one of the full CalculiX model, 94.6962 um (static_tip), within 0.1 %; (2) undamped,
-    # the tip oscillates about it at the first bending frequency of the full CalculiX model,
-    # 418.2 Hz, within 0.5 % (counted from the upward zero crossings of deflection - static).
-    vmtc = sys.argv[3]
-    _, path = build(tmp, 4)
-    model = os.path.join(tmp, "CantileverSuperElement.mo")
-    with open(model, "w") as f:
-        f.write(MODEL.format(file=path))
-    def simulate(result, *options):
-        run = subprocess.run([vmtc, "simulate", model, "-m", "CantileverSuperElement", "-r", result, "--quiet", "--vars", "time|deflection", *options],
-                             capture_output=True, text=True, timeout=600)
-        if run.returncode != 0:
-            sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
-        rows = [line.split(",") for line in open(result).read().split("\n")[1:] if line]
-        return [float(r[0]) for r in rows], [float(r[1]) for r in rows]
-    static = 94.6962e-6
-    _, damped = simulate(os.path.join(tmp, "damped.csv"), "--stop-time", "0.1", "--interval", "1e-4", "--tolerance", "1e-8")
-    check("deflection at 0.1 s against the static full model", damped[-1], static, 1e-3)
-    t, u = simulate(os.path.join(tmp, "free.csv"), "-p", "beam.zeta=0", "-p", "beam.beta=0", "--stop-time", "0.05", "--interval", "1e-6",
-                    "--tolerance", "1e-10")
-    e = [x - static for x in u]
-    ups = [t[i] - e[i] * (t[i + 1] - t[i]) / (e[i + 1] - e[i]) for i in range(len(e) - 1) if e[i] < 0 <= e[i + 1]]
-    frequency = (len(ups) - 1) / (ups[-1] - ups[0])
-    check("free vibration frequency against the full model's first mode", frequency, 418.2453, 0.005)
-    return f"simulated: deflection {damped[-1] * 1e6:.4f} um at 0.1 s (static 94.6962 um); free vibration {frequency:.2f} Hz (CalculiX 418.25 Hz)"
-
-
 HAMMER = """
 model Hammer
   "The cantilever's super-element, clamped, with the force at its tip in y as a top-level input"
@@ -193,6 +147,39 @@ equation
   connect(tip.frame, beam.frame[2]);
 end Hammer;
 """
+
+
+def simulated(tmp):
+    # The super-element as a Modelica component (VMT.Structure.SuperElement reads the file when
+    # the model starts), simulated by vmtc. References: (1) damped (zeta = 0.05 on the modes,
+    # stiffness-proportional beta = 4e-5 s on the retained DOFs), the deflection at 0.1 s is the
+    # static one of the full CalculiX model, 94.6962 um (static_tip), within 0.1 %; (2) undamped,
+    # the tip oscillates about it at the first bending frequency of the full CalculiX model,
+    # 418.2 Hz, within 0.5 % (counted from the upward zero crossings of deflection - static).
+    vmtc = sys.argv[3]
+    _, path = build(tmp, 4)
+    model = os.path.join(tmp, "Hammer.mo")
+    with open(model, "w") as f:
+        f.write(HAMMER.format(file=path))
+    def simulate(result, *options):
+        run = subprocess.run([vmtc, "simulate", model, "-m", "Hammer", "-r", result, "--quiet", "--vars", "time|deflection", "-p", "F=100",
+                              *options],
+                             capture_output=True, text=True, timeout=600)
+        if run.returncode != 0:
+            sys.exit(f"simulation failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
+        rows = [line.split(",") for line in open(result).read().split("\n")[1:] if line]
+        return [float(r[0]) for r in rows], [float(r[1]) for r in rows]
+    static = 94.6962e-6
+    _, damped = simulate(os.path.join(tmp, "damped.csv"), "-p", "beam.zeta=0.05", "-p", "beam.beta=4e-5", "--stop-time", "0.1", "--interval",
+                         "1e-4", "--tolerance", "1e-8")
+    check("deflection at 0.1 s against the static full model", damped[-1], static, 1e-3)
+    t, u = simulate(os.path.join(tmp, "free.csv"), "-p", "beam.zeta=0", "-p", "beam.beta=0", "--stop-time", "0.05", "--interval", "1e-6",
+                    "--tolerance", "1e-10")
+    e = [x - static for x in u]
+    ups = [t[i] - e[i] * (t[i + 1] - t[i]) / (e[i + 1] - e[i]) for i in range(len(e) - 1) if e[i] < 0 <= e[i + 1]]
+    frequency = (len(ups) - 1) / (ups[-1] - ups[0])
+    check("free vibration frequency against the full model's first mode", frequency, 418.2453, 0.005)
+    return f"simulated: deflection {damped[-1] * 1e6:.4f} um at 0.1 s (static 94.6962 um); free vibration {frequency:.2f} Hz (CalculiX 418.25 Hz)"
 
 
 def hammer(tmp):
