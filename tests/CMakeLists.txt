@@ -22,7 +22,7 @@ if(VMT_FUZZ)
 endif()
 
 # End-to-end tests: vmtc simulate against analytic or independent references (tests/e2e).
-foreach(case rlc cascade gear pendulum pendulum_swing slider_crank pendulum_crossings function_bodies linked_library multiple_outputs robertson sampled_pi fast_axis_move sweep array_functions rigid_body_euler bouncing_ball start_override robertson_roots events failing_assert
+foreach(case rlc cascade gear pendulum pendulum_swing slider_crank pendulum_crossings function_bodies linked_library multiple_outputs robertson sampled_pi fast_axis_move sweep array_functions rigid_body_euler linear_operating_point bouncing_ball start_override robertson_roots events failing_assert
              initial_steady_state contradictory_starts jacobians dense_matrix user_functions
              function_derivatives torn_loop nominal discrete_counters external_objects
              machining_slot awkward_units initial_failure algorithm_loop algorithm_state_machine algorithm_lever

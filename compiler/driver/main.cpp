@@ -339,8 +339,13 @@ int main(int argc, char** argv) {
   addModelOptions(modes);
   int modeCount = 10;
   std::vector<std::string> linearParameters;
+  double linearTime = 0;
+  auto addTime = [&](CLI::App* command) {
+    command->add_option("--time", linearTime, "linearize at the state a simulation to this time reaches (default: the start)");
+  };
   modes->add_option("-n", modeCount, "how many modes")->capture_default_str()->check(CLI::PositiveNumber);
   modes->add_option("-p,--parameter", linearParameters, "name=value (repeatable)");
+  addTime(modes);
   CLI::App* frf = app.add_subcommand("frf", "write the frequency response of an output to an input (a parameter) as CSV");
   addModelOptions(frf);
   std::string frfInput, frfOutput, frfResult = "frf.csv";
@@ -353,6 +358,7 @@ int main(int argc, char** argv) {
   frf->add_option("--points", frfPoints, "log-spaced frequencies")->capture_default_str();
   frf->add_option("-r,--result", frfResult, "the CSV file (frequency [Hz], magnitude [output unit per input unit], phase [deg])")->capture_default_str();
   frf->add_option("-p,--parameter", linearParameters, "name=value (repeatable)");
+  addTime(frf);
   CLI::App* linearize = app.add_subcommand("linearize", "write E, A, B, C, D of the model linearized at its consistent initial values (MAT v4)");
   addModelOptions(linearize);
   std::string linearFile = "lin.mat";
@@ -361,6 +367,7 @@ int main(int argc, char** argv) {
   linearize->add_option("--input", linearInputs, "an input (a top-level input or another parameter) of B and D (repeatable)");
   linearize->add_option("--output", linearOutputs, "an output variable of C and D (repeatable)");
   linearize->add_option("-p,--parameter", linearParameters, "name=value (repeatable)");
+  addTime(linearize);
   CLI::App* check = app.add_subcommand("check", "report counts, balance, index, states and system sizes");
   addModelOptions(check);
   check->add_flag("--timings", options.timings, "print the time of each structural analysis pass");
@@ -389,6 +396,8 @@ int main(int argc, char** argv) {
       if (checkJacobian) options.runArguments.push_back("--check-jacobian");
       return runSimulate(options);
     }
+    if ((*linearize || *modes || *frf) && linearTime != 0)
+      options.runArguments.insert(options.runArguments.end(), {"--time", std::to_string(linearTime)});
     if (*linearize) {
       for (const std::string& assignment : linearParameters) options.runArguments.insert(options.runArguments.end(), {"-p", assignment});
       options.runArguments.insert(options.runArguments.end(), {"--linearize", linearFile});

@@ -317,6 +317,7 @@ int runSweep(const Model& model, const RunSettings& settings, const Overrides& f
 struct LinearAnalysis {
   std::string matrices;             // --linearize lin.mat: E, A, B, C, D
   std::vector<std::string> inputs, outputs;  // --linear-input, --linear-output (for --linearize)
+  double time = 0;                  // --time T: the operating point reached at T (0: the start)
   int modes = 0;                    // --modes N: the N lowest
   std::string frf;                  // --frf INPUT,OUTPUT: a parameter (input) and an output by name
   double from = 1, to = 1000;       // [Hz]
@@ -336,7 +337,20 @@ int runLinearAnalysis(const Model& model, const RunSettings& settings, const Ove
   const InstanceParameters parameters(model, data, overrides);
   const ExternalObjectScope externalObjects(model, data);
   parameters.withObjects();
-  const Simulator::State state = Simulator(model, data, settings.options).initialState();
+  // The operating point: the consistent initial values, or the state a run to --time reached.
+  double t = settings.options.startTime;
+  Simulator::State state;
+  if (analysis.time > settings.options.startTime) {
+    SimulationOptions options = settings.options;
+    options.stopTime = analysis.time;
+    DiscardingWriter discarding;
+    const SimulationResult run = Simulator(model, data, options).run(discarding, &interruptRequested);
+    if (run.status != SimulationStatus::Completed) throw std::runtime_error("the run to the operating point failed: " + run.message);
+    t = analysis.time;
+    state = {run.finalY, run.finalYp};
+  } else {
+    state = Simulator(model, data, settings.options).initialState();
+  }
   std::vector<std::size_t> inputs, outputs;
   for (const std::string& name : analysis.inputs) inputs.push_back(parameterIndex(model, name, "--linear-input"));
   for (const std::string& name : analysis.outputs) outputs.push_back(outputIndex(model, name));
@@ -346,17 +360,16 @@ int runLinearAnalysis(const Model& model, const RunSettings& settings, const Ove
     inputs.push_back(parameterIndex(model, analysis.frf.substr(0, comma), "--frf"));
     outputs.push_back(outputIndex(model, analysis.frf.substr(comma + 1)));
   }
-  const linear::LinearSystem system = linear::linearize(model, data, settings.options.startTime, state.y, state.yp, inputs, outputs);
+  const linear::LinearSystem system = linear::linearize(model, data, t, state.y, state.yp, inputs, outputs);
   if (!analysis.matrices.empty()) {
     std::vector<std::string> unknowns;
     for (std::size_t i = 0; i < model.size(); ++i) unknowns.push_back("x[" + std::to_string(i + 1) + "]");
     linear::writeMat(analysis.matrices, system, unknowns, analysis.inputs, analysis.outputs);
-    std::printf("%s: E, A (%zu x %zu), B, C, D at t = %g -> %s\n", model.name(), model.size(), model.size(), settings.options.startTime,
-                analysis.matrices.c_str());
+    std::printf("%s: E, A (%zu x %zu), B, C, D at t = %g -> %s\n", model.name(), model.size(), model.size(), t, analysis.matrices.c_str());
   }
   if (analysis.modes > 0) {
     const std::vector<linear::Mode> modes = linear::modes(system);
-    std::printf("%s: modes at t = %g (%zu unknowns)\n%6s %16s %14s\n", model.name(), settings.options.startTime, model.size(), "mode",
+    std::printf("%s: modes at t = %g (%zu unknowns)\n%6s %16s %14s\n", model.name(), t, model.size(), "mode",
                 "frequency [Hz]", "damping ratio");
     for (std::size_t k = 0; k < modes.size() && k < static_cast<std::size_t>(analysis.modes); ++k)
       std::printf("%6zu %16.6f %14.6g\n", k + 1, modes[k].frequency, modes[k].damping);
@@ -418,6 +431,7 @@ int runModel(const Model& model, int argc, char** argv) {
   LinearAnalysis linearAnalysis;
   auto* linearize = app.add_option("--linearize", linearAnalysis.matrices,
                                    "Write the linearization at the start (E, A, B, C, D; MAT v4) to this file, instead of simulating");
+  app.add_option("--time", linearAnalysis.time, "--linearize, --modes, --frf: at the state a run to this time reaches (default: the start)");
   app.add_option("--linear-input", linearAnalysis.inputs, "--linearize: an input (a parameter) of B and D (repeatable)")->needs(linearize);
   app.add_option("--linear-output", linearAnalysis.outputs, "--linearize: an output of C and D (repeatable)")->needs(linearize);
   app.add_option("--modes", linearAnalysis.modes, "Print the N lowest modes (frequency, damping ratio) of the linearization at the start, instead of simulating")
@@ -461,7 +475,9 @@ int runModel(const Model& model, int argc, char** argv) {
       if (summaryPath.empty()) summaryPath = resultPath.substr(0, resultPath.rfind('.')) + "_summary.csv";  // checkResultPath: it has one
       return runSweep(model, settings, overrides, table, resultPath, summaryPath, jobs, quiet);
     }
-    if (!linearAnalysis.matrices.empty() || linearAnalysis.modes > 0 || !linearAnalysis.frf.empty()) {
+    const bool linear = !linearAnalysis.matrices.empty() || linearAnalysis.modes > 0 || !linearAnalysis.frf.empty();
+    if (linearAnalysis.time != 0 && !linear) throw UsageError{"--time: give --linearize, --modes or --frf (a simulation ends at --stop-time)"};
+    if (linear) {
       if (!linearAnalysis.frf.empty() && resultPath.size() > 4 && resultPath.compare(resultPath.size() - 4, 4, ".csv") != 0)
         throw UsageError{"--frf: the frequency response is written as CSV: give -r frf.csv"};
       return runLinearAnalysis(model, settings, overrides, linearAnalysis, resultPath);

@@ -22,4 +22,12 @@ class ResultWriter {
   virtual void flush() = 0;
 };
 
+// Keeps nothing: for runs whose results are not the point (a linearization's operating point).
+class DiscardingWriter final : public ResultWriter {
+ public:
+  void begin(const OutputSelection&, const double*, double, double) override {}
+  void write(double, const double*) override {}
+  void flush() override {}
+};
+
 }  // namespace vmt::runtime

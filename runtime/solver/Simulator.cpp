@@ -130,9 +130,15 @@ class SimulationRun {
   std::string integrationReport(double time, const std::string& error);
   void collect(SimulationStatistics& statistics) const;
   Simulator::State state() const {
-    const double* y = N_VGetArrayPointer(session_.y);
-    const double* yp = N_VGetArrayPointer(session_.yp);
-    return {std::vector<double>(y, y + model_.size()), std::vector<double>(yp, yp + model_.size())};
+    Simulator::State s{std::vector<double>(model_.size()), std::vector<double>(model_.size())};
+    copyState(s.y, s.yp);
+    return s;
+  }
+  // Into vectors of size() entries: no allocation.
+  void copyState(std::vector<double>& y, std::vector<double>& yp) const {
+    if (model_.size() == 0) return;
+    std::copy(N_VGetArrayPointer(session_.y), N_VGetArrayPointer(session_.y) + model_.size(), y.begin());
+    std::copy(N_VGetArrayPointer(session_.yp), N_VGetArrayPointer(session_.yp) + model_.size(), yp.begin());
   }
   // Runs the model's event iteration at `time` and restarts IDA when something changed; returns
   // the outcome (terminate requests pass through).
@@ -674,11 +680,7 @@ Simulator::Simulator(const Model& model, ModelData& data, SimulationOptions opti
 Simulator::State Simulator::initialState() {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument(error);
-  class Discarding final : public ResultWriter {
-    void begin(const OutputSelection&, const double*, double, double) override {}
-    void write(double, const double*) override {}
-    void flush() override {}
-  } discarding;
+  DiscardingWriter discarding;
   SimulationRun run(model_, data_, options_, discarding);
   SimulationStatistics statistics;
   std::vector<std::string> warnings;
@@ -724,6 +726,8 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
   statistics.initializationSeconds = secondsSince(start);
   run.collect(statistics);
   statistics.initializationResidualEvaluations = statistics.residualEvaluations;
+  result.finalY.assign(model_.size(), 0.0);  // before the step loop, which allocates nothing
+  result.finalYp.assign(model_.size(), 0.0);
 
   try {
     result.status = run.integrate(result.time, stop, onStep, statistics, result.warnings);
@@ -743,6 +747,7 @@ SimulationResult Simulator::run(ResultWriter& writer, const std::atomic<bool>* s
   }
   writer.flush();
   run.collect(statistics);
+  run.copyState(result.finalY, result.finalYp);
   return result;
 }
 

@@ -84,6 +84,8 @@ struct SimulationResult {
   std::string message;  // the failure report; for a completed run, terminate()'s message or empty
   std::vector<std::string> warnings;  // warning-level assertions violated (each reported once)
   SimulationStatistics statistics;
+  // The unknowns and their derivatives where the run ended (at the stop time when completed).
+  std::vector<double> finalY, finalYp;
 };
 
 class Simulator {

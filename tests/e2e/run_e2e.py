@@ -369,6 +369,25 @@ def rigid_body_euler(vmtc, tmp):
     return len(rows)
 
 
+def linear_operating_point(vmtc, tmp):
+    # Reference: the pendulum theta'' = -(g/L) sin(theta) - d theta' linearized at theta has
+    # lambda^2 + d lambda + (g/L) cos(theta) = 0: w_n = sqrt((g/L) cos(theta)), zeta = d / (2 w_n).
+    # At the start (theta = 1 rad) and at t = 60 s, when the damped swing has died out (theta ~ 0,
+    # e^(-d t / 2) = 3e-7), as vmtc modes --time gives them.
+    g, L, d = 9.81, 1.0, 0.5
+    model = os.path.join(HERE, "DampedPendulum.mo")
+    for time, theta in ((0, 1.0), (60, 0.0)):
+        run = subprocess.run([vmtc, "modes", model, "-m", "DampedPendulum", "-n", "1", *(["--time", str(time)] if time else [])],
+                             capture_output=True, text=True, timeout=600)
+        if run.returncode != 0:
+            sys.exit(f"vmtc modes failed:\n{run.stdout}\n{run.stderr}")
+        frequency, damping = (float(x) for x in run.stdout.strip().split("\n")[-1].split()[1:3])
+        wn = math.sqrt(g / L * math.cos(theta))
+        check(f"frequency at t = {time}", frequency, wn / (2 * math.pi), 1e-5)
+        check(f"damping ratio at t = {time}", damping, d / (2 * wn), 1e-5)
+    return 2
+
+
 def check_bouncing_ball(rows, h0):
     # Reference: free fall between impacts, h(t) = v_k (t - t_k) - g/2 (t - t_k)^2 after impact k at
     # t_k with rebound speed v_k = e^k sqrt(2 g h0); t_1 = sqrt(2 h0 / g), t_(k+1) = t_k + 2 v_k / g.
@@ -877,7 +896,7 @@ def machining_slot(vmtc, tmp):
 
 
 CASES = {"rlc": rlc, "cascade": cascade, "gear": gear, "pendulum": pendulum, "pendulum_swing": pendulum_swing, "slider_crank": slider_crank, "pendulum_crossings": pendulum_crossings, "function_bodies": function_bodies, "linked_library": linked_library, "multiple_outputs": multiple_outputs, "robertson": robertson, "sampled_pi": sampled_pi, "fast_axis_move": fast_axis_move, "sweep": sweep,
-         "array_functions": array_functions, "rigid_body_euler": rigid_body_euler,
+         "array_functions": array_functions, "rigid_body_euler": rigid_body_euler, "linear_operating_point": linear_operating_point,
          "bouncing_ball": bouncing_ball, "start_override": start_override, "robertson_roots": robertson_roots, "events": events, "failing_assert": failing_assert,
          "initial_steady_state": initial_steady_state, "contradictory_starts": contradictory_starts,
          "jacobians": jacobians, "dense_matrix": dense_matrix,
