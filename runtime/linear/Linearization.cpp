@@ -27,40 +27,34 @@ Eigen::VectorXd centralDifference(double& value, Eigen::Index size, Evaluate&& e
   return (plus - minus) / (2 * h);
 }
 
-// dF/dx (cj = 0) or dF/dx' (the difference of cj = 1 and cj = 0) from the model's CSC Jacobian.
-Eigen::MatrixXd analyticPart(const runtime::Model& model, runtime::ModelData& data, double t, const std::vector<double>& x,
-                             const std::vector<double>& xp, bool derivative) {
-  const std::size_t n = model.size();
-  std::vector<double> j0(model.jacobianNonZeros()), j1(model.jacobianNonZeros());
-  if (model.jacobian(data, t, x.data(), xp.data(), 0.0, j0.data()) != 0 || model.jacobian(data, t, x.data(), xp.data(), 1.0, j1.data()) != 0)
-    throw std::runtime_error("the Jacobian cannot be evaluated at the operating point");
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  const int* starts = model.jacobianColumnStarts();
-  const int* rows = model.jacobianRows();
-  for (std::size_t c = 0; c < n; ++c)
-    for (int k = starts[c]; k < starts[c + 1]; ++k)
-      m(rows[k], static_cast<Eigen::Index>(c)) = derivative ? j1[static_cast<std::size_t>(k)] - j0[static_cast<std::size_t>(k)] : j0[static_cast<std::size_t>(k)];
-  return m;
-}
-
 }  // namespace
 
 LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, double t, const std::vector<double>& x,
-                       const std::vector<double>& xp, const std::vector<std::size_t>& inputs, const std::vector<std::size_t>& outputs) {
+                       const std::vector<double>& xp, const std::vector<std::size_t>& inputs, const runtime::OutputSelection& selection,
+                       const std::vector<runtime::OutputSelection::Signal>& outputs) {
   const auto n = static_cast<Eigen::Index>(model.size());
   LinearSystem s;
-  std::vector<double> r(model.size()), r2(model.size());
-  auto residual = [&](const std::vector<double>& y, const std::vector<double>& yp, std::vector<double>& out) {
-    if (model.residual(data, t, y.data(), yp.data(), out.data()) != 0) throw std::runtime_error("the residual cannot be evaluated at the operating point");
-  };
-  std::vector<double> y = x, yp = xp;
+  std::vector<double> y = x, yp = xp, r(model.size());
   auto residualInto = [&](Eigen::VectorXd& out) {
-    residual(y, yp, r);
+    if (model.residual(data, t, y.data(), yp.data(), r.data()) != 0) throw std::runtime_error("the residual cannot be evaluated at the operating point");
     out = Eigen::Map<Eigen::VectorXd>(r.data(), n);
   };
   if (model.hasJacobian()) {
-    s.A = -analyticPart(model, data, t, x, xp, false);
-    s.E = analyticPart(model, data, t, x, xp, true);
+    // J = dF/dx + cj dF/dx' in the model's CSC order, at cj = 0 and cj = 1.
+    std::vector<double> j0(model.jacobianNonZeros()), j1(model.jacobianNonZeros());
+    if (model.jacobian(data, t, x.data(), xp.data(), 0.0, j0.data()) != 0 || model.jacobian(data, t, x.data(), xp.data(), 1.0, j1.data()) != 0)
+      throw std::runtime_error("the Jacobian cannot be evaluated at the operating point");
+    s.A = Eigen::MatrixXd::Zero(n, n);
+    s.E = Eigen::MatrixXd::Zero(n, n);
+    const int* starts = model.jacobianColumnStarts();
+    const int* rows = model.jacobianRows();
+    for (Eigen::Index c = 0; c < n; ++c) {
+      for (int k = starts[c]; k < starts[c + 1]; ++k) {
+        const auto entry = static_cast<std::size_t>(k);
+        s.A(rows[k], c) = -j0[entry];
+        s.E(rows[k], c) = j1[entry] - j0[entry];
+      }
+    }
   } else {
     s.A.resize(n, n);
     s.E.resize(n, n);
@@ -70,25 +64,15 @@ LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, do
     }
   }
   // Inputs are parameters: B = -dF/du, D = dy/du; C = dy/dx.
-  const runtime::OutputInfo* info = model.outputInfo();
   std::vector<double> all(model.outputCount());
-  auto outputValues = [&](const std::vector<double>& y, Eigen::VectorXd& out) {
+  auto outputsInto = [&](Eigen::VectorXd& out) {
     model.outputs(data, t, y.data(), xp.data(), all.data());
-    for (std::size_t k = 0; k < outputs.size(); ++k) {
-      std::size_t o = outputs[k];
-      double sign = 1;
-      while (info[o].aliasOf >= 0) {
-        sign *= info[o].negated ? -1 : 1;
-        o = static_cast<std::size_t>(info[o].aliasOf);
-      }
-      out[static_cast<Eigen::Index>(k)] = sign * all[o];
-    }
+    for (std::size_t k = 0; k < outputs.size(); ++k) out[static_cast<Eigen::Index>(k)] = selection.value(outputs[k], all.data());
   };
   const auto m = static_cast<Eigen::Index>(outputs.size()), u = static_cast<Eigen::Index>(inputs.size());
   s.B.resize(n, u);
   s.D.resize(m, u);
   s.C.resize(m, n);
-  auto outputsInto = [&](Eigen::VectorXd& out) { outputValues(y, out); };
   for (Eigen::Index k = 0; k < u; ++k) {
     double& value = data.parameters[inputs[static_cast<std::size_t>(k)]];
     s.B.col(k) = -centralDifference(value, n, residualInto);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "solver/Model.h"
+#include "solver/OutputSelection.h"
 
 namespace vmt::linear {
 
@@ -25,9 +26,10 @@ struct LinearSystem {
   Eigen::MatrixXd E, A, B, C, D;
 };
 
-// `inputs`: parameter indices; `outputs`: output indices (aliases resolved).
+// `inputs`: parameter indices; `outputs`: the output variables (an alias reads the output it equals).
 LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, double t, const std::vector<double>& x,
-                       const std::vector<double>& xp, const std::vector<std::size_t>& inputs, const std::vector<std::size_t>& outputs);
+                       const std::vector<double>& xp, const std::vector<std::size_t>& inputs, const runtime::OutputSelection& selection,
+                       const std::vector<runtime::OutputSelection::Signal>& outputs);
 
 struct Mode {
   double frequency;  // [Hz], |lambda| / (2 pi)

@@ -126,24 +126,31 @@ Overrides parseAssignments(const Model& model, const std::vector<std::string>& a
   return overrides;
 }
 
-// The parameters of one instance: the user's values, the model's for the others. Those computed
-// from external objects follow once the objects are constructed (withObjects).
-class InstanceParameters {
- public:
-  InstanceParameters(const Model& model, ModelData& data, const Overrides& overrides)
-      : model_(model), data_(data), overridden_(std::make_unique<bool[]>(model.parameterCount())) {
-    for (const auto& [i, value] : overrides) {
-      data.parameters[i] = value;
-      overridden_[i] = true;  // std::vector<bool> has no data()
-    }
-    model.parameters(data, overridden_.get());
+// Fills data.parameters: the user's values, the model's for the others (those computed from
+// external objects wait for them); returns which the user gave.
+std::unique_ptr<bool[]> setParameters(const Model& model, ModelData& data, const Overrides& overrides) {
+  auto overridden = std::make_unique<bool[]>(model.parameterCount());  // std::vector<bool> has no data()
+  for (const auto& [i, value] : overrides) {
+    data.parameters[i] = value;
+    overridden[i] = true;
   }
-  void withObjects() const { model_.objectParameters(data_, overridden_.get()); }
+  model.parameters(data, overridden.get());
+  return overridden;
+}
+
+// One instance of the model for one run or analysis: its data with the parameters, and its
+// external objects for the instance's life (the parameters computed from them follow them).
+class Instance {
+ public:
+  Instance(const Model& model, const Overrides& overrides)
+      : data(model.dataSizes()), overridden_(setParameters(model, data, overrides)), objects_(model, data) {
+    model.objectParameters(data, overridden_.get());
+  }
+  ModelData data;  // first: the members below refer to it
 
  private:
-  const Model& model_;
-  ModelData& data_;
   std::unique_ptr<bool[]> overridden_;
+  ExternalObjectScope objects_;
 };
 
 const char* statusName(SimulationStatus status) {
@@ -211,10 +218,8 @@ struct InstanceOutcome {
 // the run, its result file.
 InstanceOutcome runInstance(const Model& model, const RunSettings& settings, const Overrides& overrides, const std::string& resultPath,
                             const std::atomic<bool>* stop, const Simulator::StepCallback& onStep) {
-  ModelData data(model.dataSizes());
-  const InstanceParameters parameters(model, data, overrides);
-  const ExternalObjectScope externalObjects(model, data);
-  parameters.withObjects();
+  Instance instance(model, overrides);
+  ModelData& data = instance.data;
   const OutputSelection selection(model, settings.pattern);
   const std::optional<OutputSelection> chosen = summarySelection(model, settings);
   auto writer = makeWriter(resultPath);
@@ -324,19 +329,16 @@ struct LinearAnalysis {
   int points = 200;                 // log-spaced
 };
 
-std::size_t outputIndex(const Model& model, const std::string& name) {
-  const OutputInfo* info = model.outputInfo();
-  for (std::size_t k = 0; k < model.outputCount(); ++k)
-    if (name == info[k].name) return k;
-  throw UsageError{"--frf: unknown output '" + name + "'"};
+OutputSelection::Signal outputSignal(const OutputSelection& all, const std::string& name, const std::string& what) {
+  for (const OutputSelection::Signal& signal : all.variables())
+    if (signal.name == name) return signal;
+  throw UsageError{what + ": unknown output '" + name + "'"};
 }
 
 int runLinearAnalysis(const Model& model, const RunSettings& settings, const Overrides& overrides, const LinearAnalysis& analysis,
                       const std::string& resultPath) {
-  ModelData data(model.dataSizes());
-  const InstanceParameters parameters(model, data, overrides);
-  const ExternalObjectScope externalObjects(model, data);
-  parameters.withObjects();
+  Instance instance(model, overrides);
+  ModelData& data = instance.data;
   // The operating point: the consistent initial values, or the state a run to --time reached.
   double t = settings.options.startTime;
   Simulator::State state;
@@ -351,16 +353,18 @@ int runLinearAnalysis(const Model& model, const RunSettings& settings, const Ove
   } else {
     state = Simulator(model, data, settings.options).initialState();
   }
-  std::vector<std::size_t> inputs, outputs;
+  const OutputSelection all(model, "");
+  std::vector<std::size_t> inputs;
+  std::vector<OutputSelection::Signal> outputs;
   for (const std::string& name : analysis.inputs) inputs.push_back(parameterIndex(model, name, "--linear-input"));
-  for (const std::string& name : analysis.outputs) outputs.push_back(outputIndex(model, name));
+  for (const std::string& name : analysis.outputs) outputs.push_back(outputSignal(all, name, "--linear-output"));
   if (!analysis.frf.empty()) {
     const std::size_t comma = analysis.frf.find(',');
     if (comma == std::string::npos) throw UsageError{"--frf " + analysis.frf + ": expected INPUT,OUTPUT"};
     inputs.push_back(parameterIndex(model, analysis.frf.substr(0, comma), "--frf"));
-    outputs.push_back(outputIndex(model, analysis.frf.substr(comma + 1)));
+    outputs.push_back(outputSignal(all, analysis.frf.substr(comma + 1), "--frf"));
   }
-  const linear::LinearSystem system = linear::linearize(model, data, t, state.y, state.yp, inputs, outputs);
+  const linear::LinearSystem system = linear::linearize(model, data, t, state.y, state.yp, inputs, all, outputs);
   if (!analysis.matrices.empty()) {
     std::vector<std::string> unknowns;
     for (std::size_t i = 0; i < model.size(); ++i) unknowns.push_back("x[" + std::to_string(i + 1) + "]");
@@ -483,10 +487,8 @@ int runModel(const Model& model, int argc, char** argv) {
       return runLinearAnalysis(model, settings, overrides, linearAnalysis, resultPath);
     }
     if (checkOnly) {
-      ModelData data(model.dataSizes());
-      const InstanceParameters parameters(model, data, overrides);
-      const ExternalObjectScope externalObjects(model, data);
-      parameters.withObjects();
+      Instance instance(model, overrides);
+      ModelData& data = instance.data;
       const JacobianCheckResult check = checkJacobian(model, data, options.startTime);
       std::printf("%s: Jacobian check %s: %s\n", program.c_str(), check.passed ? "passed" : "FAILED", check.report.c_str());
       const JacobianCheckResult initial = checkInitialJacobian(model, data, options.startTime);

@@ -31,6 +31,11 @@ class OutputSelection {
   const std::vector<Signal>& parameters() const { return parameters_; }
   // Output indices whose values are stored, in storage order.
   const std::vector<std::size_t>& storedOutputs() const { return storedOutputs_; }
+  // The value of variable `signal` of this selection in Model::outputs() (`outputs`).
+  double value(const Signal& signal, const double* outputs) const {
+    const double stored = outputs[storedOutputs_[signal.index]];
+    return signal.negated ? -stored : stored;
+  }
 
  private:
   std::vector<Signal> variables_, parameters_;

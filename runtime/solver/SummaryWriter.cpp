@@ -15,9 +15,8 @@ void SummaryWriter::write(double time, const double* outputs) {
   results_.write(time, outputs);
   if (chosen_ == nullptr) return;
   const auto& variables = chosen_->variables();
-  const auto& stored = chosen_->storedOutputs();
   for (std::size_t k = 0; k < variables.size(); ++k) {
-    const double value = (variables[k].negated ? -1.0 : 1.0) * outputs[stored[variables[k].index]];
+    const double value = chosen_->value(variables[k], outputs);
     Statistic& s = statistics_[k];
     s.final = value;
     s.min = first_ ? value : std::min(s.min, value);
