@@ -188,15 +188,7 @@ class EquationCounter {
     return total;
   }
 
-  // Connection equations name array elements in the flat name itself: "p.v[2]" is element 2 of "p.v".
-  bool isTimeVarying(std::string name) const {
-    while (true) {
-      if (name == "time" || timeVarying_.count(name)) return true;
-      const std::size_t open = name.rfind('[');
-      if (name.empty() || name.back() != ']' || open == std::string::npos) return false;
-      name.erase(open);
-    }
-  }
+  bool isTimeVarying(const std::string& name) const { return name == "time" || timeVarying_.count(name); }
 
   bool involvesTimeVaryingVariable(const Expr& e) const {
     if (e.kind == ExprKind::Ref && isTimeVarying(e.path[0].name)) return true;

@@ -55,11 +55,7 @@ ExprPtr leafRef(const std::string& name, const Span& span) {
   std::string indices = name.substr(open + 1, name.size() - open - 2);
   for (std::size_t start = 0; start <= indices.size();) {
     const std::size_t comma = std::min(indices.find(',', start), indices.size());
-    auto index = std::make_shared<Expr>();
-    index->kind = ExprKind::Integer;
-    index->intValue = std::stoll(indices.substr(start, comma - start));
-    index->span = span;
-    subscripts.push_back(index);
+    subscripts.push_back(integerLiteral(std::stoll(indices.substr(start, comma - start)), span));
     start = comma + 1;
   }
   return flatRef(name.substr(0, open), std::move(subscripts), span);
@@ -1280,7 +1276,7 @@ class Flattener {
           ast::Equation eq;
           eq.kind = ast::EquationKind::Simple;
           eq.span = e.decl->span;
-          eq.lhs = flatRef(leaf.name, {}, e.decl->span);
+          eq.lhs = leafRef(leaf.name, e.decl->span);
           auto zero = std::make_shared<Expr>();
           zero->kind = ExprKind::Real;
           eq.rhs = zero;

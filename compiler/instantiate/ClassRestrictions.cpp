@@ -3,6 +3,8 @@
 // be. Each rule is reported once per declaration, however often the class is instantiated.
 #include "instantiate/Instantiate.h"
 
+#include "ast/ArrayIndices.h"
+
 #include <set>
 
 namespace vmt::instantiate {
@@ -30,7 +32,7 @@ bool lexicallyInside(const ClassDef* scope, const ClassDef* cls) {
 }
 
 void Instantiator::checkInheritance(const ClassDef* derived, const ClassDef* base, const Span& at) {
-  if (!reportedInheritance_.insert({derived, base}).second || mayInherit(derived->restriction, base->restriction)) return;
+  if (mayInherit(derived->restriction, base->restriction)) return;  // each class is checked once (checkedClasses_)
   const std::string derivedKind = ast::restrictionName(derived->restriction);
   sink_.error("I005", at, derivedKind + " '" + classPath(derived) + "' cannot inherit from " +
               ast::restrictionName(base->restriction) + " '" + classPath(base) + "'",
@@ -169,9 +171,7 @@ void countConnectorVariables(const Element& e, bool causal, VariableCounts& coun
   causal = causal || e.prefix.causality != ast::Causality::None;
   if (!e.enabled || e.decl->outer) return;
   if (e.leaf != LeafKind::None) {
-    long long size = 1;
-    for (long long d : e.dims) size *= d;
-    countVariable(e, causal, size, counts);
+    countVariable(e, causal, ast::product(e.dims), counts);
     return;
   }
   for (const auto& child : e.children) {

@@ -15,6 +15,12 @@ using ast::forEachIndex;
 
 namespace {
 
+// N006: `element` ("'x'" or "class 'C'") reached with dot notation from outside `owner` (MLS 4.1).
+UserError protectedAccess(const Span& at, const std::string& element, const std::string& owner) {
+  return UserError{"N006", at, element + " is protected in '" + owner + "'",
+                   "protected elements cannot be accessed with dot notation from outside their class (MLS 4.1)"};
+}
+
 constexpr int kMaxDepth = 128;  // deeper nesting means a recursive class
 
 ast::ClassDefPtr makeBuiltin(const std::string& name, ast::Restriction restriction,
@@ -219,8 +225,7 @@ const ClassDef* Instantiator::lookupClass(const ast::Name& name, const ClassDef*
 const ClassDef* Instantiator::requireClass(const ast::Name& name, const ClassDef* scope) {
   if (const ClassDef* cls = lookupClass(name, scope)) {
     if (name.parts.size() > 1 && cls->visibility == ast::Visibility::Protected && cls->parent && !lexicallyInside(scope, cls->parent))
-      throw UserError{"N006", name.span, "class '" + cls->name + "' is protected in '" + classPath(cls->parent) + "'",
-                      "protected elements cannot be accessed with dot notation from outside their class (MLS 4.1)"};
+      throw protectedAccess(name.span, "class '" + cls->name + "'", classPath(cls->parent));
     return cls;
   }
   // Find how far the name resolves, to name the missing part.
@@ -1009,16 +1014,14 @@ void Instantiator::walkRest(Resolved& r, const Expr& ref, std::size_t from, cons
       }
       if (const ClassDef* member = findMemberClass(content, part.name)) {
         if (member->visibility == ast::Visibility::Protected && member->parent && !lexicallyInside(env.lexical, member->parent))
-          throw UserError{"N006", ref.span, "class '" + part.name + "' is protected in '" + classPath(member->parent) + "'",
-                          "protected elements cannot be accessed with dot notation from outside their class (MLS 4.1)"};
+          throw protectedAccess(ref.span, "class '" + part.name + "'", classPath(member->parent));
         r.cls = member;
         continue;
       }
       Instance& scopeInstance = classScopeInstance(content);
       if (Element* e = scopeInstance.find(part.name)) {
         if (e->decl->visibility == ast::Visibility::Protected && !lexicallyInside(env.lexical, e->lexical))
-          throw UserError{"N006", ref.span, "'" + part.name + "' is protected in '" + classPath(content) + "'",
-                          "protected elements cannot be accessed with dot notation from outside their class (MLS 4.1)"};
+          throw protectedAccess(ref.span, "'" + part.name + "'", classPath(content));
         ensureInstantiated(*e, scopeInstance);
         if (e->prefix.variability != ast::Variability::Constant)
           throw UserError{"N004", ref.span, "'" + part.name + "' in '" + classPath(content) + "' is not a constant",
@@ -1058,8 +1061,7 @@ void Instantiator::walkRest(Resolved& r, const Expr& ref, std::size_t from, cons
                         suggestion.empty() ? "check the name against the class '" + classPath(instance->cls) + "'" : "did you mean '" + suggestion + "'?"};
       }
       if (i > 0 && e->decl->visibility == ast::Visibility::Protected) {
-        throw UserError{"N006", ref.span, "'" + part.name + "' is protected in '" + classPath(instance->cls) + "'",
-                        "protected elements cannot be accessed with dot notation from outside their class (MLS 4.1)"};
+        throw protectedAccess(ref.span, "'" + part.name + "'", classPath(instance->cls));
       }
       ensureInstantiated(*e, *instance);
       if (e->inner) e = e->inner;

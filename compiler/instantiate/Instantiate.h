@@ -135,7 +135,6 @@ class Instantiator {
   std::map<const ast::ClassDef*, std::unique_ptr<Instance>> classScopes_;
   std::set<const ast::ImportClause*> validatedImports_;
   std::set<const ast::ClassDef*> checkedClasses_;
-  std::set<std::pair<const ast::ClassDef*, const ast::ClassDef*>> reportedInheritance_;
   std::set<const ast::ComponentDecl*> checkedComponents_;
   std::set<const ast::ComponentDecl*> reportedBlockConnectors_;
   std::set<const ast::ComponentDecl*> reportedConnectorBalance_;
