@@ -104,27 +104,35 @@ void forEachRead(const std::vector<Statement>& list, const std::function<void(co
   }
 }
 
-// The variables a statement list assigns, in the order of their first assignment. MLS 11.1.2: an
-// assigned array element makes the whole array an output.
-void collectAssigned(const std::vector<Statement>& list, std::vector<std::string>& out) {
-  for (const Statement& st : list) {
-    if (st.kind == StatementKind::Assign) {
-      std::vector<const Expr*> targets;
-      if (st.lhs->kind == ExprKind::Tuple) {
-        for (const auto& c : st.lhs->children) {
-          if (c) targets.push_back(c.get());
-        }
-      } else {
-        targets.push_back(st.lhs.get());
+// The variables a statement (list) assigns, in the order of their first assignment. MLS 11.1.2:
+// an assigned array element makes the whole array an output.
+void collectAssigned(const std::vector<Statement>& list, std::vector<std::string>& out);
+
+void collectAssigned(const Statement& st, std::vector<std::string>& out) {
+  if (st.kind == StatementKind::Assign) {
+    std::vector<const Expr*> targets;
+    if (st.lhs->kind == ExprKind::Tuple) {
+      for (const auto& c : st.lhs->children) {
+        if (c) targets.push_back(c.get());
       }
-      for (const Expr* target : targets) {
-        const std::string& name = target->path[0].name;
-        if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
-      }
+    } else {
+      targets.push_back(st.lhs.get());
     }
-    collectAssigned(st.body, out);
-    for (const auto& b : st.branches) collectAssigned(b.body, out);
+    for (const Expr* target : targets) {
+      const std::string& name = target->path[0].name;
+      if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+    }
   }
+  collectAssigned(st.body, out);
+  for (const auto& b : st.branches) collectAssigned(b.body, out);
+}
+
+void collectAssigned(const std::vector<Statement>& list, std::vector<std::string>& out) {
+  for (const Statement& st : list) collectAssigned(st, out);
+}
+
+bool assigns(const std::vector<std::string>& assigned, const std::string& name) {
+  return std::find(assigned.begin(), assigned.end(), name) != assigned.end();
 }
 
 bool isCallStatement(const Statement& st, const char* name) {
@@ -594,17 +602,23 @@ class SectionLowering {
     std::vector<std::size_t> partOf;
     std::size_t parts = 1;
     for (const Statement& st : statements) partOf.push_back(st.kind == StatementKind::When ? parts++ : 0);
-    std::vector<std::vector<std::string>> assigned(parts);
-    for (std::size_t i = 0; i < statements.size(); ++i) collectAssigned({statements[i]}, assigned[partOf[i]]);
+    // What each statement assigns, once: reads are rewritten below, assignments never.
+    std::vector<std::vector<std::string>> assignedBy(statements.size()), assigned(parts);
+    std::vector<std::string> all;
+    for (std::size_t i = 0; i < statements.size(); ++i) {
+      collectAssigned(statements[i], assignedBy[i]);
+      collectAssigned(statements[i], assigned[partOf[i]]);
+      collectAssigned(statements[i], all);
+    }
     requireDisjointParts(statements, partOf, assigned);
-    readStartValuesAcrossParts(statements, partOf, initial);
+    readStartValuesAcrossParts(statements, partOf, assignedBy, initial);
     std::vector<Statement> continuous;
     std::vector<ast::Equation> equations;
     for (std::size_t i = 0; i < statements.size(); ++i) {
       const Statement& st = statements[i];
       if (st.kind == StatementKind::When)
         equations.push_back(whenEquation(st, assigned[partOf[i]], name + "$when" + std::to_string(partOf[i])));
-      else if (isCallStatement(st, "assert")) equations.push_back(liftedCall(st, statements));
+      else if (isCallStatement(st, "assert")) equations.push_back(liftedCall(st, all));
       else continuous.push_back(st);
     }
     if (!assigned[0].empty()) {  // statements that assign nothing compute nothing
@@ -619,11 +633,9 @@ class SectionLowering {
  private:
   // A top-level assert() of the section as an equation: exact when it reads nothing the section
   // computes (it then sees the same values wherever it stands).
-  ast::Equation liftedCall(const Statement& st, const std::vector<Statement>& section) {
-    std::vector<std::string> assigned;
-    collectAssigned(section, assigned);
+  ast::Equation liftedCall(const Statement& st, const std::vector<std::string>& assigned) {
     forEachRead(*st.call, [&](const Expr& ref) {
-      if (std::find(assigned.begin(), assigned.end(), ref.path[0].name) != assigned.end())
+      if (assigns(assigned, ref.path[0].name))
         throw Unsupported{st.span, "not supported: an assert() in an algorithm section that reads '" + ref.path[0].name +
                           "', which the section assigns"};
     });
@@ -655,20 +667,18 @@ class SectionLowering {
   // discrete (every variable of a when-statement is). Computed apart, the part would read the value
   // the other part computes, so such reads become that starting value. A variable that the other
   // part also assigns before the read has a value in between, which the parts cannot give: U001.
-  void readStartValuesAcrossParts(std::vector<Statement>& statements, const std::vector<std::size_t>& partOf, bool initial) const {
+  void readStartValuesAcrossParts(std::vector<Statement>& statements, const std::vector<std::size_t>& partOf,
+                                  const std::vector<std::vector<std::string>>& assignedBy, bool initial) const {
     for (std::size_t i = 0; i < statements.size(); ++i) {
       std::map<std::string, bool> startValues;  // read before another part assigns it: whether a when-statement does
+      const std::vector<Statement> reading{statements[i]};
       for (std::size_t j = i + 1; j < statements.size(); ++j) {
         if (partOf[j] == partOf[i]) continue;
-        std::vector<std::string> later;
-        collectAssigned({statements[j]}, later);
-        forEachRead({statements[i]}, [&](const Expr& ref) {
+        forEachRead(reading, [&](const Expr& ref) {
           const std::string& name = ref.path[0].name;
-          if (std::find(later.begin(), later.end(), name) == later.end()) return;
+          if (!assigns(assignedBy[j], name)) return;
           for (std::size_t k = 0; k < i; ++k) {
-            std::vector<std::string> earlier;
-            if (partOf[k] == partOf[j]) collectAssigned({statements[k]}, earlier);
-            if (std::find(earlier.begin(), earlier.end(), name) != earlier.end())
+            if (partOf[k] == partOf[j] && assigns(assignedBy[k], name))
               throw Unsupported{ref.span, "not supported: '" + name + "' is read here between the statements at lines " +
                                 std::to_string(statements[k].span.begin.line) + " and " + std::to_string(statements[j].span.begin.line) +
                                 " that assign it (a when-statement and the statements around it are computed separately)"};
