@@ -32,6 +32,8 @@ add_subdirectory(runtime/solver)
 add_subdirectory(runtime/machining)
 # --- flexible structure: FE matrices -> super-elements ---
 add_subdirectory(runtime/structure)
+# --- CNC: G-code -> look-ahead feed planning -> interpolated axis setpoints ---
+add_subdirectory(runtime/cnc)
 add_subdirectory(tests)
 
 # vmtc compiles generated models against the runtime: tell it the compiler, headers and libraries.
@@ -48,4 +50,4 @@ target_compile_definitions(vmtc PRIVATE
   # Searched for the Library annotations of external functions: libvmtmachining (the machining
   # engine's C API, library/VMT/Machining.mo) and every other library the build puts there.
   VMT_BUILD_LIBRARY_DIR="$<TARGET_FILE_DIR:vmtmachining>")
-add_dependencies(vmtc vmtrt vmtmachining vmtstructure)
+add_dependencies(vmtc vmtrt vmtmachining vmtstructure vmtcnc)

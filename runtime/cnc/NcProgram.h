@@ -1,0 +1,46 @@
+// NcProgram: a G-code program as the CNC runs it on a machine: read (the machining engine's
+// RS-274 reader), planned (FeedPlanner) and interpolated (FirTrajectory), in machine coordinates:
+// the program's zero sits at `origin_m` of the machine axes.
+#pragma once
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+
+#include "cnc/FirTrajectory.h"
+
+namespace vmt::cnc {
+
+/// A program that cannot run: every diagnostic of the reader ("file:line: error: ...") or the
+/// planner's reason, one per line.
+class ProgramError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class NcProgram {
+ public:
+  static NcProgram fromFile(const std::string& path, const PlannerSettings& settings, const Eigen::Vector3d& origin_m);
+  static NcProgram fromText(const std::string& text, const std::string& fileName, const PlannerSettings& settings,
+                            const Eigen::Vector3d& origin_m);
+
+  /// Axis setpoints (machine coordinates) at time t.
+  AxisSetpoint setpoint(double time_s) const;
+  /// Spindle command (signed rpm) and tool in the spindle at time t.
+  CommandChange commandAt(double time_s) const;
+  /// Distance of a machine point from the programmed path, searched among the blocks run in
+  /// [t - lookBack, t].
+  double contourError(const Eigen::Vector3d& machinePoint_m, double time_s, double lookBack_s) const;
+  /// Until the filtered motion rests at the program's end.
+  double duration_s() const { return trajectory_.plan().duration_s; }
+  const FirTrajectory& trajectory() const { return trajectory_; }
+  const Eigen::Vector3d& origin_m() const { return origin_m_; }
+
+ private:
+  NcProgram(FirTrajectory trajectory, const Eigen::Vector3d& origin_m) : trajectory_(std::move(trajectory)), origin_m_(origin_m) {}
+
+  FirTrajectory trajectory_;
+  Eigen::Vector3d origin_m_;
+};
+
+}  // namespace vmt::cnc
