@@ -49,7 +49,7 @@ extern "C" void* vmt_cnc_program_create(const char* file, double originX_m, doub
   } catch (const vmt::cnc::ProgramError& e) {
     error = e.what();
   }
-  fail(kFunction, "\n" + error);
+  fail(kFunction, "the NC program cannot run:\n" + error);
 }
 
 extern "C" void vmt_cnc_program_destroy(void* handle) { delete static_cast<CncProgram*>(handle); }

@@ -16,3 +16,8 @@ equation
   der(x) = velocityFeedforward * cnc.v[1] + Kv * (cnc.s[1] - x);
   der(y) = velocityFeedforward * cnc.v[2] + Kv * (cnc.s[2] - y);
 end CircleFollowing;
+
+// The same machine on a program with an unsupported G code and an unsupported word.
+model BrokenProgram
+  extends CircleFollowing(programFile = "broken.nc");
+end BrokenProgram;

@@ -204,7 +204,7 @@ TEST(CncCApi, ErrorsEndTheRunWithTheFunctionsName) {
     return std::string();
   };
   EXPECT_NE(messageOf([] { vmt_cnc_program_create("/nonexistent.nc", 0, 0, 0, 1, 1, 1, 5, 5, 5, 50, 50, 50, 1e-5, 1, 0); })
-                .find("vmt_cnc_program_create: \n/nonexistent.nc: error: cannot open G-code file"),
+                .find("vmt_cnc_program_create: the NC program cannot run:\n/nonexistent.nc: error: cannot open G-code file"),
             std::string::npos);
   EXPECT_EQ(messageOf([] { vmt_cnc_setpoint(nullptr, 1, 0, 0); }), "vmt_cnc_setpoint: the CNC program is null (was it constructed?)");
 }
