@@ -118,10 +118,10 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
       speedLimit[j] = std::min({speedLimit[j], arcToleranceSpeed(path[j], settings.contourTolerance_m, T1, T2),
                                 arcJerkSpeed(path[j], limits, T1)});
 
-  // Junction k lies before segment k (k = count: the end). Stops: start, end, tool changes.
+  // Junction k lies before segment k (k = count: the end). Stops: start, end, tool changes, dwells.
   std::vector<bool> stop(count + 1, false);
   stop[0] = stop[count] = true;
-  for (size_t k = 1; k < count; ++k) stop[k] = path[k].tool != path[k - 1].tool;
+  for (size_t k = 1; k < count; ++k) stop[k] = path[k].tool != path[k - 1].tool || path[k].dwellBefore_s > 0;
   std::vector<double> corner(count + 1, 0.0);
   for (size_t k = 1; k < count; ++k) {
     if (stop[k]) continue;
@@ -209,9 +209,14 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
   for (size_t j = 0; j < count; ++j) {
     const PathSegment& segment = path[j];
     const int index = static_cast<int>(j);
+    if (j == 0 && segment.dwellBefore_s > 0) {
+      addPhase(-1, 0, 0, segment.dwellBefore_s);
+      plan.phases.back().restPoint_m = segment.start_m;
+    }
     if (stop[j] && j > 0) {
+      // The filtered motion comes to rest tau after the raw motion; then the dwell, the tool change.
       const bool toolChange = segment.tool != path[j - 1].tool;
-      addPhase(-1, 0, 0, tau + (toolChange ? settings.toolChangeTime_s : 0.0));
+      addPhase(-1, 0, 0, tau + segment.dwellBefore_s + (toolChange ? settings.toolChangeTime_s : 0.0));
       plan.phases.back().restPoint_m = segment.start_m;
       if (toolChange) plan.commands.push_back({time - settings.toolChangeTime_s, path[j - 1].spindleSpeed_rpm, segment.tool});
     }
@@ -242,7 +247,7 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
   }
   addPhase(-1, 0, 0, kInfinity);
   plan.phases.back().restPoint_m = path.back().end_m;
-  plan.duration_s = plan.phases.back().start_s + tau;
+  plan.duration_s = plan.phases.back().start_s + tau + path.back().dwellAfter_s;
   plan.cornerSpeeds_mps = corner;
   plan.segmentSpeeds_mps = cruise;
   return plan;

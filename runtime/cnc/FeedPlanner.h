@@ -65,7 +65,7 @@ struct MotionPlan {
   std::vector<double> cornerSpeeds_mps;  ///< per junction k (before segment k; last: the end); 0 at stops
   std::vector<double> segmentSpeeds_mps;  ///< cruise speed per segment
   std::vector<CommandChange> commands;
-  double duration_s = 0;            ///< until the filtered motion is at rest at the end
+  double duration_s = 0;            ///< until the filtered motion is at rest at the end (and a final dwell is over)
   Eigen::Vector3d startPoint_m = Eigen::Vector3d::Zero();
 };
 

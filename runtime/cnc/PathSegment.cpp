@@ -45,7 +45,12 @@ double PathSegment::maxTangentComponent(int axis) const {
 
 std::vector<PathSegment> pathOf(const machining::Toolpath& toolpath) {
   std::vector<PathSegment> path;
+  double dwell = 0;
   for (const machining::ToolpathMove& move : toolpath.moves) {
+    if (move.kind == machining::MoveKind::Dwell) {
+      dwell += move.dwell_s;
+      continue;
+    }
     PathSegment segment;
     segment.rapid = move.kind == machining::MoveKind::Rapid;
     segment.start_m = move.start_mm * kMetresPerMillimetre;
@@ -74,8 +79,13 @@ std::vector<PathSegment> pathOf(const machining::Toolpath& toolpath) {
       segment.length_m = chord.norm();
       if (segment.length_m > 0) segment.direction = chord / segment.length_m;
     }
-    if (segment.length_m > 1e-12) path.push_back(segment);
+    if (segment.length_m > 1e-12) {
+      segment.dwellBefore_s = dwell;
+      dwell = 0;
+      path.push_back(segment);
+    }
   }
+  if (!path.empty()) path.back().dwellAfter_s = dwell;
   return path;
 }
 

@@ -31,6 +31,8 @@ struct PathSegment {
   double spindleSpeed_rpm = 0;               ///< signed: positive M3, negative M4, 0 M5
   int tool = 0;
   int line = 0;                              ///< 1-based line of the program
+  double dwellBefore_s = 0;                  ///< G4 dwells between the previous segment and this one
+  double dwellAfter_s = 0;                   ///< last segment only: G4 dwells after the motion
 
   Eigen::Vector3d pointAt(double s_m) const;
   /// Unit tangent at arc length s.
@@ -40,7 +42,8 @@ struct PathSegment {
   double maxTangentComponent(int axis) const;
 };
 
-/// The segments of a toolpath, converted from mm to m; moves of zero length are dropped.
+/// The segments of a toolpath, converted from mm to m; moves of zero length are dropped, dwells
+/// become the rest before the next segment (or after the last).
 std::vector<PathSegment> pathOf(const machining::Toolpath& toolpath);
 
 /// Distance (m) from `point` to the nearest point of the segment.

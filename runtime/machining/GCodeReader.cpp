@@ -105,6 +105,8 @@ struct Block {
   std::optional<double> feed;                    // F
   std::optional<double> spindleSpeed;            // S
   std::optional<int> tool;                       // T
+  std::optional<bool> dwell;                     // G4
+  std::optional<double> dwellTime;               // P, seconds
 };
 
 class Interpreter {
@@ -149,6 +151,7 @@ class Interpreter {
     const int code = integerCode(value);
     switch (code) {
       case 0: case 1: case 2: case 3: return setOnce(block.motion, code, "motion code");
+      case 4: return setOnce(block.dwell, true, "dwell (G4)");
       case 17: return setOnce(block.planeAxis, 2, "plane selection");
       case 18: return setOnce(block.planeAxis, 1, "plane selection");
       case 19: return setOnce(block.planeAxis, 0, "plane selection");
@@ -202,6 +205,13 @@ class Interpreter {
           }
           ok = setOnce(block.spindleSpeed, word.value, name);
           break;
+        case 'P':
+          if (!(word.value >= 0.0)) {
+            error("dwell time P must not be negative");
+            return false;
+          }
+          ok = setOnce(block.dwellTime, word.value, name);
+          break;
         case 'T':
           if (integerCode(word.value) < 0) {
             error("tool number T must be an integer in 0..99999");
@@ -229,7 +239,25 @@ class Interpreter {
     if (block.toolChange) tool_ = pendingTool_;
     if (block.spindle) spindle_ = *block.spindle;
     if (block.motion) motion_ = *block.motion;
+    if (block.dwell || block.dwellTime) return dwell(block);
     move(block, scale);
+    if (block.programEnd) ended_ = true;
+  }
+
+  // G4 P<seconds> (RS-274/NGC): the axes stand still; non-modal, no axis words in its block.
+  void dwell(const Block& block) {
+    if (!block.dwell) return error("P word without G4 (dwell)");
+    if (!block.dwellTime) return error("G4 needs the dwell time P (seconds)");
+    if (block.axes[0] || block.axes[1] || block.axes[2]) return error("G4 (dwell) cannot move axes in the same block");
+    ToolpathMove dwellMove;
+    dwellMove.kind = MoveKind::Dwell;
+    dwellMove.start_mm = dwellMove.end_mm = position_;
+    dwellMove.dwell_s = *block.dwellTime;
+    dwellMove.spindleSpeed_rpm = spindleSpeed_rpm_;
+    dwellMove.spindle = spindle_;
+    dwellMove.tool = tool_;
+    dwellMove.line = line_;
+    program_.toolpath.moves.push_back(dwellMove);
     if (block.programEnd) ended_ = true;
   }
 

@@ -10,7 +10,7 @@
 
 namespace vmt::machining {
 
-enum class MoveKind { Rapid, Linear, Arc };
+enum class MoveKind { Rapid, Linear, Arc, Dwell };
 enum class SpindleState { Off, Clockwise, CounterClockwise };
 
 struct ToolpathMove {
@@ -18,6 +18,7 @@ struct ToolpathMove {
   Eigen::Vector3d start_mm = Eigen::Vector3d::Zero();
   Eigen::Vector3d end_mm = Eigen::Vector3d::Zero();
   ArcMove arc;                      ///< only for MoveKind::Arc
+  double dwell_s = 0.0;             ///< only for MoveKind::Dwell (G4 P): the axes stand still
   double feed_mmps = 0.0;           ///< programmed feed; 0 for rapids (the machine's rapid speed applies)
   double spindleSpeed_rpm = 0.0;    ///< programmed S
   SpindleState spindle = SpindleState::Off;

@@ -288,6 +288,10 @@ int run(const Options& options) {
       if (!options.quiet)
         std::cerr << "vmt-cut: line " << move.line << ": T" << toolNumber << " " << process.forceModel().tool().describe() << '\n';
     }
+    if (move.kind == MoveKind::Dwell) {
+      time += move.dwell_s;
+      continue;
+    }
     const double length = moveLength(move);
     if (length <= 0.0) continue;
     const double speed = move.kind == MoveKind::Rapid ? options.rapid_mmpm / 60.0 : move.feed_mmps;

@@ -174,6 +174,19 @@ TEST(FeedPlanner, ToolChangeStopsTheMachine) {
   for (double t = restStart; t <= restStart + 2; t += 0.1) EXPECT_LT(program.setpoint(t).velocity_mps.norm(), 1e-12);
 }
 
+TEST(FeedPlanner, DwellRestsBetweenTwoMoves) {
+  // Two 100 mm moves with a 1.5 s dwell between and 0.5 s after: each move is a rest-to-rest
+  // S-curve (L/F + tau), the dwell starts when the motion is at rest.
+  const NcProgram program = programOf("G1 X100 F12000\nG4 P1.5\nX200\nG4 P0.5\n", settingsWith(1, 5, 100, 1e-5));
+  const MotionPlan& plan = program.trajectory().plan();
+  const double tau = plan.accelerationFilter_s + plan.jerkFilter_s;
+  EXPECT_NEAR(program.duration_s(), 2 * (0.1 / 0.2 + tau) + 1.5 + 0.5, 1e-12);
+  for (double t = 0.5 + tau; t <= 0.5 + tau + 1.5; t += 0.1) {
+    EXPECT_LT(program.setpoint(t).velocity_mps.norm(), 1e-12) << "t = " << t;
+    EXPECT_NEAR(program.setpoint(t).position_m.x(), 0.1, 1e-12) << "t = " << t;
+  }
+}
+
 TEST(FeedPlanner, BadProgramsNameTheirLines) {
   const PlannerSettings settings = settingsWith(1, 5, 100, 1e-5);
   const auto messageOf = [&](const std::string& text, const PlannerSettings& with) {

@@ -89,6 +89,20 @@ struct BrokenLine {
   const char* message;
 };
 
+// G4 P<seconds> (RS-274/NGC): a dwell where the tool stands, between two motions; not modal.
+TEST(GCodeReader, DwellStandsStill) {
+  const GCodeProgram program = GCodeReader::read("G1 X10 F600\nG4 P1.5\nX20\n", "dwell.nc");
+  ASSERT_TRUE(program.ok()) << program.errors.front();
+  const std::vector<ToolpathMove>& moves = program.toolpath.moves;
+  ASSERT_EQ(moves.size(), 3u);
+  EXPECT_EQ(moves[1].kind, MoveKind::Dwell);
+  EXPECT_EQ(moves[1].dwell_s, 1.5);
+  EXPECT_EQ(moves[1].start_mm, moves[1].end_mm);
+  EXPECT_EQ(moves[1].end_mm.x(), 10.0);
+  EXPECT_EQ(moves[2].kind, MoveKind::Linear);
+  EXPECT_EQ(moves[2].end_mm.x(), 20.0);
+}
+
 TEST(GCodeReader, DiagnosesBrokenLines) {
   const BrokenLine cases[] = {
       {"G0 X0\nG28\n", "bad.nc:2: error: unsupported G code G28"},
@@ -112,6 +126,10 @@ TEST(GCodeReader, DiagnosesBrokenLines) {
       {"T1e30\n", "bad.nc:1: error: unsupported word 'E'"},
       {"T99999999\n", "bad.nc:1: error: tool number T must be an integer in 0..99999"},
       {"G99999999999\n", "bad.nc:1: error: unsupported G code G1e+11"},
+      {"G4\n", "bad.nc:1: error: G4 needs the dwell time P (seconds)"},
+      {"G4 P-1\n", "bad.nc:1: error: dwell time P must not be negative"},
+      {"G1 X1 F10 P2\n", "bad.nc:1: error: P word without G4 (dwell)"},
+      {"G4 P1 X5\n", "bad.nc:1: error: G4 (dwell) cannot move axes in the same block"},
   };
   for (const BrokenLine& broken : cases) {
     const GCodeProgram program = GCodeReader::read(broken.program, "bad.nc");
