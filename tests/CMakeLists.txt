@@ -37,7 +37,7 @@ endforeach()
 
 # Component tests of library/VMT: small models under tests/e2e/library against independent references.
 foreach(case frame_oscillator oscillators transmissions continuous_blocks discrete_pi scurve prescribed_motion motor_limit cascade fast_axis_move
-             spring_mass_example gear_train_example pi_speed_loop_example notch)
+             spring_mass_example gear_train_example pi_speed_loop_example notch current_loop)
   add_test(NAME library/${case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_library.py $<TARGET_FILE:vmtc> ${case})
   set_tests_properties(library/${case} PROPERTIES ENVIRONMENT "VMT_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache")
 endforeach()

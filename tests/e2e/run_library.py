@@ -450,7 +450,27 @@ def cascade(vmtc, tmp):
     check("ramp speed (no feedforward)", end["withoutFeedforward.v"], v0, 1e-6)
     check("ramp speed (feedforward)", end["withFeedforward.v"], v0, 1e-6)
     check("settled: e(0.9 s) = e(1 s)", before["withoutFeedforward.e"], end["withoutFeedforward.e"], 1e-7)
+    # The current setpoint filters and the current loop have unit static gain: the same steady
+    # states with all three switched on.
+    check("filtered, no feedforward: e = v0/Kv", end["filteredWithoutFeedforward.e"], v0 / Kv_SI, 1e-7)
+    check("filtered, feedforward: e = 0", end["filtered.e"], 0.0, 1e-7)
+    check("filtered ramp speed", end["filtered.v"], v0, 1e-6)
     return len(rows)
+
+
+def current_loop(vmtc, tmp):
+    # Reference: PI with Ti = T_el on the winding's lag 1/(1 + s T_el) closes to 1/(1 + s T_el/Kp)
+    # (pole-zero cancellation): a 100 N step at t0 is followed by 100 (1 - exp(-(t - t0) Kp/T_el)).
+    T_el, Kp, t0, height = 2e-3, 10.0, 0.01, 100.0
+    rows = simulate(vmtc, tmp, "CurrentLoopStep")
+    count = 0
+    for row in rows:
+        t = row["time"]
+        expected = height * (1 - math.exp(-(t - t0) * Kp / T_el)) if t > t0 else 0.0
+        if abs(row["currentLoop.y"] - expected) > 1e-6 * height:
+            sys.exit(f"current loop at t = {t}: {row['currentLoop.y']!r}, closed form {expected!r}")
+        count += 1
+    return count
 
 
 def fast_axis_move(vmtc, tmp):
@@ -546,7 +566,7 @@ def frame_oscillator(vmtc, tmp):
 
 
 CASES = {"frame_oscillator": frame_oscillator, "oscillators": oscillators, "transmissions": transmissions, "continuous_blocks": continuous_blocks,
-         "discrete_pi": discrete_pi, "scurve": scurve, "prescribed_motion": prescribed_motion, "notch": notch, "motor_limit": motor_limit, "cascade": cascade,
+         "discrete_pi": discrete_pi, "scurve": scurve, "prescribed_motion": prescribed_motion, "notch": notch, "motor_limit": motor_limit, "cascade": cascade, "current_loop": current_loop,
          "fast_axis_move": fast_axis_move, "spring_mass_example": spring_mass_example,
          "gear_train_example": gear_train_example, "pi_speed_loop_example": pi_speed_loop_example}
 

@@ -44,5 +44,9 @@ model CascadeSteadyState "VMT.CNC.CascadeController on a mass with guide frictio
   Axis withFeedforward(velocityFeedforward = 1, F_load = 200) "ramp, full velocity feedforward";
   Axis withoutFeedforward(velocityFeedforward = 0, F_load = 200) "ramp, no velocity feedforward";
   Axis hold(v0 = 0, s0 = 0.005, F_load = 300) "position step of 5 mm held against a load force";
+  Axis filtered(velocityFeedforward = 1, F_load = 200, controller(useLowPass = true, useNotch = true, useCurrentLoop = true))
+    "ramp, full velocity feedforward, current setpoint low-pass and notch, current loop";
+  Axis filteredWithoutFeedforward(velocityFeedforward = 0, F_load = 200, controller(useLowPass = true, useNotch = true,
+    useCurrentLoop = true)) "ramp, no velocity feedforward, filters and current loop";
   annotation(experiment(StartTime = 0, StopTime = 1, Interval = 1e-3, Tolerance = 1e-8));
 end CascadeSteadyState;
