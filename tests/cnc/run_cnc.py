@@ -67,6 +67,13 @@ def circle_following(tmp):
     error_low, error_high = steady(rows, "contourError")
     if not (abs(error_low - (R - expected)) < 1e-8 and abs(error_high - (R - expected)) < 1e-8):
         sys.exit(f"contour error in [{error_low!r}, {error_high!r}], reference R - r = {R - expected!r}")
+    # The statistics sample every 1 ms; the CSV has every second sample.
+    sampled = [r["contourError"] for r in rows]
+    rms = math.sqrt(sum(e * e for e in sampled) / len(sampled))
+    if not (max(sampled) - 1e-12 <= rows[-1]["cnc.maxContourError"] <= max(sampled) + 1e-7):
+        sys.exit(f"largest contour error {rows[-1]['cnc.maxContourError']!r}, of the output points {max(sampled)!r}")
+    if not abs(rows[-1]["cnc.rmsContourError"] - rms) < 0.01 * rms:
+        sys.exit(f"RMS contour error {rows[-1]['cnc.rmsContourError']!r}, of the output points {rms!r}")
     print(f"P only: radius reduction {(r - 0.5 * (radius_low + radius_high)) * 1e6:.4f} um, closed form {(r - expected) * 1e6:.4f} um")
 
     run, result = simulate(tmp, "CircleFollowing", "-p", "velocityFeedforward=1")
