@@ -123,17 +123,37 @@ class ShiftInvertPencil {
 };
 
 // Keeps an eigenvalue as a mode: finite, not at zero (rigid or integrating), one of each pair.
+// "Zero" is relative to the largest entry of A: the eigensolvers' rounding there is about
+// 1e-16 of it times the conditioning, so 1e-13 keeps a 1 Hz mode of a stiff machine (A ~ 1e11).
 void addMode(std::complex<double> lambda, double scale, std::vector<Mode>& result) {
   const double magnitude = std::abs(lambda);
-  if (!std::isfinite(magnitude) || magnitude <= 1e-9 * scale || lambda.imag() < 0) return;
+  if (!std::isfinite(magnitude) || magnitude <= 1e-13 * scale || lambda.imag() < 0) return;
   result.push_back({magnitude / (2 * kPi), -lambda.real() / magnitude});
 }
 
+// Scales the rows and columns of the pencil (A, E) by powers of two until every row and column of
+// |A| + |E| has its largest entry near 1 (the scaling step of LAPACK's xGGBAL): the eigenvalues
+// stay, and QZ no longer loses the slow modes of a machine whose stiffness entries are 1e10 times
+// its kinematic ones.
+void equilibrate(Eigen::MatrixXd& A, Eigen::MatrixXd& E) {
+  const auto powerOfTwoNear = [](double value) { return value > 0 ? std::exp2(-std::round(std::log2(value))) : 1.0; };
+  for (int sweep = 0; sweep < 8; ++sweep) {
+    const Eigen::VectorXd rowScale = (A.cwiseAbs() + E.cwiseAbs()).rowwise().maxCoeff().unaryExpr(powerOfTwoNear);
+    A = rowScale.asDiagonal() * A;
+    E = rowScale.asDiagonal() * E;
+    const Eigen::RowVectorXd columnScale = (A.cwiseAbs() + E.cwiseAbs()).colwise().maxCoeff().unaryExpr(powerOfTwoNear);
+    A = A * columnScale.asDiagonal();
+    E = E * columnScale.asDiagonal();
+    if (rowScale.isOnes() && columnScale.isOnes()) break;
+  }
+}
+
 std::vector<Mode> denseModes(const LinearSystem& system) {
-  const Eigen::MatrixXd A(system.A), E(system.E);
+  Eigen::MatrixXd A(system.A), E(system.E);
+  equilibrate(A, E);
   Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> solver(A, E, false);
   std::vector<Mode> result;
-  const double scale = std::max(1.0, system.A.coeffs().cwiseAbs().maxCoeff());
+  const double scale = std::max(1.0, A.cwiseAbs().maxCoeff());
   for (Eigen::Index k = 0; k < solver.alphas().size(); ++k) {
     const std::complex<double> alpha = solver.alphas()[k];
     const double beta = solver.betas()[k];

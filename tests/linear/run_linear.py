@@ -63,6 +63,12 @@ def modes(tmp):
                 if damper:
                     check(f"{n} masses: damping ratio of mode {j + 1}", zeta, damper / K * w / 2, 5e-6)  # printed to 6 digits
         report.append(f"{n} masses: {rows[0][0]:.6f} .. {rows[-1][0]:.6f} Hz")
+    # The same chain with k and m both scaled by 1e9 has the same modes; its matrix entries are
+    # 1e9 times larger, and no mode may be taken for a zero eigenvalue.
+    out = run("modes", chain(tmp, 200), "-m", "Chain", "-n", "10", "-p", f"k={K * 1e9}", "-p", "m=5e8")
+    rows = [float(a) for a, _ in re.findall(r"^\s+\d+\s+(\S+)\s+(\S+)\s*$", out, re.M)]
+    if len(rows) != 10 or any(abs(f - reference) > 1e-6 for f, reference in zip(rows, chain_frequencies(200, 10))):
+        sys.exit(f"stiff chain (k, m scaled by 1e9): modes {rows}, the closed form gives {chain_frequencies(200, 10)}")
     return "modes: " + "; ".join(report)
 
 
