@@ -29,23 +29,27 @@ const CncProgram& programOf(void* handle, const char* function) {
 
 }  // namespace
 
-extern "C" void* vmt_cnc_program_create(const char* file, double originX_m, double originY_m, double originZ_m,
-                                        double velocityX_mps, double velocityY_mps, double velocityZ_mps,
-                                        double accelerationX_mps2, double accelerationY_mps2, double accelerationZ_mps2,
-                                        double jerkX_mps3, double jerkY_mps3, double jerkZ_mps3, double contourTolerance_m,
-                                        double feedOverride, double toolChangeTime_s) {
+extern "C" void* vmt_cnc_program_create(const char* file, double originX, double originY, double originZ, double originA,
+                                        double originB, double originC, double velocityX, double velocityY, double velocityZ,
+                                        double velocityA, double velocityB, double velocityC, double accelerationX,
+                                        double accelerationY, double accelerationZ, double accelerationA, double accelerationB,
+                                        double accelerationC, double jerkX, double jerkY, double jerkZ, double jerkA, double jerkB,
+                                        double jerkC, double contourTolerance_m, double feedOverride, double toolChangeTime_s) {
   constexpr const char* kFunction = "vmt_cnc_program_create";
   if (file == nullptr || *file == '\0') fail(kFunction, "no G-code file given");
+  using vmt::cnc::AxisVector;
   vmt::cnc::PlannerSettings settings;
-  settings.limits.velocity_mps = {velocityX_mps, velocityY_mps, velocityZ_mps};
-  settings.limits.acceleration_mps2 = {accelerationX_mps2, accelerationY_mps2, accelerationZ_mps2};
-  settings.limits.jerk_mps3 = {jerkX_mps3, jerkY_mps3, jerkZ_mps3};
+  settings.limits.velocity = (AxisVector() << velocityX, velocityY, velocityZ, velocityA, velocityB, velocityC).finished();
+  settings.limits.acceleration =
+      (AxisVector() << accelerationX, accelerationY, accelerationZ, accelerationA, accelerationB, accelerationC).finished();
+  settings.limits.jerk = (AxisVector() << jerkX, jerkY, jerkZ, jerkA, jerkB, jerkC).finished();
+  const AxisVector origin = (AxisVector() << originX, originY, originZ, originA, originB, originC).finished();
   settings.contourTolerance_m = contourTolerance_m;
   settings.feedOverride = feedOverride;
   settings.toolChangeTime_s = toolChangeTime_s;
   std::string error;
   try {
-    return new CncProgram{vmt::cnc::NcProgram::fromFile(file, settings, {originX_m, originY_m, originZ_m}), std::nan(""), {}};
+    return new CncProgram{vmt::cnc::NcProgram::fromFile(file, settings, origin), std::nan(""), {}};
   } catch (const vmt::cnc::ProgramError& e) {
     error = e.what();
   }
@@ -57,7 +61,7 @@ extern "C" void vmt_cnc_program_destroy(void* handle) { delete static_cast<CncPr
 extern "C" double vmt_cnc_setpoint(void* handle, int axis, int order, double time_s) {
   constexpr const char* kFunction = "vmt_cnc_setpoint";
   const CncProgram& program = programOf(handle, kFunction);
-  if (axis < 1 || axis > 3) fail(kFunction, "axis " + std::to_string(axis) + " is not 1 (X), 2 (Y) or 3 (Z)");
+  if (axis < 1 || axis > vmt::cnc::kAxisCount) fail(kFunction, "axis " + std::to_string(axis) + " is not 1..6 (X, Y, Z, A, B, C)");
   if (!std::isfinite(time_s)) fail(kFunction, "time is not finite");
   if (time_s != program.cachedTime_s) {
     program.cached = program.program.setpoint(time_s);
@@ -65,10 +69,10 @@ extern "C" double vmt_cnc_setpoint(void* handle, int axis, int order, double tim
   }
   const vmt::cnc::AxisSetpoint& setpoint = program.cached;
   switch (order) {
-    case 0: return setpoint.position_m[axis - 1];
-    case 1: return setpoint.velocity_mps[axis - 1];
-    case 2: return setpoint.acceleration_mps2[axis - 1];
-    case 3: return setpoint.jerk_mps3[axis - 1];
+    case 0: return setpoint.position[axis - 1];
+    case 1: return setpoint.velocity[axis - 1];
+    case 2: return setpoint.acceleration[axis - 1];
+    case 3: return setpoint.jerk[axis - 1];
     default: fail(kFunction, "order " + std::to_string(order) + " is not 0 (position) .. 3 (jerk)");
   }
 }

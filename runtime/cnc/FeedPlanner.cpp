@@ -17,16 +17,16 @@ constexpr double kArcShare = 1.0 / 3.0;
 
 double sinc(double x) { return std::abs(x) < 1e-8 ? 1.0 - x * x / 6.0 : std::sin(x) / x; }
 
-void requirePositive(const Eigen::Vector3d& values, const char* what) {
-  for (int axis = 0; axis < 3; ++axis)
+void requirePositive(const AxisVector& values, const char* what) {
+  for (int axis = 0; axis < kAxisCount; ++axis)
     if (!(values[axis] > 0) || !std::isfinite(values[axis]))
-      throw std::invalid_argument(std::string(what) + " of axis " + "XYZ"[axis] + " must be positive and finite");
+      throw std::invalid_argument(std::string(what) + " of axis " + kAxisNames[axis] + " must be positive and finite");
 }
 
 void validate(const PlannerSettings& settings) {
-  requirePositive(settings.limits.velocity_mps, "velocity limit");
-  requirePositive(settings.limits.acceleration_mps2, "acceleration limit");
-  requirePositive(settings.limits.jerk_mps3, "jerk limit");
+  requirePositive(settings.limits.velocity, "velocity limit");
+  requirePositive(settings.limits.acceleration, "acceleration limit");
+  requirePositive(settings.limits.jerk, "jerk limit");
   if (!(settings.contourTolerance_m > 0)) throw std::invalid_argument("contour tolerance must be positive");
   if (!(settings.feedOverride > 0)) throw std::invalid_argument("feed override must be positive");
   if (!(settings.toolChangeTime_s >= 0)) throw std::invalid_argument("tool change time must not be negative");
@@ -34,19 +34,19 @@ void validate(const PlannerSettings& settings) {
 
 /// The segment's speed limit before the arc tolerance rule (which needs the filter times).
 double kinematicSpeedLimit(const PathSegment& segment, const AxisLimits& limits, double feedOverride) {
-  double speed = segment.rapid ? kInfinity : segment.feed_mps * feedOverride;
-  for (int axis = 0; axis < 3; ++axis) {
+  double speed = segment.rapid ? kInfinity : segment.feed * feedOverride;
+  for (int axis = 0; axis < kAxisCount; ++axis) {
     const double component = segment.maxTangentComponent(axis);
-    if (component > 1e-12) speed = std::min(speed, limits.velocity_mps[axis] / component);
+    if (component > 1e-12) speed = std::min(speed, limits.velocity[axis] / component);
   }
   if (segment.kind == SegmentKind::Arc) {
     // In-plane speed w = F R sweep / L; centripetal w^2/R and its rate w^3/R^2 take a third each.
-    const double inPlane = segment.radius_m * segment.sweep_rad / segment.length_m;
+    const double inPlane = segment.radius_m * segment.sweep_rad / segment.length;
     double acceleration = kInfinity, jerk = kInfinity;
     for (int axis = 0; axis < 3; ++axis)
       if (std::abs(segment.planeNormal[axis]) < 0.5) {
-        acceleration = std::min(acceleration, limits.acceleration_mps2[axis]);
-        jerk = std::min(jerk, limits.jerk_mps3[axis]);
+        acceleration = std::min(acceleration, limits.acceleration[axis]);
+        jerk = std::min(jerk, limits.jerk[axis]);
       }
     const double R = segment.radius_m;
     speed = std::min(speed, std::sqrt(kArcShare * acceleration * R) / inPlane);
@@ -57,7 +57,7 @@ double kinematicSpeedLimit(const PathSegment& segment, const AxisLimits& limits,
 
 /// The largest speed jump of an axis that the filters turn into at most its acceleration and jerk.
 double jumpLimit(const AxisLimits& limits, int axis, double T1, double T2) {
-  return std::min(limits.acceleration_mps2[axis] * T1, limits.jerk_mps3[axis] * T1 * T2);
+  return std::min(limits.acceleration[axis] * T1, limits.jerk[axis] * T1 * T2);
 }
 
 /// The largest speed of an arc whose filtered radius shrinks by at most `tolerance`.
@@ -70,7 +70,7 @@ double arcToleranceSpeed(const PathSegment& arc, double tolerance_m, double T1, 
     const double middle = 0.5 * (low + high);
     (R * (1 - circleShrinkFactor(middle, T1, T2)) <= tolerance_m ? low : high) = middle;
   }
-  const double inPlane = R * arc.sweep_rad / arc.length_m;
+  const double inPlane = R * arc.sweep_rad / arc.length;
   return low * R / inPlane;
 }
 
@@ -79,8 +79,8 @@ double arcToleranceSpeed(const PathSegment& arc, double tolerance_m, double T1, 
 double arcJerkSpeed(const PathSegment& arc, const AxisLimits& limits, double T1) {
   double jerk = kInfinity;
   for (int axis = 0; axis < 3; ++axis)
-    if (std::abs(arc.planeNormal[axis]) < 0.5) jerk = std::min(jerk, limits.jerk_mps3[axis]);
-  const double inPlane = arc.radius_m * arc.sweep_rad / arc.length_m;
+    if (std::abs(arc.planeNormal[axis]) < 0.5) jerk = std::min(jerk, limits.jerk[axis]);
+  const double inPlane = arc.radius_m * arc.sweep_rad / arc.length;
   return std::sqrt(kArcShare * jerk * T1 * arc.radius_m) / inPlane;
 }
 
@@ -97,15 +97,15 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
   const AxisLimits& limits = settings.limits;
   const size_t count = path.size();
   MotionPlan plan;
-  plan.startPoint_m = path.front().start_m;
+  plan.startAxes = path.front().axesAt(0);
   // Every speed jump Dv_i gives acceleration Dv_i / T1 and jerk Dv_i / (T1 T2) (T1 >= T2): the
   // shortest filters that keep the largest jump (from or to rest) within the limits.
   double velocityPerAcceleration = 0, velocityPerJerk = 0;
   for (size_t j = 0; j < count; ++j)
-    for (int axis = 0; axis < 3; ++axis) {
+    for (int axis = 0; axis < kAxisCount; ++axis) {
       const double jump = speedLimit[j] * path[j].maxTangentComponent(axis);
-      velocityPerAcceleration = std::max(velocityPerAcceleration, jump / limits.acceleration_mps2[axis]);
-      velocityPerJerk = std::max(velocityPerJerk, jump / limits.jerk_mps3[axis]);
+      velocityPerAcceleration = std::max(velocityPerAcceleration, jump / limits.acceleration[axis]);
+      velocityPerJerk = std::max(velocityPerJerk, jump / limits.jerk[axis]);
     }
   double T1 = velocityPerAcceleration, T2 = velocityPerJerk / velocityPerAcceleration;
   if (T2 > T1) T1 = T2 = std::sqrt(velocityPerJerk);
@@ -118,21 +118,24 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
       speedLimit[j] = std::min({speedLimit[j], arcToleranceSpeed(path[j], settings.contourTolerance_m, T1, T2),
                                 arcJerkSpeed(path[j], limits, T1)});
 
-  // Junction k lies before segment k (k = count: the end). Stops: start, end, tool changes, dwells.
+  // Junction k lies before segment k (k = count: the end). Stops: start, end, tool changes, dwells,
+  // and both ends of rotary-only blocks (their path parameter is an angle, not a length).
   std::vector<bool> stop(count + 1, false);
   stop[0] = stop[count] = true;
-  for (size_t k = 1; k < count; ++k) stop[k] = path[k].tool != path[k - 1].tool || path[k].dwellBefore_s > 0;
+  for (size_t k = 1; k < count; ++k)
+    stop[k] = path[k].tool != path[k - 1].tool || path[k].dwellBefore_s > 0 || path[k].rotaryOnly() || path[k - 1].rotaryOnly();
   std::vector<double> corner(count + 1, 0.0);
   for (size_t k = 1; k < count; ++k) {
     if (stop[k]) continue;
     const PathSegment& before = path[k - 1];
     const PathSegment& after = path[k];
-    const Eigen::Vector3d change = after.tangentAt(0) - before.tangentAt(before.length_m);
+    const AxisVector change = after.axesTangentAt(0) - before.axesTangentAt(before.length);
     double speed = std::min(speedLimit[k - 1], speedLimit[k]);
     if (change.norm() > 1e-9) {
-      speed = std::min(speed, settings.contourTolerance_m / (m * change.norm()));
+      // The tolerance bounds the tool point's rounding; every axis's jump its limits.
+      if (change.head<3>().norm() > 1e-9) speed = std::min(speed, settings.contourTolerance_m / (m * change.head<3>().norm()));
       const bool nextToArc = before.kind == SegmentKind::Arc || after.kind == SegmentKind::Arc;
-      for (int axis = 0; axis < 3; ++axis)
+      for (int axis = 0; axis < kAxisCount; ++axis)
         if (std::abs(change[axis]) > 1e-12)
           speed = std::min(speed, (nextToArc ? kArcShare : 1.0) * jumpLimit(limits, axis, T1, T2) / std::abs(change[axis]));
     }
@@ -147,7 +150,7 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
   std::vector<double> stepLimit(count, kInfinity);
   for (size_t j = 0; j < count; ++j)
     if (path[j].kind == SegmentKind::Arc)
-      for (int axis = 0; axis < 3; ++axis)
+      for (int axis = 0; axis < kAxisCount; ++axis)
         if (path[j].maxTangentComponent(axis) > 1e-12)
           stepLimit[j] = std::min(stepLimit[j], kArcShare * jumpLimit(limits, axis, T1, T2) / path[j].maxTangentComponent(axis));
   const auto steps = [&](size_t j, double from, double to) {
@@ -169,7 +172,7 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
     if (sweep > 4 * count + 10) throw std::logic_error("internal error: feed planning did not settle (FeedPlanner.cpp)");
     changed = false;
     for (size_t j = 0; j < count; ++j) {
-      const double L = path[j].length_m;
+      const double L = path[j].length;
       const double entry = stop[j] ? 0.0 : corner[j];
       const double exit = stop[j + 1] ? 0.0 : corner[j + 1];
       const auto lengthNeeded = [&](double v) { return tau * v + staircaseLength(j, entry, v) + staircaseLength(j, exit, v); };
@@ -195,14 +198,14 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
   }
 
   double time = 0;
-  const auto addPhase = [&](int segment, double startArc, double speed, double duration) {
+  const auto addPhase = [&](int segment, double startParameter, double speed, double duration) {
     RawPhase phase;
     phase.start_s = time;
     phase.duration_s = duration;
     phase.segment = segment;
-    phase.startArc_m = startArc;
-    phase.speed_mps = speed;
-    phase.restPoint_m = segment < 0 ? path[0].start_m : path[segment].pointAt(startArc);
+    phase.startParameter = startParameter;
+    phase.speed = speed;
+    phase.restAxes = segment < 0 ? path[0].axesAt(0) : path[segment].axesAt(startParameter);
     plan.phases.push_back(phase);
     time += duration;
   };
@@ -211,19 +214,19 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
     const int index = static_cast<int>(j);
     if (j == 0 && segment.dwellBefore_s > 0) {
       addPhase(-1, 0, 0, segment.dwellBefore_s);
-      plan.phases.back().restPoint_m = segment.start_m;
+      plan.phases.back().restAxes = segment.axesAt(0);
     }
     if (stop[j] && j > 0) {
       // The filtered motion comes to rest tau after the raw motion; then the dwell, the tool change.
       const bool toolChange = segment.tool != path[j - 1].tool;
       addPhase(-1, 0, 0, tau + segment.dwellBefore_s + (toolChange ? settings.toolChangeTime_s : 0.0));
-      plan.phases.back().restPoint_m = segment.start_m;
+      plan.phases.back().restAxes = segment.axesAt(0);
       if (toolChange) plan.commands.push_back({time - settings.toolChangeTime_s, path[j - 1].spindleSpeed_rpm, segment.tool});
     }
     if (plan.commands.empty() || plan.commands.back().spindleSpeed_rpm != segment.spindleSpeed_rpm ||
         plan.commands.back().tool != segment.tool)
       plan.commands.push_back({time, segment.spindleSpeed_rpm, segment.tool});
-    const double L = segment.length_m;
+    const double L = segment.length;
     const double speed = cruise[j];
     const double entry = stop[j] ? 0.0 : corner[j];
     const double exit = stop[j + 1] ? 0.0 : corner[j + 1];
@@ -246,10 +249,10 @@ MotionPlan planWithCaps(const std::vector<PathSegment>& path, const PlannerSetti
     }
   }
   addPhase(-1, 0, 0, kInfinity);
-  plan.phases.back().restPoint_m = path.back().end_m;
+  plan.phases.back().restAxes = path.back().axesAt(path.back().length);
   plan.duration_s = plan.phases.back().start_s + tau + path.back().dwellAfter_s;
-  plan.cornerSpeeds_mps = corner;
-  plan.segmentSpeeds_mps = cruise;
+  plan.cornerSpeeds = corner;
+  plan.segmentSpeeds = cruise;
   return plan;
 }
 
@@ -264,7 +267,7 @@ MotionPlan planFeed(const std::vector<PathSegment>& path, const PlannerSettings&
   // shorter, and a plan capped at the previous speeds stays within every limit.
   MotionPlan plan = planWithCaps(path, settings, caps);
   for (int refinement = 0; refinement < 3; ++refinement) {
-    MotionPlan faster = planWithCaps(path, settings, plan.segmentSpeeds_mps);
+    MotionPlan faster = planWithCaps(path, settings, plan.segmentSpeeds);
     if (faster.duration_s >= plan.duration_s * (1 - 1e-9)) break;
     plan = std::move(faster);
   }

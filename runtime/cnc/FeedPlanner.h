@@ -19,6 +19,8 @@
 //   R (1 - sinc(w T1 / 2R) sinc(w T2 / 2R)) <= tol.
 // A rest-to-rest straight move at feed F then follows exactly the 7-segment jerk-limited S-curve
 // (T = L/F + F/A + A/J, or L/F + 2 sqrt(F/J) when F J < A^2), and blocks in line run through at feed.
+// Rotary axes move with the block's path parameter; blocks that move rotary axes only (their feed
+// in angle per time) start and end at rest.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,10 +30,11 @@
 
 namespace vmt::cnc {
 
+/// Per axis X, Y, Z in m/s, m/s2, m/s3 and A, B, C in rad/s, rad/s2, rad/s3.
 struct AxisLimits {
-  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Constant(1.0);
-  Eigen::Vector3d acceleration_mps2 = Eigen::Vector3d::Constant(10.0);
-  Eigen::Vector3d jerk_mps3 = Eigen::Vector3d::Constant(100.0);
+  AxisVector velocity = (AxisVector() << 1, 1, 1, 10, 10, 10).finished();
+  AxisVector acceleration = (AxisVector() << 10, 10, 10, 50, 50, 50).finished();
+  AxisVector jerk = (AxisVector() << 100, 100, 100, 1000, 1000, 1000).finished();
 };
 
 struct PlannerSettings {
@@ -45,10 +48,10 @@ struct PlannerSettings {
 struct RawPhase {
   double start_s = 0;
   double duration_s = 0;
-  int segment = -1;          ///< index into the path; -1: at rest at `restPoint_m`
-  double startArc_m = 0;     ///< arc length along the segment where the phase starts
-  double speed_mps = 0;
-  Eigen::Vector3d restPoint_m = Eigen::Vector3d::Zero();
+  int segment = -1;          ///< index into the path; -1: at rest at `restAxes`
+  double startParameter = 0; ///< path parameter (PathSegment::length) where the phase starts
+  double speed = 0;          ///< of the path parameter: m/s, or rad/s for rotary-only blocks
+  AxisVector restAxes = AxisVector::Zero();
 };
 
 /// What the program commands besides the motion, from `time_s` on (filtered time).
@@ -62,11 +65,11 @@ struct MotionPlan {
   double accelerationFilter_s = 0;  ///< T1
   double jerkFilter_s = 0;          ///< T2
   std::vector<RawPhase> phases;     ///< consecutive, from t = 0
-  std::vector<double> cornerSpeeds_mps;  ///< per junction k (before segment k; last: the end); 0 at stops
-  std::vector<double> segmentSpeeds_mps;  ///< cruise speed per segment
+  std::vector<double> cornerSpeeds;   ///< per junction k (before segment k; last: the end); 0 at stops
+  std::vector<double> segmentSpeeds;  ///< cruise speed per segment (of its path parameter)
   std::vector<CommandChange> commands;
   double duration_s = 0;            ///< until the filtered motion is at rest at the end (and a final dwell is over)
-  Eigen::Vector3d startPoint_m = Eigen::Vector3d::Zero();
+  AxisVector startAxes = AxisVector::Zero();
 };
 
 /// Plans the raw phases of a path. The path must not be empty.

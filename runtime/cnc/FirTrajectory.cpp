@@ -11,28 +11,31 @@ FirTrajectory::FirTrajectory(std::vector<PathSegment> path, MotionPlan plan) : p
   for (const RawPhase& phase : plan_.phases) {
     PhaseMotion motion;
     if (phase.segment < 0) {
-      motion.offset = phase.restPoint_m - plan_.startPoint_m;
+      motion.offset = phase.restAxes - plan_.startAxes;
     } else {
       const PathSegment& segment = path_[phase.segment];
       if (segment.kind == SegmentKind::Line) {
-        motion.offset = segment.pointAt(phase.startArc_m) - plan_.startPoint_m;
-        motion.velocity = segment.direction * phase.speed_mps;
+        motion.offset = segment.axesAt(phase.startParameter) - plan_.startAxes;
+        motion.velocity = segment.axesTangentAt(0) * phase.speed;
       } else {
-        const double perMetre = 1.0 / segment.length_m;
-        motion.offset = segment.centre_m + segment.planeNormal * (segment.rise_m * phase.startArc_m * perMetre) - plan_.startPoint_m;
-        motion.velocity = segment.planeNormal * (segment.rise_m * phase.speed_mps * perMetre);
+        // Arcs move no rotary axis (the reader refuses A, B, C words with G2/G3).
+        const double perMetre = 1.0 / segment.length;
+        motion.offset.head<3>() = segment.centre_m + segment.planeNormal * (segment.rise_m * phase.startParameter * perMetre);
+        motion.offset.tail<3>() = segment.rotaryStart_rad;
+        motion.offset -= plan_.startAxes;
+        motion.velocity.head<3>() = segment.planeNormal * (segment.rise_m * phase.speed * perMetre);
         motion.radius = segment.radius_m;
-        motion.phase0 = segment.sweep_rad * phase.startArc_m * perMetre;
-        motion.angularSpeed = segment.sweep_rad * phase.speed_mps * perMetre;
-        motion.radial1 = segment.radial1;
-        motion.radial2 = segment.radial2;
+        motion.phase0 = segment.sweep_rad * phase.startParameter * perMetre;
+        motion.angularSpeed = segment.sweep_rad * phase.speed * perMetre;
+        motion.radial1.head<3>() = segment.radial1;
+        motion.radial2.head<3>() = segment.radial2;
       }
     }
     motions_.push_back(motion);
     phaseStarts_s_.push_back(phase.start_s);
   }
   // Accumulate P1 and P2 at the phase starts.
-  Integrals integrals{Vector3l::Zero(), Vector3l::Zero()};
+  Integrals integrals{AxisVectorL::Zero(), AxisVectorL::Zero()};
   for (size_t k = 0; k < plan_.phases.size(); ++k) {
     integrals_.push_back(integrals);
     const double duration = plan_.phases[k].duration_s;
@@ -45,8 +48,8 @@ FirTrajectory::FirTrajectory(std::vector<PathSegment> path, MotionPlan plan) : p
 
 FirTrajectory::PhaseValue FirTrajectory::phaseValue(size_t k, double s) const {
   const PhaseMotion& motion = motions_[k];
-  const Eigen::Vector3d& a = motion.offset;
-  const Eigen::Vector3d& b = motion.velocity;
+  const AxisVector& a = motion.offset;
+  const AxisVector& b = motion.velocity;
   PhaseValue value{a + b * s, b, a * s + b * (s * s / 2), a * (s * s / 2) + b * (s * s * s / 6)};
   if (motion.radius > 0) {
     const double R = motion.radius, w = motion.angularSpeed, phi0 = motion.phase0, phi = phi0 + w * s;
@@ -60,7 +63,7 @@ FirTrajectory::PhaseValue FirTrajectory::phaseValue(size_t k, double s) const {
 }
 
 FirTrajectory::RawState FirTrajectory::raw(double time_s) const {
-  if (time_s <= 0) return {Vector3l::Zero(), Vector3l::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  if (time_s <= 0) return {AxisVectorL::Zero(), AxisVectorL::Zero(), AxisVector::Zero(), AxisVector::Zero()};
   const size_t k = std::upper_bound(phaseStarts_s_.begin(), phaseStarts_s_.end(), time_s) - phaseStarts_s_.begin() - 1;
   const double s = time_s - phaseStarts_s_[k];
   const PhaseValue value = phaseValue(k, s);
@@ -70,7 +73,7 @@ FirTrajectory::RawState FirTrajectory::raw(double time_s) const {
           value.velocity};
 }
 
-Eigen::Vector3d FirTrajectory::rawPosition(double time_s) const { return plan_.startPoint_m + raw(time_s).position; }
+AxisVector FirTrajectory::rawPosition(double time_s) const { return plan_.startAxes + raw(time_s).position; }
 
 double FirTrajectory::distanceToPath(const Eigen::Vector3d& point, double fromTime_s, double toTime_s) const {
   const auto phaseAt = [&](double time) {
@@ -97,10 +100,10 @@ AxisSetpoint FirTrajectory::at(double time_s) const {
   const long double scale = 1.0L / (static_cast<long double>(T1) * T2);
   const double scaleDouble = static_cast<double>(scale);
   AxisSetpoint setpoint;
-  setpoint.position_m = plan_.startPoint_m + ((now.second - lag1.second - lag2.second + lag12.second) * scale).cast<double>();
-  setpoint.velocity_mps = ((now.first - lag1.first - lag2.first + lag12.first) * scale).cast<double>();
-  setpoint.acceleration_mps2 = (now.position - lag1.position - lag2.position + lag12.position) * scaleDouble;
-  setpoint.jerk_mps3 = (now.velocity - lag1.velocity - lag2.velocity + lag12.velocity) * scaleDouble;
+  setpoint.position = plan_.startAxes + ((now.second - lag1.second - lag2.second + lag12.second) * scale).cast<double>();
+  setpoint.velocity = ((now.first - lag1.first - lag2.first + lag12.first) * scale).cast<double>();
+  setpoint.acceleration = (now.position - lag1.position - lag2.position + lag12.position) * scaleDouble;
+  setpoint.jerk = (now.velocity - lag1.velocity - lag2.velocity + lag12.velocity) * scaleDouble;
   return setpoint;
 }
 

@@ -19,11 +19,12 @@
 
 namespace vmt::cnc {
 
+/// Setpoints of the six axes: X, Y, Z in m, m/s, m/s2, m/s3; A, B, C in rad, rad/s, rad/s2, rad/s3.
 struct AxisSetpoint {
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d acceleration_mps2 = Eigen::Vector3d::Zero();
-  Eigen::Vector3d jerk_mps3 = Eigen::Vector3d::Zero();
+  AxisVector position = AxisVector::Zero();
+  AxisVector velocity = AxisVector::Zero();
+  AxisVector acceleration = AxisVector::Zero();
+  AxisVector jerk = AxisVector::Zero();
 };
 
 class FirTrajectory {
@@ -32,8 +33,8 @@ class FirTrajectory {
 
   /// Setpoints at time t (s); before 0 and after the end the machine rests at the path's ends.
   AxisSetpoint at(double time_s) const;
-  /// Raw (unfiltered) position at time t.
-  Eigen::Vector3d rawPosition(double time_s) const;
+  /// Raw (unfiltered) axis positions at time t.
+  AxisVector rawPosition(double time_s) const;
 
   /// Distance (m) from `point` to the programmed path, searched among the segments that the raw
   /// motion runs through in [fromTime, toTime] and their neighbours.
@@ -43,24 +44,24 @@ class FirTrajectory {
   const std::vector<PathSegment>& path() const { return path_; }
 
  private:
-  using Vector3l = Eigen::Matrix<long double, 3, 1>;
-  /// Raw position relative to the start point as a + b s + R (cos(phi0 + w s) e1 + sin(phi0 + w s) e2).
+  using AxisVectorL = Eigen::Matrix<long double, kAxisCount, 1>;
+  /// Raw axes relative to the start as a + b s + R (cos(phi0 + w s) e1 + sin(phi0 + w s) e2).
   struct PhaseMotion {
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    AxisVector offset = AxisVector::Zero();
+    AxisVector velocity = AxisVector::Zero();
     double radius = 0, phase0 = 0, angularSpeed = 0;
-    Eigen::Vector3d radial1 = Eigen::Vector3d::Zero(), radial2 = Eigen::Vector3d::Zero();
+    AxisVector radial1 = AxisVector::Zero(), radial2 = AxisVector::Zero();
   };
   struct Integrals {
-    Vector3l first, second;  ///< P1, P2 at the phase start
+    AxisVectorL first, second;  ///< P1, P2 at the phase start
   };
   struct RawState {
-    Vector3l first, second;
-    Eigen::Vector3d position, velocity;
+    AxisVectorL first, second;
+    AxisVector position, velocity;
   };
 
   struct PhaseValue {
-    Eigen::Vector3d position, velocity, first, second;  ///< q, dq/dt and their integrals over [0, s] of the phase
+    AxisVector position, velocity, first, second;  ///< q, dq/dt and their integrals over [0, s] of the phase
   };
 
   PhaseValue phaseValue(size_t phase, double s) const;

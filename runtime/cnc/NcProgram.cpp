@@ -27,18 +27,18 @@ FirTrajectory trajectoryOf(const machining::GCodeProgram& program, const std::st
 
 }  // namespace
 
-NcProgram NcProgram::fromFile(const std::string& path, const PlannerSettings& settings, const Eigen::Vector3d& origin_m) {
-  return NcProgram(trajectoryOf(machining::GCodeReader::readFile(path), path, settings), origin_m);
+NcProgram NcProgram::fromFile(const std::string& path, const PlannerSettings& settings, const AxisVector& origin) {
+  return NcProgram(trajectoryOf(machining::GCodeReader::readFile(path), path, settings), origin);
 }
 
 NcProgram NcProgram::fromText(const std::string& text, const std::string& fileName, const PlannerSettings& settings,
-                              const Eigen::Vector3d& origin_m) {
-  return NcProgram(trajectoryOf(machining::GCodeReader::read(text, fileName), fileName, settings), origin_m);
+                              const AxisVector& origin) {
+  return NcProgram(trajectoryOf(machining::GCodeReader::read(text, fileName), fileName, settings), origin);
 }
 
 AxisSetpoint NcProgram::setpoint(double time_s) const {
   AxisSetpoint setpoint = trajectory_.at(time_s);
-  setpoint.position_m += origin_m_;
+  setpoint.position += origin_;
   return setpoint;
 }
 
@@ -50,7 +50,7 @@ CommandChange NcProgram::commandAt(double time_s) const {
 }
 
 double NcProgram::contourError(const Eigen::Vector3d& machinePoint_m, double time_s, double lookBack_s) const {
-  return trajectory_.distanceToPath(machinePoint_m - origin_m_, time_s - lookBack_s, time_s);
+  return trajectory_.distanceToPath(machinePoint_m - origin_.head<3>(), time_s - lookBack_s, time_s);
 }
 
 }  // namespace vmt::cnc

@@ -9,6 +9,7 @@ namespace vmt::cnc {
 
 namespace {
 constexpr double kMetresPerMillimetre = 1e-3;
+constexpr double kRadiansPerDegree = M_PI / 180;
 
 double spindleSpeedOf(const machining::ToolpathMove& move) {
   switch (move.spindle) {
@@ -20,25 +21,39 @@ double spindleSpeedOf(const machining::ToolpathMove& move) {
 }
 }  // namespace
 
-Eigen::Vector3d PathSegment::pointAt(double s_m) const {
-  if (kind == SegmentKind::Line) return start_m + direction * s_m;
-  const double fraction = s_m / length_m;
+bool PathSegment::rotaryOnly() const { return start_m == end_m && kind == SegmentKind::Line; }
+
+Eigen::Vector3d PathSegment::pointAt(double s) const {
+  if (kind == SegmentKind::Line) return rotaryOnly() ? start_m : Eigen::Vector3d(start_m + direction * s);
+  const double fraction = s / length;
   const double phi = fraction * sweep_rad;
   return centre_m + radius_m * (std::cos(phi) * radial1 + std::sin(phi) * radial2) + planeNormal * (rise_m * fraction);
 }
 
-Eigen::Vector3d PathSegment::tangentAt(double s_m) const {
-  if (kind == SegmentKind::Line) return direction;
-  const double phi = s_m / length_m * sweep_rad;
-  const Eigen::Vector3d tangent =
-      radius_m * sweep_rad * (-std::sin(phi) * radial1 + std::cos(phi) * radial2) + planeNormal * rise_m;
-  return tangent.normalized();
+AxisVector PathSegment::axesAt(double s) const {
+  AxisVector axes;
+  axes << pointAt(s), rotaryStart_rad + (rotaryEnd_rad - rotaryStart_rad) * (s / length);
+  return axes;
+}
+
+AxisVector PathSegment::axesTangentAt(double s) const {
+  Eigen::Vector3d tool = Eigen::Vector3d::Zero();
+  if (kind == SegmentKind::Line) {
+    if (!rotaryOnly()) tool = direction;
+  } else {
+    const double phi = s / length * sweep_rad;
+    tool = (radius_m * sweep_rad * (-std::sin(phi) * radial1 + std::cos(phi) * radial2) + planeNormal * rise_m) / length;
+  }
+  AxisVector tangent;
+  tangent << tool, (rotaryEnd_rad - rotaryStart_rad) / length;
+  return tangent;
 }
 
 double PathSegment::maxTangentComponent(int axis) const {
-  if (kind == SegmentKind::Line) return std::abs(direction[axis]);
-  const double inPlane = radius_m * sweep_rad / length_m;
-  const double axial = std::abs(rise_m) / length_m;
+  if (axis >= 3) return std::abs(rotaryEnd_rad[axis - 3] - rotaryStart_rad[axis - 3]) / length;
+  if (kind == SegmentKind::Line) return rotaryOnly() ? 0.0 : std::abs(direction[axis]);
+  const double inPlane = radius_m * sweep_rad / length;
+  const double axial = std::abs(rise_m) / length;
   // An in-plane axis sees the whole turning in-plane speed; the normal axis only the rise.
   return std::abs(planeNormal[axis]) > 0.5 ? axial : inPlane;
 }
@@ -55,7 +70,8 @@ std::vector<PathSegment> pathOf(const machining::Toolpath& toolpath) {
     segment.rapid = move.kind == machining::MoveKind::Rapid;
     segment.start_m = move.start_mm * kMetresPerMillimetre;
     segment.end_m = move.end_mm * kMetresPerMillimetre;
-    segment.feed_mps = move.feed_mmps * kMetresPerMillimetre;
+    segment.rotaryStart_rad = move.startRotary_deg * kRadiansPerDegree;
+    segment.rotaryEnd_rad = move.endRotary_deg * kRadiansPerDegree;
     segment.spindleSpeed_rpm = spindleSpeedOf(move);
     segment.tool = move.tool;
     segment.line = move.line;
@@ -73,13 +89,21 @@ std::vector<PathSegment> pathOf(const machining::Toolpath& toolpath) {
       segment.radial2 = arc.sweep_rad >= 0 ? turned : Eigen::Vector3d(-turned);
       segment.sweep_rad = std::abs(arc.sweep_rad);
       segment.rise_m = arc.axialTravel_mm * kMetresPerMillimetre;
-      segment.length_m = std::hypot(segment.radius_m * segment.sweep_rad, segment.rise_m);
+      segment.length = std::hypot(segment.radius_m * segment.sweep_rad, segment.rise_m);
+      segment.feed = move.feed_mmps * kMetresPerMillimetre;
     } else {
       const Eigen::Vector3d chord = segment.end_m - segment.start_m;
-      segment.length_m = chord.norm();
-      if (segment.length_m > 0) segment.direction = chord / segment.length_m;
+      segment.length = chord.norm();
+      segment.feed = move.feed_mmps * kMetresPerMillimetre;
+      if (segment.length > 0) {
+        segment.direction = chord / segment.length;
+      } else {
+        // Rotary axes only: the parameter is their angle, the feed in degrees per second.
+        segment.length = (segment.rotaryEnd_rad - segment.rotaryStart_rad).norm();
+        segment.feed = move.feed_mmps * kRadiansPerDegree;
+      }
     }
-    if (segment.length_m > 1e-12) {
+    if (segment.length > 1e-12) {
       segment.dwellBefore_s = dwell;
       dwell = 0;
       path.push_back(segment);
@@ -91,7 +115,8 @@ std::vector<PathSegment> pathOf(const machining::Toolpath& toolpath) {
 
 double distanceToSegment(const PathSegment& segment, const Eigen::Vector3d& point) {
   if (segment.kind == SegmentKind::Line) {
-    const double s = std::clamp((point - segment.start_m).dot(segment.direction), 0.0, segment.length_m);
+    if (segment.rotaryOnly()) return (point - segment.start_m).norm();
+    const double s = std::clamp((point - segment.start_m).dot(segment.direction), 0.0, segment.length);
     return (point - segment.pointAt(s)).norm();
   }
   // A plane arc: the nearest point is at the polar angle of the point, clamped to the sweep; a
@@ -100,14 +125,14 @@ double distanceToSegment(const PathSegment& segment, const Eigen::Vector3d& poin
   double phi = std::atan2(relative.dot(segment.radial2), relative.dot(segment.radial1));
   if (phi < 0) phi += 2 * M_PI;
   if (phi > segment.sweep_rad) phi = (phi - segment.sweep_rad < 2 * M_PI - phi) ? segment.sweep_rad : 0.0;
-  double s = phi / segment.sweep_rad * segment.length_m;
+  double s = phi / segment.sweep_rad * segment.length;
   for (int iteration = 0; iteration < 20 && segment.rise_m != 0; ++iteration) {
-    const double h = 1e-7 * segment.length_m;
-    auto squared = [&](double at) { return (point - segment.pointAt(std::clamp(at, 0.0, segment.length_m))).squaredNorm(); };
+    const double h = 1e-7 * segment.length;
+    auto squared = [&](double at) { return (point - segment.pointAt(std::clamp(at, 0.0, segment.length))).squaredNorm(); };
     const double slope = (squared(s + h) - squared(s - h)) / (2 * h);
     const double curvature = (squared(s + h) - 2 * squared(s) + squared(s - h)) / (h * h);
     if (curvature <= 0) break;
-    s = std::clamp(s - slope / curvature, 0.0, segment.length_m);
+    s = std::clamp(s - slope / curvature, 0.0, segment.length);
   }
   return std::min({(point - segment.pointAt(s)).norm(), (point - segment.start_m).norm(), (point - segment.end_m).norm()});
 }

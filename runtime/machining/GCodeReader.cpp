@@ -100,6 +100,7 @@ struct Block {
   bool toolChange = false;
   bool programEnd = false;
   std::array<std::optional<double>, 3> axes;     // X Y Z
+  std::array<std::optional<double>, 3> rotary;   // A B C, degrees
   std::array<std::optional<double>, 3> offsets;  // I J K
   std::optional<double> radius;                  // R
   std::optional<double> feed;                    // F
@@ -189,6 +190,7 @@ class Interpreter {
         case 'M': ok = classifyM(word.value, block); break;
         case 'N': break;
         case 'X': case 'Y': case 'Z': ok = setOnce(block.axes[word.letter - 'X'], word.value, name); break;
+        case 'A': case 'B': case 'C': ok = setOnce(block.rotary[word.letter - 'A'], word.value, name); break;
         case 'I': case 'J': case 'K': ok = setOnce(block.offsets[word.letter - 'I'], word.value, name); break;
         case 'R': ok = setOnce(block.radius, word.value, name); break;
         case 'F':
@@ -248,10 +250,12 @@ class Interpreter {
   void dwell(const Block& block) {
     if (!block.dwell) return error("P word without G4 (dwell)");
     if (!block.dwellTime) return error("G4 needs the dwell time P (seconds)");
-    if (block.axes[0] || block.axes[1] || block.axes[2]) return error("G4 (dwell) cannot move axes in the same block");
+    if (block.axes[0] || block.axes[1] || block.axes[2] || block.rotary[0] || block.rotary[1] || block.rotary[2])
+      return error("G4 (dwell) cannot move axes in the same block");
     ToolpathMove dwellMove;
     dwellMove.kind = MoveKind::Dwell;
     dwellMove.start_mm = dwellMove.end_mm = position_;
+    dwellMove.startRotary_deg = dwellMove.endRotary_deg = rotary_deg_;
     dwellMove.dwell_s = *block.dwellTime;
     dwellMove.spindleSpeed_rpm = spindleSpeed_rpm_;
     dwellMove.spindle = spindle_;
@@ -262,10 +266,12 @@ class Interpreter {
   }
 
   void move(const Block& block, double scale) {
-    const bool hasAxes = block.axes[0] || block.axes[1] || block.axes[2];
+    const bool hasRotary = block.rotary[0] || block.rotary[1] || block.rotary[2];
+    const bool hasAxes = block.axes[0] || block.axes[1] || block.axes[2] || hasRotary;
     const bool hasArcWords = block.offsets[0] || block.offsets[1] || block.offsets[2] || block.radius;
     const bool arc = motion_ == 2 || motion_ == 3;
     if (hasArcWords && !arc) return error("I/J/K/R words need an arc motion (G2 or G3)");
+    if (hasRotary && arc) return error("rotary axis words (A, B, C) cannot move with an arc (G2 or G3)");
     if (!hasAxes && !(arc && hasArcWords)) return;
     if (motion_ < 0) return error("axis words without a motion mode (G0, G1, G2 or G3)");
     if (motion_ != 0 && feed_mmpm_ <= 0.0) return error("feed motion without a feed rate (F)");
@@ -275,6 +281,10 @@ class Interpreter {
     for (int axis = 0; axis < 3; ++axis)
       if (block.axes[axis])
         toolpathMove.end_mm[axis] = (incremental_ ? position_[axis] : 0.0) + *block.axes[axis] * scale;
+    // Rotary axes in degrees, not scaled by G20.
+    toolpathMove.startRotary_deg = toolpathMove.endRotary_deg = rotary_deg_;
+    for (int axis = 0; axis < 3; ++axis)
+      if (block.rotary[axis]) toolpathMove.endRotary_deg[axis] = (incremental_ ? rotary_deg_[axis] : 0.0) + *block.rotary[axis];
     toolpathMove.kind = motion_ == 0 ? MoveKind::Rapid : arc ? MoveKind::Arc : MoveKind::Linear;
     toolpathMove.feed_mmps = motion_ == 0 ? 0.0 : feed_mmpm_ / 60.0;
     toolpathMove.spindleSpeed_rpm = spindleSpeed_rpm_;
@@ -284,6 +294,7 @@ class Interpreter {
     if (arc && !arcGeometry(block, scale, toolpathMove)) return;
     program_.toolpath.moves.push_back(toolpathMove);
     position_ = toolpathMove.end_mm;
+    rotary_deg_ = toolpathMove.endRotary_deg;
   }
 
   // Centre and signed sweep of a G2/G3 move in the selected plane; axes (first, second) of the plane
@@ -359,6 +370,7 @@ class Interpreter {
   int pendingTool_ = 0;
   int tool_ = 0;
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rotary_deg_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace

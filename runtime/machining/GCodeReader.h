@@ -5,7 +5,8 @@
 // units, G90/G91 distance modes, G94 feed per minute, G54 (identity work offset), G40/G49/G80
 // (cancel modes that are already cancelled: accepted), F, S with M3/M4/M5, T with M6, M7/M8/M9
 // (coolant: no effect on the forces), N words, comments in parentheses or after ';', '%' lines,
-// M2/M30 (end: later lines are ignored), G4 P<seconds> (dwell, without axis words; a Dwell move). Everything else, and every malformed line, gives a
+// M2/M30 (end: later lines are ignored), G4 P<seconds> (dwell, without axis words; a Dwell move),
+// rotary axes A B C in degrees with G0/G1 (not with arcs; F in degrees/min when only they move). Everything else, and every malformed line, gives a
 // diagnostic `file:line: error: message` (clang style); reading goes on to report all of them.
 // Within a block: plane, units and distance mode first (so "G20 F10" is 10 inch/min), then F, S,
 // T, M6, M3/M4/M5, then the motion, then M2/M30.

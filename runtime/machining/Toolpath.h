@@ -17,9 +17,12 @@ struct ToolpathMove {
   MoveKind kind = MoveKind::Linear;
   Eigen::Vector3d start_mm = Eigen::Vector3d::Zero();
   Eigen::Vector3d end_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d startRotary_deg = Eigen::Vector3d::Zero();  ///< rotary axes A, B, C (degrees)
+  Eigen::Vector3d endRotary_deg = Eigen::Vector3d::Zero();
   ArcMove arc;                      ///< only for MoveKind::Arc
   double dwell_s = 0.0;             ///< only for MoveKind::Dwell (G4 P): the axes stand still
-  double feed_mmps = 0.0;           ///< programmed feed; 0 for rapids (the machine's rapid speed applies)
+  double feed_mmps = 0.0;           ///< programmed feed; 0 for rapids (the machine's rapid speed applies);
+                                    ///< degrees per second when only rotary axes move (RS-274/NGC)
   double spindleSpeed_rpm = 0.0;    ///< programmed S
   SpindleState spindle = SpindleState::Off;
   int tool = 0;                     ///< tool in the spindle (last T with M6)

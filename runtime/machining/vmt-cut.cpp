@@ -236,6 +236,11 @@ int run(const Options& options) {
   for (const std::string& error : program.errors) std::cerr << error << '\n';
   if (!program.ok()) return 1;
   const std::vector<ToolpathMove>& moves = program.toolpath.moves;
+  for (const ToolpathMove& move : moves)
+    if (move.endRotary_deg != move.startRotary_deg) {
+      std::cerr << options.gcode << ":" << move.line << ": error: vmt-cut cuts with a fixed tool axis; rotary axes (A, B, C) are not supported here\n";
+      return 1;
+    }
   if (moves.empty()) {
     std::cerr << options.gcode << ": error: the program has no motion\n";
     return 1;

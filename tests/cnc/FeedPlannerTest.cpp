@@ -17,15 +17,15 @@ namespace {
 
 PlannerSettings settingsWith(double V, double A, double J, double tolerance) {
   PlannerSettings settings;
-  settings.limits.velocity_mps = Eigen::Vector3d::Constant(V);
-  settings.limits.acceleration_mps2 = Eigen::Vector3d::Constant(A);
-  settings.limits.jerk_mps3 = Eigen::Vector3d::Constant(J);
+  settings.limits.velocity.head<3>().setConstant(V);
+  settings.limits.acceleration.head<3>().setConstant(A);
+  settings.limits.jerk.head<3>().setConstant(J);
   settings.contourTolerance_m = tolerance;
   return settings;
 }
 
 NcProgram programOf(const std::string& text, const PlannerSettings& settings) {
-  return NcProgram::fromText(text, "test.nc", settings, Eigen::Vector3d::Zero());
+  return NcProgram::fromText(text, "test.nc", settings, AxisVector::Zero());
 }
 
 /// Distance travelled by the 7-segment rest-to-rest S-curve of length L (V, A, J reached) at time t.
@@ -46,13 +46,13 @@ double sCurveDistance(double t, double L, double V, double A, double J) {
 }
 
 struct SampledLimits {
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), acceleration = Eigen::Vector3d::Zero(), jerk = Eigen::Vector3d::Zero();
+  AxisVector velocity = AxisVector::Zero(), acceleration = AxisVector::Zero(), jerk = AxisVector::Zero();
 };
 
 /// Largest |v|, |a|, |j| per axis by central differences of the positions at step h.
 SampledLimits limitsByDifferences(const NcProgram& program, double h) {
   SampledLimits limits;
-  const auto p = [&](double t) { return program.setpoint(t).position_m; };
+  const auto p = [&](double t) { return program.setpoint(t).position; };
   for (double t = 0; t <= program.duration_s() + 2 * h; t += h) {
     limits.velocity = limits.velocity.cwiseMax(((p(t + h) - p(t - h)) / (2 * h)).cwiseAbs());
     limits.acceleration = limits.acceleration.cwiseMax(((p(t + h) - 2 * p(t) + p(t - h)) / (h * h)).cwiseAbs());
@@ -62,10 +62,10 @@ SampledLimits limitsByDifferences(const NcProgram& program, double h) {
 }
 
 void expectWithinLimits(const SampledLimits& sampled, const PlannerSettings& settings) {
-  for (int axis = 0; axis < 3; ++axis) {
-    EXPECT_LE(sampled.velocity[axis], settings.limits.velocity_mps[axis] * (1 + 1e-6)) << "axis " << axis;
-    EXPECT_LE(sampled.acceleration[axis], settings.limits.acceleration_mps2[axis] * (1 + 1e-3)) << "axis " << axis;
-    EXPECT_LE(sampled.jerk[axis], settings.limits.jerk_mps3[axis] * (1 + 1e-2)) << "axis " << axis;
+  for (int axis = 0; axis < kAxisCount; ++axis) {
+    EXPECT_LE(sampled.velocity[axis], settings.limits.velocity[axis] * (1 + 1e-6)) << "axis " << axis;
+    EXPECT_LE(sampled.acceleration[axis], settings.limits.acceleration[axis] * (1 + 1e-3)) << "axis " << axis;
+    EXPECT_LE(sampled.jerk[axis], settings.limits.jerk[axis] * (1 + 1e-2)) << "axis " << axis;
   }
 }
 
@@ -75,7 +75,7 @@ TEST(FeedPlanner, StraightMoveIsTheSevenSegmentSCurve) {
   const NcProgram program = programOf("G21 G90\nG1 X300 F30000\nM30\n", settingsWith(V, A, J, 1e-5));
   EXPECT_NEAR(program.duration_s(), L / V + V / A + A / J, 1e-12);
   for (double t = 0; t <= program.duration_s(); t += 0.005)
-    EXPECT_NEAR(program.setpoint(t).position_m.x(), sCurveDistance(t, L, V, A, J), 1e-12) << "t = " << t;
+    EXPECT_NEAR(program.setpoint(t).position.x(), sCurveDistance(t, L, V, A, J), 1e-12) << "t = " << t;
   expectWithinLimits(limitsByDifferences(program, 2.5e-4), settingsWith(V, A, J, 1e-5));
   EXPECT_NEAR(limitsByDifferences(program, 2.5e-4).jerk.x(), J, 1e-3 * J);
 }
@@ -87,7 +87,7 @@ TEST(FeedPlanner, SlowMoveReachesNoFullAcceleration) {
   EXPECT_NEAR(program.duration_s(), L / F + 2 * std::sqrt(F / J), 1e-12);
   // The acceleration peaks at the end of the first jerk phase, t = sqrt(F/J).
   const double peak = std::sqrt(F / J), h = 1e-5;
-  const auto x = [&](double t) { return program.setpoint(t).position_m.x(); };
+  const auto x = [&](double t) { return program.setpoint(t).position.x(); };
   EXPECT_NEAR((x(peak + h) - 2 * x(peak) + x(peak - h)) / (h * h), std::sqrt(F * J), 1e-3);
   expectWithinLimits(limitsByDifferences(program, 2.5e-4), settingsWith(1, A, J, 1e-5));
 }
@@ -101,8 +101,8 @@ TEST(FeedPlanner, BlocksInLineRunThroughAtFeed) {
   EXPECT_NEAR(program.duration_s(), 0.3 / F + plan.accelerationFilter_s + plan.jerkFilter_s, 1e-12);
   EXPECT_NEAR(plan.accelerationFilter_s, F / 5, 1e-15);
   const double tau = plan.accelerationFilter_s + plan.jerkFilter_s;
-  EXPECT_NEAR(program.setpoint(0.1 / F + tau / 2).velocity_mps.x(), F, 1e-12);
-  EXPECT_NEAR(program.setpoint(0.15 / F + tau / 2).velocity_mps.x(), F, 1e-12);
+  EXPECT_NEAR(program.setpoint(0.1 / F + tau / 2).velocity.x(), F, 1e-12);
+  EXPECT_NEAR(program.setpoint(0.15 / F + tau / 2).velocity.x(), F, 1e-12);
 }
 
 TEST(FeedPlanner, SquareCornerStaysWithinTheToleranceAndTheLimits) {
@@ -119,21 +119,21 @@ TEST(FeedPlanner, SquareCornerStaysWithinTheToleranceAndTheLimits) {
   const double m = T1 / 8 + T2 * T2 / (24 * T1);
   const double cornerSpeed = tol / (m * std::sqrt(2.0));
   ASSERT_LT(cornerSpeed, 0.1);  // the tolerance, not the feed, limits the corner
-  EXPECT_NEAR(plan.cornerSpeeds_mps[1], cornerSpeed, 1e-12 * cornerSpeed);
+  EXPECT_NEAR(plan.cornerSpeeds[1], cornerSpeed, 1e-12 * cornerSpeed);
 
   double largestError = 0;
   for (double t = 0; t <= program.duration_s(); t += 2.5e-4)
-    largestError = std::max(largestError, program.contourError(program.setpoint(t).position_m, t, tau));
+    largestError = std::max(largestError, program.contourError(program.setpoint(t).position.head<3>(), t, tau));
   EXPECT_LE(largestError, tol / std::sqrt(2.0) * (1 + 1e-9));
 
   // The raw motion reaches the corner (50, 0) where segment 1 starts; the filters delay by tau/2.
   for (const RawPhase& phase : plan.phases)
-    if (phase.segment == 1 && phase.startArc_m == 0) {
+    if (phase.segment == 1 && phase.startParameter == 0) {
       const AxisSetpoint atCorner = program.setpoint(phase.start_s + tau / 2);
-      EXPECT_NEAR(atCorner.velocity_mps.x(), cornerSpeed / 2, 1e-9);
-      EXPECT_NEAR(atCorner.velocity_mps.y(), cornerSpeed / 2, 1e-9);
-      EXPECT_NEAR((atCorner.position_m - Eigen::Vector3d(0.05, 0, 0)).norm(), m * cornerSpeed * std::sqrt(2.0), 1e-12);
-      EXPECT_NEAR(program.contourError(atCorner.position_m, phase.start_s + tau / 2, tau), tol / std::sqrt(2.0), 1e-12);
+      EXPECT_NEAR(atCorner.velocity.x(), cornerSpeed / 2, 1e-9);
+      EXPECT_NEAR(atCorner.velocity.y(), cornerSpeed / 2, 1e-9);
+      EXPECT_NEAR((atCorner.position.head<3>() - Eigen::Vector3d(0.05, 0, 0)).norm(), m * cornerSpeed * std::sqrt(2.0), 1e-12);
+      EXPECT_NEAR(program.contourError(atCorner.position.head<3>(), phase.start_s + tau / 2, tau), tol / std::sqrt(2.0), 1e-12);
     }
   expectWithinLimits(limitsByDifferences(program, 2.5e-4), settings);
 }
@@ -145,7 +145,7 @@ TEST(FeedPlanner, CircleShrinksByTheFiltersTransferFunction) {
   const NcProgram program = programOf("G21 G90 G17\nG1 X20 F3000\nG3 X20 Y0 I-20 J0\nG3 X20 Y0 I-20 J0\nG3 X20 Y0 I-20 J0\nG1 X0\n", settings);
   const MotionPlan& plan = program.trajectory().plan();
   const double R = 0.02, F = 0.05, w = F / R;
-  ASSERT_NEAR(plan.segmentSpeeds_mps[2], F, 1e-15);
+  ASSERT_NEAR(plan.segmentSpeeds[2], F, 1e-15);
   const auto sinc = [](double x) { return std::sin(x) / x; };
   const double expected = R * sinc(w * plan.accelerationFilter_s / 2) * sinc(w * plan.jerkFilter_s / 2);
   double start = 0;
@@ -153,7 +153,7 @@ TEST(FeedPlanner, CircleShrinksByTheFiltersTransferFunction) {
     if (phase.segment == 2) start = phase.start_s;
   const double tau = plan.accelerationFilter_s + plan.jerkFilter_s;
   for (double t = start + tau; t < start + 2 * M_PI * R / F; t += 0.01)
-    EXPECT_NEAR(program.setpoint(t).position_m.norm(), expected, 1e-12) << "t = " << t;
+    EXPECT_NEAR(program.setpoint(t).position.norm(), expected, 1e-12) << "t = " << t;
   EXPECT_LE(R - expected, 2e-5);
   expectWithinLimits(limitsByDifferences(program, 2.5e-4), settings);
 }
@@ -171,7 +171,7 @@ TEST(FeedPlanner, ToolChangeStopsTheMachine) {
   EXPECT_EQ(program.commandAt(restStart - 0.01).tool, 1);
   EXPECT_EQ(program.commandAt(restStart + 0.01).tool, 2);
   EXPECT_EQ(program.commandAt(0.1).spindleSpeed_rpm, 1000);
-  for (double t = restStart; t <= restStart + 2; t += 0.1) EXPECT_LT(program.setpoint(t).velocity_mps.norm(), 1e-12);
+  for (double t = restStart; t <= restStart + 2; t += 0.1) EXPECT_LT(program.setpoint(t).velocity.norm(), 1e-12);
 }
 
 TEST(FeedPlanner, DwellRestsBetweenTwoMoves) {
@@ -182,9 +182,34 @@ TEST(FeedPlanner, DwellRestsBetweenTwoMoves) {
   const double tau = plan.accelerationFilter_s + plan.jerkFilter_s;
   EXPECT_NEAR(program.duration_s(), 2 * (0.1 / 0.2 + tau) + 1.5 + 0.5, 1e-12);
   for (double t = 0.5 + tau; t <= 0.5 + tau + 1.5; t += 0.1) {
-    EXPECT_LT(program.setpoint(t).velocity_mps.norm(), 1e-12) << "t = " << t;
-    EXPECT_NEAR(program.setpoint(t).position_m.x(), 0.1, 1e-12) << "t = " << t;
+    EXPECT_LT(program.setpoint(t).velocity.norm(), 1e-12) << "t = " << t;
+    EXPECT_NEAR(program.setpoint(t).position.x(), 0.1, 1e-12) << "t = " << t;
   }
+}
+
+TEST(FeedPlanner, RotaryAxesMoveWithTheBlock) {
+  // G1 X100 A90 at F6000: the rotary axis A turns 90 degrees while the tool point travels 100 mm
+  // (axis interpolation): A = pi/2 * x/0.1 at every instant of the filtered motion, its rate
+  // (pi/2)/0.1 rad per metre times the feed. Then G1 C45 F3600 (rotary only, F in degrees per
+  // minute: 60 deg/s) is a rest-to-rest S-curve of the angle at 60 deg/s.
+  PlannerSettings settings = settingsWith(1, 5, 100, 1e-5);
+  const NcProgram program = programOf("G1 X100 A90 F6000\nG1 C45 F3600\n", settings);
+  const MotionPlan& plan = program.trajectory().plan();
+  ASSERT_EQ(plan.segmentSpeeds.size(), 2u);
+  EXPECT_NEAR(plan.segmentSpeeds[0], 0.1, 1e-15);
+  EXPECT_NEAR(plan.segmentSpeeds[1], M_PI / 3, 1e-15);
+  double firstEnd = 0;
+  for (const RawPhase& phase : plan.phases)
+    if (phase.segment == 1) firstEnd = phase.start_s;
+  for (double t = 0; t < firstEnd; t += 0.01) {
+    const AxisSetpoint setpoint = program.setpoint(t);
+    EXPECT_NEAR(setpoint.position[3], M_PI / 2 * setpoint.position[0] / 0.1, 1e-12) << "t = " << t;
+    EXPECT_NEAR(setpoint.velocity[3], M_PI / 2 * setpoint.velocity[0] / 0.1, 1e-12) << "t = " << t;
+    EXPECT_EQ(setpoint.position[5], 0.0);
+  }
+  EXPECT_NEAR(program.setpoint(program.duration_s()).position[5], M_PI / 4, 1e-12);
+  EXPECT_NEAR(program.setpoint(program.duration_s()).position[3], M_PI / 2, 1e-12);
+  expectWithinLimits(limitsByDifferences(program, 2.5e-4), settings);
 }
 
 TEST(FeedPlanner, BadProgramsNameTheirLines) {
@@ -202,8 +227,10 @@ TEST(FeedPlanner, BadProgramsNameTheirLines) {
   EXPECT_NE(messageOf("G1 X10 F100\nG2 X20 Y5 I5 J0\n", settings).find("test.nc:2: error: arc end point is not on the circle"),
             std::string::npos);
   EXPECT_EQ(messageOf("M3 S100\n", settings), "test.nc: error: the program moves no axis");
+  EXPECT_EQ(messageOf("G1 X1 F100\nG2 X1 Y0 I5 J0 A10\n", settings),
+            "test.nc:2: error: rotary axis words (A, B, C) cannot move with an arc (G2 or G3)");
   PlannerSettings noJerk = settings;
-  noJerk.limits.jerk_mps3.y() = 0;
+  noJerk.limits.jerk[1] = 0;
   EXPECT_EQ(messageOf("G1 X1 F100\n", noJerk), "test.nc: error: jerk limit of axis Y must be positive and finite");
 }
 
@@ -216,7 +243,8 @@ TEST(CncCApi, ErrorsEndTheRunWithTheFunctionsName) {
     }
     return std::string();
   };
-  EXPECT_NE(messageOf([] { vmt_cnc_program_create("/nonexistent.nc", 0, 0, 0, 1, 1, 1, 5, 5, 5, 50, 50, 50, 1e-5, 1, 0); })
+  EXPECT_NE(messageOf([] { vmt_cnc_program_create("/nonexistent.nc", 0, 0, 0, 0, 0, 0, 1, 1, 1, 5, 5, 5, 5, 5, 5, 50, 50, 50, 50, 50, 50, 500, 500, 500,
+                                                 1e-5, 1, 0); })
                 .find("vmt_cnc_program_create: the NC program cannot run:\n/nonexistent.nc: error: cannot open G-code file"),
             std::string::npos);
   EXPECT_EQ(messageOf([] { vmt_cnc_setpoint(nullptr, 1, 0, 0); }), "vmt_cnc_setpoint: the CNC program is null (was it constructed?)");

@@ -23,7 +23,7 @@ R, FEED, KV = 0.02, 0.05, 20.0  # tests/cnc/circle.nc: R = 20 mm at F3000; Circl
 
 def simulate(tmp, name, *options, source="CircleFollowing.mo", stop_time="9", interval="0.002"):
     """vmtc simulate in tmp (the programs are found relative to the run's directory)."""
-    for program in ("circle.nc", "broken.nc"):
+    for program in ("circle.nc", "broken.nc", "rotary.nc"):
         shutil.copy(os.path.join(HERE, program), tmp)
     result = os.path.join(tmp, name + ".csv")
     run = subprocess.run([VMTC, "simulate", os.path.join(HERE, source), "-m", name, "--stop-time", stop_time,
@@ -158,7 +158,21 @@ def preload(tmp):
           f"motor 2 in [{min(r['tau2'] for r in rows):.2f}, {max(r['tau2'] for r in rows):.2f}] N.m")
 
 
-CASES = {"circle_following": circle_following, "broken_program": broken_program, "gantry": gantry, "preload": preload}
+def rotary_axes(tmp):
+    # Reference: axis interpolation (RotaryAxes.mo, rotary.nc): along G1 X50 A90 the angle A is
+    # (pi/2) (x - 0.1)/0.05 at every instant, with the rates in the same ratio; G1 C45 ends at the
+    # rotary origin 0.1 plus pi/4.
+    rows = simulated_rows(tmp, "RotaryAxes", source="RotaryAxes.mo", stop_time="3", interval="0.001")
+    for r in rows:
+        if abs(r["a"] - math.pi / 2 * (r["x"] - 0.1) / 0.05) > 1e-9 or abs(r["wa"] - math.pi / 2 * r["vx"] / 0.05) > 1e-9:
+            sys.exit(f"A does not follow X at t = {r['time']}: A {r['a']!r}, X {r['x']!r}")
+    end = rows[-1]
+    if abs(end["a"] - math.pi / 2) > 1e-9 or abs(end["c"] - (0.1 + math.pi / 4)) > 1e-9:
+        sys.exit(f"end angles A {end['a']!r}, C {end['c']!r}")
+    print(f"A follows X over {len(rows)} points; C ends at {end['c']:.9f} rad")
+
+
+CASES = {"rotary_axes": rotary_axes, "circle_following": circle_following, "broken_program": broken_program, "gantry": gantry, "preload": preload}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:

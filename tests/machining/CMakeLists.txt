@@ -46,6 +46,10 @@ add_test(NAME vmt_cut_arc_plane
   COMMAND vmt-cut --stock box:0,0,-20,60,50,0 ${VMT_CUT_COMMON} --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/zx_arc.nc)
 set_tests_properties(vmt_cut_arc_plane PROPERTIES PASS_REGULAR_EXPRESSION
   "zx_arc.nc:4: error: arc plane must be perpendicular to the tool axis")
+add_test(NAME vmt_cut_rotary_axes
+  COMMAND vmt-cut --stock box:0,0,-20,60,50,0 ${VMT_CUT_COMMON} --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/rotary.nc)
+set_tests_properties(vmt_cut_rotary_axes PROPERTIES PASS_REGULAR_EXPRESSION
+  "rotary.nc:3: error: vmt-cut cuts with a fixed tool axis; rotary axes \\(A, B, C\\) are not supported here")
 add_test(NAME vmt_cut_two_tools
   COMMAND vmt-cut --stock box:0,0,-20,60,50,0 --tool T1=flat:D=10,flutes=3 --tool T2=bull:D=10,r=1,flutes=4
           --material Al7075-T6 --resolution 0.2 --gcode ${CMAKE_CURRENT_SOURCE_DIR}/data/pocket.nc)

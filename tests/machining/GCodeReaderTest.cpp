@@ -103,6 +103,21 @@ TEST(GCodeReader, DwellStandsStill) {
   EXPECT_EQ(moves[2].end_mm.x(), 20.0);
 }
 
+// Rotary axes A, B, C in degrees (RS-274/NGC): absolute under G90, incremental under G91, not
+// scaled by G20; a block of rotary words alone is a move.
+TEST(GCodeReader, RotaryAxes) {
+  const GCodeProgram program = GCodeReader::read("G1 X10 A90 F600\nG91 B-30\nG20 X1 C10\n", "rotary.nc");
+  ASSERT_TRUE(program.ok()) << program.errors.front();
+  const std::vector<ToolpathMove>& moves = program.toolpath.moves;
+  ASSERT_EQ(moves.size(), 3u);
+  EXPECT_EQ(moves[0].endRotary_deg, Eigen::Vector3d(90, 0, 0));
+  EXPECT_EQ(moves[1].startRotary_deg, Eigen::Vector3d(90, 0, 0));
+  EXPECT_EQ(moves[1].endRotary_deg, Eigen::Vector3d(90, -30, 0));
+  EXPECT_EQ(moves[1].end_mm, moves[1].start_mm);
+  EXPECT_EQ(moves[2].endRotary_deg, Eigen::Vector3d(90, -30, 10));
+  EXPECT_NEAR(moves[2].end_mm.x(), 10 + 25.4, 1e-12);
+}
+
 TEST(GCodeReader, DiagnosesBrokenLines) {
   const BrokenLine cases[] = {
       {"G0 X0\nG28\n", "bad.nc:2: error: unsupported G code G28"},
@@ -130,6 +145,8 @@ TEST(GCodeReader, DiagnosesBrokenLines) {
       {"G4 P-1\n", "bad.nc:1: error: dwell time P must not be negative"},
       {"G1 X1 F10 P2\n", "bad.nc:1: error: P word without G4 (dwell)"},
       {"G4 P1 X5\n", "bad.nc:1: error: G4 (dwell) cannot move axes in the same block"},
+      {"G1 X1 F10\nG2 X3 Y0 I1 J0 A5\n", "bad.nc:2: error: rotary axis words (A, B, C) cannot move with an arc"},
+      {"G1 A1 A2 F10\n", "bad.nc:1: error: A given twice in one block"},
   };
   for (const BrokenLine& broken : cases) {
     const GCodeProgram program = GCodeReader::read(broken.program, "bad.nc");

@@ -4,24 +4,37 @@ package Interpolation "The CNC interpolator of libvmtcnc: a G-code program plann
     extends ExternalObject;
     function constructor "Reads and plans the program; every error of the program ends the run before the simulation starts (SI units)"
       input String file "G-code file (RS-274 milling subset), relative to the working directory of the run";
-      input Real originX "machine position of the program's zero, m";
+      input Real originX "machine position of the program's zero, m (X, Y, Z) and rad (A, B, C)";
       input Real originY;
       input Real originZ;
-      input Real velocityX "axis velocity limits, m/s";
+      input Real originA;
+      input Real originB;
+      input Real originC;
+      input Real velocityX "axis velocity limits, m/s and rad/s";
       input Real velocityY;
       input Real velocityZ;
-      input Real accelerationX "axis acceleration limits, m/s2";
+      input Real velocityA;
+      input Real velocityB;
+      input Real velocityC;
+      input Real accelerationX "axis acceleration limits, m/s2 and rad/s2";
       input Real accelerationY;
       input Real accelerationZ;
-      input Real jerkX "axis jerk limits, m/s3";
+      input Real accelerationA;
+      input Real accelerationB;
+      input Real accelerationC;
+      input Real jerkX "axis jerk limits, m/s3 and rad/s3";
       input Real jerkY;
       input Real jerkZ;
+      input Real jerkA;
+      input Real jerkB;
+      input Real jerkC;
       input Real contourTolerance "largest rounding of corners and arcs, m";
       input Real feedOverride "factor on the programmed feeds";
       input Real toolChangeTime "s";
       output Program program;
-    external "C" program = vmt_cnc_program_create(file, originX, originY, originZ, velocityX, velocityY, velocityZ,
-      accelerationX, accelerationY, accelerationZ, jerkX, jerkY, jerkZ, contourTolerance, feedOverride, toolChangeTime)
+    external "C" program = vmt_cnc_program_create(file, originX, originY, originZ, originA, originB, originC, velocityX,
+      velocityY, velocityZ, velocityA, velocityB, velocityC, accelerationX, accelerationY, accelerationZ, accelerationA,
+      accelerationB, accelerationC, jerkX, jerkY, jerkZ, jerkA, jerkB, jerkC, contourTolerance, feedOverride, toolChangeTime)
       annotation(Library = {"vmtcnc", "vmtmachining"});
     end constructor;
 
@@ -31,7 +44,7 @@ package Interpolation "The CNC interpolator of libvmtcnc: a G-code program plann
     end destructor;
   end Program;
 
-  function setpoint "Setpoint of axis 1..3 (X, Y, Z) at time t: position (order 0, m), velocity (1), acceleration (2), jerk (3)"
+  function setpoint "Setpoint of axis 1..6 (X, Y, Z, A, B, C) at time t: position (order 0, m or rad), velocity (1), acceleration (2), jerk (3)"
     input Program program;
     input Integer axis;
     input Integer order;
