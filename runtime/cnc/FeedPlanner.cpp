@@ -263,15 +263,47 @@ MotionPlan planFeed(const std::vector<PathSegment>& path, const PlannerSettings&
   if (path.empty()) throw std::invalid_argument("the program has no motion");
   std::vector<double> caps(path.size());
   for (size_t j = 0; j < path.size(); ++j) caps[j] = kinematicSpeedLimit(path[j], settings.limits, settings.feedOverride);
-  // Short blocks run below their caps; filters sized for the speeds actually planned are
-  // shorter, and a plan capped at the previous speeds stays within every limit.
-  MotionPlan plan = planWithCaps(path, settings, caps);
-  for (int refinement = 0; refinement < 3; ++refinement) {
-    MotionPlan faster = planWithCaps(path, settings, plan.segmentSpeeds);
-    if (faster.duration_s >= plan.duration_s * (1 - 1e-9)) break;
-    plan = std::move(faster);
+  // The filters grow with the fastest speed planned, and every phase must outlast them, so a
+  // short block can be quicker at a lower speed ceiling: a rest-to-rest block of length L is
+  // quickest at the V with L/V = T1(V) + T2(V), the time-optimal S-curve's peak velocity. Every
+  // scale of the caps gives a valid plan; keep the quickest (a scan, then golden-section search).
+  const auto planScaled = [&](double scale) {
+    std::vector<double> scaled(caps);
+    for (double& cap : scaled) cap *= scale;
+    return planWithCaps(path, settings, scaled);
+  };
+  constexpr int kScan = 20;
+  double bestScale = 1;
+  MotionPlan best = planScaled(1);
+  for (int k = 1; k < kScan; ++k) {
+    const double scale = 1.0 - static_cast<double>(k) / kScan;
+    MotionPlan candidate = planScaled(scale);
+    if (candidate.duration_s < best.duration_s * (1 - 1e-12)) {
+      best = std::move(candidate);
+      bestScale = scale;
+    }
   }
-  return plan;
+  double low = std::max(bestScale - 1.0 / kScan, 0.5 / kScan), high = std::min(bestScale + 1.0 / kScan, 1.0);
+  const double golden = (std::sqrt(5.0) - 1) / 2;
+  for (int iteration = 0; iteration < 60 && high - low > 1e-12; ++iteration) {
+    const double left = high - golden * (high - low), right = low + golden * (high - low);
+    MotionPlan leftPlan = planScaled(left), rightPlan = planScaled(right);
+    if (leftPlan.duration_s < rightPlan.duration_s) {
+      high = right;
+      if (leftPlan.duration_s < best.duration_s) best = std::move(leftPlan);
+    } else {
+      low = left;
+      if (rightPlan.duration_s < best.duration_s) best = std::move(rightPlan);
+    }
+  }
+  // Blocks held below their caps by their neighbours: filters sized for the speeds actually
+  // planned are shorter, and a plan capped at the previous speeds stays within every limit.
+  for (int refinement = 0; refinement < 3; ++refinement) {
+    MotionPlan faster = planWithCaps(path, settings, best.segmentSpeeds);
+    if (faster.duration_s >= best.duration_s * (1 - 1e-9)) break;
+    best = std::move(faster);
+  }
+  return best;
 }
 
 }  // namespace vmt::cnc

@@ -80,6 +80,18 @@ TEST(FeedPlanner, StraightMoveIsTheSevenSegmentSCurve) {
   EXPECT_NEAR(limitsByDifferences(program, 2.5e-4).jerk.x(), J, 1e-3 * J);
 }
 
+TEST(FeedPlanner, ShortMoveIsTheTimeOptimalSCurve) {
+  // 100 mm at up to 60 m/min with A = 5 m/s2, J = 200 m/s3 has no cruise phase: the quickest
+  // S-curve peaks at Vr with Vr^2 + Vr A^2/J - A L = 0 (the SCurveSetpoint formula, Biagiotti and
+  // Melchiorri sect. 3.4): Vr = 0.6474 m/s, and the planner's speed ceiling search finds it.
+  const double A = 5, J = 200, L = 0.1;
+  const double Vr = (std::sqrt(std::pow(A * A / J, 2) + 4 * A * L) - A * A / J) / 2;
+  const NcProgram program = programOf("G1 Y100 F60000\n", settingsWith(1, A, J, 1e-5));
+  EXPECT_NEAR(program.duration_s(), L / Vr + Vr / A + A / J, 1e-9);
+  for (double t = 0; t <= program.duration_s(); t += 0.005)
+    EXPECT_NEAR(program.setpoint(t).position[1], sCurveDistance(t, L, Vr, A, J), 1e-9) << "t = " << t;
+}
+
 TEST(FeedPlanner, SlowMoveReachesNoFullAcceleration) {
   // F J < A^2: the S-curve's peak acceleration is sqrt(F J) and T = L/F + 2 sqrt(F/J).
   const double F = 0.1, A = 5, J = 50, L = 0.1;
