@@ -122,12 +122,11 @@ class ShiftInvertPencil {
   double sigma_;
 };
 
-// Keeps an eigenvalue as a mode: finite, not at zero (rigid or integrating), one of each pair.
-// "Zero" is relative to the largest entry of A: the eigensolvers' rounding there is about
-// 1e-16 of it times the conditioning, so 1e-13 keeps a 1 Hz mode of a stiff machine (A ~ 1e11).
-void addMode(std::complex<double> lambda, double scale, std::vector<Mode>& result) {
+// Keeps an eigenvalue as a mode: finite, not at zero (rigid or integrating: below `zeroBelow`),
+// one of each pair.
+void addMode(std::complex<double> lambda, double zeroBelow, std::vector<Mode>& result) {
   const double magnitude = std::abs(lambda);
-  if (!std::isfinite(magnitude) || magnitude <= 1e-13 * scale || lambda.imag() < 0) return;
+  if (!std::isfinite(magnitude) || magnitude <= zeroBelow || lambda.imag() < 0) return;
   result.push_back({magnitude / (2 * kPi), -lambda.real() / magnitude});
 }
 
@@ -152,14 +151,19 @@ std::vector<Mode> denseModes(const LinearSystem& system) {
   Eigen::MatrixXd A(system.A), E(system.E);
   equilibrate(A, E);
   Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> solver(A, E, false);
-  std::vector<Mode> result;
-  const double scale = std::max(1.0, A.cwiseAbs().maxCoeff());
+  std::vector<std::complex<double>> finite;
+  double largest = 0;
   for (Eigen::Index k = 0; k < solver.alphas().size(); ++k) {
     const std::complex<double> alpha = solver.alphas()[k];
     const double beta = solver.betas()[k];
     if (std::abs(beta) <= 1e-12 * std::abs(alpha) || beta == 0) continue;  // infinite: an algebraic unknown
-    addMode(alpha / beta, scale, result);
+    finite.push_back(alpha / beta);
+    if (std::isfinite(std::abs(finite.back()))) largest = std::max(largest, std::abs(finite.back()));
   }
+  // A rigid-body motion is a double, defective zero: QZ moves it by about sqrt(eps) times the
+  // spectrum's size, so "zero" is relative to the largest eigenvalue.
+  std::vector<Mode> result;
+  for (const std::complex<double>& lambda : finite) addMode(lambda, 1e-6 * largest, result);
   return result;
 }
 
@@ -174,11 +178,12 @@ std::vector<Mode> sparseModes(const LinearSystem& system, std::size_t count) {
   solver.init();
   solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
   if (solver.info() != Spectra::CompInfo::Successful) throw std::runtime_error("the sparse eigensolver did not converge");
+  // Shift-invert maps a zero eigenvalue to 1/(0 - sigma), the largest nu, which Arnoldi resolves
+  // to rounding: rigid and integrating modes come out within about 1e-12 |sigma| of zero.
   std::vector<Mode> result;
-  const double scale = std::max(1.0, system.A.coeffs().cwiseAbs().maxCoeff());
   for (const std::complex<double>& nu : solver.eigenvalues()) {
     if (std::abs(nu) == 0) continue;
-    addMode(op.sigma() + 1.0 / nu, scale, result);
+    addMode(op.sigma() + 1.0 / nu, 1e-3 * std::abs(op.sigma()), result);
   }
   return result;
 }
