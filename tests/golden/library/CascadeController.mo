@@ -8,7 +8,7 @@
 
 // Result:
 // model VMT.CNC.CascadeController
-//   variables:        47 scalars (20 unknowns, 5 top-level inputs, 22 parameters, 0 constants)
+//   variables:        58 scalars (20 unknowns, 5 top-level inputs, 33 parameters, 0 constants)
 //   state candidates: 1
 //   equations:        20 (1 initial)
 //   balanced:         yes

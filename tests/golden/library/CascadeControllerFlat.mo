@@ -4,7 +4,7 @@
 // F_ref = limit(Kp_v*(v_cmd - v_meas + x) + m_ff*a_set), der(x) = ev/Ti + (F_ref - yUnlimited)/(Kp_v*Tt).
 
 // Result:
-// class VMT.CNC.CascadeController "Axis controller: sampled position P loop, continuous velocity PI loop, velocity and acceleration feedforward, force limit"
+// class VMT.CNC.CascadeController "Axis controller: sampled position P loop, continuous velocity PI loop, velocity and acceleration feedforward, force limit, current setpoint filters and current loop"
 //   parameter Real Kv(final quantity = "PositionLoopGain", final unit = "m/(min.mm)") = 1 "position loop gain as in the CNC: (m/min) of speed command per mm of following error";
 //   final parameter Real Kv_SI(final quantity = "PositionLoopGain", final unit = "1/s") = Kv * 1000 / 60 "position loop gain in 1/s (1 (m/min)/mm = 16.667 1/s)";
 //   parameter Real Ts(final quantity = "Time", final unit = "s", min = 0) = 0.001 "sample period of the position loop";
@@ -14,12 +14,23 @@
 //   parameter Real Kp_v(final quantity = "TranslationalDampingConstant", final unit = "N.s/m", min = 0) = 10000.0 "proportional gain of the velocity loop (force per speed error)";
 //   parameter Real Ti_v(final quantity = "Time", final unit = "s", min = 0) = 0.01 "integral time of the velocity loop";
 //   parameter Real F_max(final quantity = "Force", final unit = "N", min = 0) = 5000 "limit of the force command";
+//   parameter Boolean useVelocityCorrection = false "input v_correction added to the speed command (gantry cross-coupling)";
+//   parameter Boolean useLowPass = false "current setpoint low-pass filter (second order)";
+//   parameter Real f_lowPass(final quantity = "Frequency", final unit = "Hz", min = 0) = 1000 "natural frequency of the low-pass filter";
+//   parameter Real D_lowPass(final quantity = "DampingRatio", final unit = "1", min = 0) = 0.7 "damping ratio of the low-pass filter";
+//   parameter Boolean useNotch = false "current setpoint notch (band-stop) filter";
+//   parameter Real f_notch(final quantity = "Frequency", final unit = "Hz", min = 0) = 300 "centre frequency of the notch";
+//   parameter Real Dz_notch(final quantity = "DampingRatio", final unit = "1", min = 0) = 0.05 "numerator damping: gain Dz_notch/Dp_notch at f_notch";
+//   parameter Real Dp_notch(final quantity = "DampingRatio", final unit = "1", min = 0) = 0.5 "denominator damping: width of the notch";
+//   parameter Boolean useCurrentLoop = false "false: ideal, the motor force follows its setpoint at once";
+//   parameter Real T_el(final quantity = "Time", final unit = "s", min = 0) = 0.002 "electrical time constant of the motor, L/R";
+//   parameter Real Kp_i(min = 0) = 10 "current loop gain: the closed current loop lags by T_el/Kp_i";
 //   input Real s_set(unit = "m") "position setpoint";
 //   input Real v_set(unit = "m/s") "velocity setpoint (feedforward)";
 //   input Real a_set(unit = "m/s2") "acceleration setpoint (feedforward)";
 //   input Real s_meas(unit = "m") "measured position (linear scale)";
 //   input Real v_meas(unit = "m/s") "measured velocity (motor measuring system)";
-//   output Real F_ref(unit = "N") "force command to the motor(s)";
+//   output Real F_ref(unit = "N") "force command to the motor(s) (with the current loop: the force the motor makes)";
 //   output Real e(unit = "m") "following error, s_set - s_meas";
 //   Real followingError.y "output signal";
 //   Real followingError.u1 "first input signal";

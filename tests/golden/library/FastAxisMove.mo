@@ -11,7 +11,7 @@
 
 // Result:
 // model FastAxisMove
-//   variables:        184 scalars (99 unknowns, 0 top-level inputs, 85 parameters, 0 constants)
+//   variables:        195 scalars (99 unknowns, 0 top-level inputs, 96 parameters, 0 constants)
 //   state candidates: 8
 //   equations:        99 (1 initial)
 //   balanced:         yes
