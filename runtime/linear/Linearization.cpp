@@ -1,6 +1,7 @@
 #include "linear/Linearization.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <Spectra/GenEigsSolver.h>
 
 #include "linear/SparsePencil.h"
@@ -97,6 +98,9 @@ constexpr Eigen::Index kDenseModes = 600;
 // The shift of that iteration [rad/s]: just below zero, so that rigid-body and integrating
 // eigenvalues (0) keep the shifted pencil regular; the modes nearest to it converge first.
 constexpr double kShift = -1e-3;
+// Shift-invert maps a zero eigenvalue to 1/(0 - sigma), the largest nu, which the eigensolvers
+// resolve to rounding: rigid and integrating modes come out within about 1e-12 |sigma| of zero.
+constexpr double kZeroBelow = 1e-3 * -kShift;
 
 // Spectra's operator y = (A - sigma E)^-1 E x: its eigenvalues nu = 1 / (lambda - sigma) are
 // largest for the eigenvalues lambda of (A, E) nearest sigma; infinite ones (algebraic unknowns)
@@ -130,9 +134,20 @@ void addMode(std::complex<double> lambda, double zeroBelow, std::vector<Mode>& r
   result.push_back({magnitude / (2 * kPi), -lambda.real() / magnitude});
 }
 
+// The linearized stiffness of a free body is zero only to the rounding of the stiffnesses around
+// it (a 1e10 N/m contact against a free beam: 1e-12 relative), which puts its rigid-body pair at
+// about 1e-6 of the fastest vibration; overdamped poles (a 1e9 rad/s lag) do not count.
+constexpr double kRigidBodyRounding = 1e-6;
+double fastestVibration(const std::vector<std::complex<double>>& eigenvalues) {
+  double fastest = 0;
+  for (const std::complex<double>& lambda : eigenvalues)
+    if (std::isfinite(std::abs(lambda)) && std::abs(lambda.imag()) > 0.5 * std::abs(lambda)) fastest = std::max(fastest, std::abs(lambda));
+  return fastest;
+}
+
 // Scales the rows and columns of the pencil (A, E) by powers of two until every row and column of
 // |A| + |E| has its largest entry near 1 (the scaling step of LAPACK's xGGBAL): the eigenvalues
-// stay, and QZ no longer loses the slow modes of a machine whose stiffness entries are 1e10 times
+// stay, and the eigensolver no longer loses the slow modes of a machine whose stiffness entries are 1e10 times
 // its kinematic ones.
 void equilibrate(Eigen::MatrixXd& A, Eigen::MatrixXd& E) {
   const auto powerOfTwoNear = [](double value) { return value > 0 ? std::exp2(-std::round(std::log2(value))) : 1.0; };
@@ -147,23 +162,22 @@ void equilibrate(Eigen::MatrixXd& A, Eigen::MatrixXd& E) {
   }
 }
 
+// The same shift-invert as the sparse path, on the dense equilibrated pencil: its eigenvalues
+// nu = 1 / (lambda - sigma) resolve the eigenvalues near zero to rounding of 1/|sigma|. QZ on
+// (A, E) is not used: it moves a defective rigid-body zero by about sqrt(eps) of the spectrum's
+// size, and the perturbed infinite eigenvalues of the algebraic unknowns make that size arbitrary.
 std::vector<Mode> denseModes(const LinearSystem& system) {
   Eigen::MatrixXd A(system.A), E(system.E);
   equilibrate(A, E);
-  Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> solver(A, E, false);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> shifted(A - kShift * E);
+  if (!(shifted.rcond() > 1e-15)) throw std::runtime_error("the linearized system is singular at the shift of its eigensolver");
+  const Eigen::EigenSolver<Eigen::MatrixXd> solver(shifted.solve(E), false);
   std::vector<std::complex<double>> finite;
-  double largest = 0;
-  for (Eigen::Index k = 0; k < solver.alphas().size(); ++k) {
-    const std::complex<double> alpha = solver.alphas()[k];
-    const double beta = solver.betas()[k];
-    if (std::abs(beta) <= 1e-12 * std::abs(alpha) || beta == 0) continue;  // infinite: an algebraic unknown
-    finite.push_back(alpha / beta);
-    if (std::isfinite(std::abs(finite.back()))) largest = std::max(largest, std::abs(finite.back()));
-  }
-  // A rigid-body motion is a double, defective zero: QZ moves it by about sqrt(eps) times the
-  // spectrum's size, so "zero" is relative to the largest eigenvalue.
+  for (const std::complex<double>& nu : solver.eigenvalues())
+    if (std::abs(nu) != 0) finite.push_back(kShift + 1.0 / nu);  // nu = 0: infinite, an algebraic unknown
   std::vector<Mode> result;
-  for (const std::complex<double>& lambda : finite) addMode(lambda, 1e-6 * largest, result);
+  const double zeroBelow = std::max(kZeroBelow, kRigidBodyRounding * fastestVibration(finite));
+  for (const std::complex<double>& lambda : finite) addMode(lambda, zeroBelow, result);
   return result;
 }
 
@@ -178,12 +192,10 @@ std::vector<Mode> sparseModes(const LinearSystem& system, std::size_t count) {
   solver.init();
   solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10);
   if (solver.info() != Spectra::CompInfo::Successful) throw std::runtime_error("the sparse eigensolver did not converge");
-  // Shift-invert maps a zero eigenvalue to 1/(0 - sigma), the largest nu, which Arnoldi resolves
-  // to rounding: rigid and integrating modes come out within about 1e-12 |sigma| of zero.
   std::vector<Mode> result;
   for (const std::complex<double>& nu : solver.eigenvalues()) {
     if (std::abs(nu) == 0) continue;
-    addMode(op.sigma() + 1.0 / nu, 1e-3 * std::abs(op.sigma()), result);
+    addMode(op.sigma() + 1.0 / nu, kZeroBelow, result);
   }
   return result;
 }

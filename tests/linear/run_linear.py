@@ -69,6 +69,21 @@ def modes(tmp):
     rows = [float(a) for a, _ in re.findall(r"^\s+\d+\s+(\S+)\s+(\S+)\s*$", out, re.M)]
     if len(rows) != 10 or any(abs(f - reference) > 1e-6 for f, reference in zip(rows, chain_frequencies(200, 10))):
         sys.exit(f"stiff chain (k, m scaled by 1e9): modes {rows}, the closed form gives {chain_frequencies(200, 10)}")
+    # A 0.5 Hz oscillator beside a free mass (a defective double zero, no mode) and a lag with its
+    # pole at -1e9 rad/s: the modes are 0.5 Hz (sqrt(k/m) / 2 pi, undamped) and 1e9 / 2 pi Hz
+    # (real, damping ratio 1), whatever the spread of the spectrum.
+    path = os.path.join(tmp, "FastAndSlow.mo")
+    with open(path, "w") as f:
+        f.write("model FastAndSlow\n  parameter Real m = 2;\n  parameter Real k = m * (2 * 3.14159265358979 * 0.5)^2;\n"
+                "  Real x(start = 0.01, fixed = true);\n  Real v(start = 0, fixed = true);\n  Real free_x(start = 0, fixed = true);\n"
+                "  Real free_v(start = 1, fixed = true);\n  Real lag(start = 0, fixed = true);\nequation\n  der(x) = v;\n"
+                "  m * der(v) = -k * x;\n  der(free_x) = free_v;\n  der(free_v) = 0;\n  der(lag) = 1e9 * (x - lag);\nend FastAndSlow;\n")
+    out = run("modes", path, "-m", "FastAndSlow", "-n", "5")
+    rows = [(float(a), float(b)) for a, b in re.findall(r"^\s+\d+\s+(\S+)\s+(\S+)\s*$", out, re.M)]
+    if (len(rows) != 2 or abs(rows[0][0] - 0.5) > 1e-6 or abs(rows[0][1]) > 1e-6 or abs(rows[1][0] / (1e9 / (2 * math.pi)) - 1) > 1e-6
+            or abs(rows[1][1] - 1) > 1e-6):
+        sys.exit(f"oscillator, free mass and fast lag: modes {rows}, expected 0.5 Hz (zeta 0) and {1e9 / (2 * math.pi):.6f} Hz (zeta 1)")
+    report.append("0.5 Hz beside a 1e9 rad/s pole and a free mass")
     return "modes: " + "; ".join(report)
 
 
