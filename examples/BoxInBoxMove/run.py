@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Scenario 2 of the VMT paper (5.1.2, Figs. 9-10) on the box-in-box machine of models/BoxInBox:
-the quickest 100 mm Y move (jerk-limited setpoint: V 1 m/s, A 5 m/s2, J 200 m/s3) through the Y
-axis control of the flexible machine. Writes build/BoxInBox-fig9-10.png (position, following
-error, motor force) and prints the peak following error, the final position and the peak force.
+the quickest 100 mm Y move, a G-code program (models/BoxInBox/programs/y_move.nc) planned by the
+CNC interpolator under the axis limits V 1 m/s, A 5 m/s2, J 200 m/s3, through the Y axis control
+of the flexible machine. Writes build/BoxInBox-fig9-10.png (position, following error, velocity,
+motor force) and prints the peak following error, the final position, the peak force and the
+tool tip's contour error.
 Usage: examples/BoxInBoxMove/run.py [path/to/vmtc] [-p name=value]...   (from anywhere)
 """
 import os
@@ -24,31 +26,36 @@ def main():
     os.makedirs("build/BoxInBox", exist_ok=True)
     subprocess.run([sys.executable, "models/BoxInBox/build.py"], check=True, capture_output=True)
     result = "build/BoxInBox/move_y.csv"
-    subprocess.run([vmtc, "simulate", "models/BoxInBox/BoxInBox.mo", "-m", "BoxInBoxMove", "--stop-time", "0.4", "--interval", "5e-4",
-                    "--vars", r"time|positionY|errorY|forceY|move\.s|move\.v|tipY", "-r", result, "--quiet", *args], check=True)
+    subprocess.run([vmtc, "simulate", "models/BoxInBox/BoxInBox.mo", "-m", "BoxInBoxProgram", "--stop-time", "0.45", "--interval", "5e-4",
+                    "--vars", r"time|positionY|errorY|forceY|cnc\.s\[2\]|cnc\.v\[2\]|cnc\.a\[2\]|cnc\.contourError|cnc\.rmsContourError|velocityY", "-r", result, "--quiet", *args], check=True)
     names, data = hammer.read_csv(result)
     column = {name: data[:, k] for k, name in enumerate(names)}
     t = column["time"]
     peak_error = np.max(np.abs(column["errorY"]))
     print(f"box-in-box 100 mm Y move: peak following error {peak_error * 1e6:.1f} um (paper: about 30 um), final position "
-          f"{column['positionY'][-1] * 1e3:.4f} mm, peak velocity {np.max(column['move.v']):.3f} m/s, peak motor force "
-          f"{np.max(np.abs(column['forceY'])):.0f} N")
+          f"{column['positionY'][-1] * 1e3:.4f} mm, peak velocity {np.max(column['cnc.v[2]']):.3f} m/s, peak motor force "
+          f"{np.max(np.abs(column['forceY'])):.0f} N, tool tip contour error {np.max(column['cnc.contourError']) * 1e6:.1f} um peak, "
+          f"{column['cnc.rmsContourError'][-1] * 1e6:.1f} um RMS")
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
         return
-    figure, axes = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
-    axes[0].plot(t, column["move.s"] * 1e3, label="setpoint")
+    figure, axes = plt.subplots(4, 1, figsize=(7, 9), sharex=True)
+    axes[0].plot(t, column["cnc.s[2]"] * 1e3, label="setpoint")
     axes[0].plot(t, column["positionY"] * 1e3, "--", label="ruler")
     axes[0].set_ylabel("Y position [mm]")
     axes[0].legend()
     axes[1].plot(t, column["errorY"] * 1e6)
     axes[1].set_ylabel("following error [um]")
-    axes[2].plot(t, column["forceY"])
-    axes[2].set_ylabel("motor force [N]")
-    axes[2].set_xlabel("time [s]")
+    axes[2].plot(t, column["cnc.v[2]"], label="setpoint")
+    axes[2].plot(t, column["velocityY"], "--", label="motor encoders")
+    axes[2].set_ylabel("Y velocity [m/s]")
+    axes[2].legend()
+    axes[3].plot(t, column["forceY"])
+    axes[3].set_ylabel("motor force [N]")
+    axes[3].set_xlabel("time [s]")
     for axis in axes:
         axis.grid(True, alpha=0.3)
     axes[0].set_title("Box-in-box machine: fast 100 mm Y move (cf. VMT paper, Figs. 9-10)")

@@ -31,16 +31,18 @@ model BoxInBox
   parameter Real cLateral = 3e9 "skate stiffness across the rail [N/m]";
   parameter Real cMoment = 1e7 "skate moment stiffness [N.m/rad]";
   parameter Real betaSkate = 2e-5 "skate damping as a fraction of its stiffness [s]";
-  // Ground fixations: levelling elements under the portal's feet.
-  parameter Real cFoot[6] = {6e8, 1.5e9, 6e8, 3e7, 3e7, 3e7} "foundation stiffness per foot";
+  // Ground fixations: each foot plate (0.2 m x 0.6 m) on two levelling elements 0.6 m apart along z
+  // (vertical 7.5e8 N/m, horizontal 3e8 N/m each): rx and ry are the sums of k r^2, rz (about the
+  // line through both) their own tilting stiffness.
+  parameter Real cFoot[6] = {6e8, 1.5e9, 6e8, 1.35e8, 5.4e7, 3.75e6} "foundation stiffness per foot";
   parameter Real dFoot[6] = 1e-4 * cFoot "foundation damping per foot";
   // Axis control (Siemens-840D-like cascade, sect. 2.3 of the paper).
   parameter Real Kv = 1 "position loop gain [(m/min)/mm] (16.7 1/s; Fagor: Kv = 1 suits most machines)";
-  parameter Real Kp_v[3] = {1.5e5, 8e4, 2e4} "velocity loop gains of X, Y, Z [N.s/m]: about 60 rad/s of velocity loop bandwidth on the moving masses, 3.6 times the position loop gain";
+  parameter Real Kp_v[3] = {7.3e5, 4e5, 8.4e4} "velocity loop gains of X, Y, Z [N.s/m]: 300 rad/s (48 Hz) of velocity loop bandwidth on the moving masses, 18 times the position loop gain";
   parameter Real Ti_v = 0.01 "velocity loop integral time [s]";
   parameter Real m_axis[3] = {2420, 1340, 280} "moving masses of X (X box, Y box, ram), Y (Y box, ram), Z (ram) [kg], from the bodies' volumes";
   // Setpoints of the axes: position, velocity, acceleration (held at the start position; an
-  // extending model binds a move, BoxInBoxMove).
+  // extending model binds a program, BoxInBoxProgram).
   Real setX[3] = {xPos, 0, 0} "X setpoint: position [m], velocity [m/s], acceleration [m/s2]";
   Real setY[3] = {yPos, 0, 0} "Y setpoint";
   Real setZ[3] = {zPos, 0, 0} "Z setpoint";
@@ -200,16 +202,22 @@ equation
   controlZ.v_meas = magnetsZ.v - der(yBox.frame[5].u[3]);
 end BoxInBox;
 
-model BoxInBoxMove "Scenario 2 (paper 5.1.2, Figs. 9-10): the quickest 100 mm Y move, a jerk-limited setpoint into the Y axis control of the flexible machine"
-  extends BoxInBox(setY = {move.s, move.v, move.a}, Fx = 0, Fy = 0, Fz = 0);
-  parameter Real L = 0.1 "length of the move [m]";
-  parameter Real V = 1 "velocity limit [m/s] (60 m/min)";
-  parameter Real A = 5 "acceleration limit [m/s2]: 6.7 kN on the 1340 kg Y axis, within its two motors' 12 kN";
-  parameter Real J = 200 "jerk limit [m/s3]";
-  VMT.CNC.SCurveSetpoint move(s_start = yPos, L = L, V = V, A = A, J = J, startTime = 0.01);
+model BoxInBoxProgram "A G-code program driving the three axes of the flexible machine through the CNC interpolator (scenario 2: programs/y_move.nc, the quickest 100 mm Y move)"
+  extends BoxInBox(setX = {cnc.s[1], cnc.v[1], cnc.a[1]}, setY = {cnc.s[2], cnc.v[2], cnc.a[2]},
+    setZ = {cnc.s[3], cnc.v[3], cnc.a[3]}, Fx = 0, Fy = 0, Fz = 0);
+  parameter String programFile = "models/BoxInBox/programs/y_move.nc" "relative to the repository's root";
+  parameter Real V = 1 "axis velocity limit [m/s] (60 m/min)";
+  parameter Real A = 5 "axis acceleration limit [m/s2]: 6.7 kN on the 1340 kg Y axis, within its two motors' 12 kN";
+  parameter Real J = 200 "axis jerk limit [m/s3]";
+  VMT.CNC.ProgramInterpolatorWithContourError cnc(programFile = programFile, origin = {xPos, yPos, zPos},
+    velocityLimit = {V, V, V}, accelerationLimit = {A, A, A}, jerkLimit = {J, J, J}, contourTolerance = 1e-5)
+    "the program's zero at the axes' start positions";
   output Real positionY = rulerY.s "Y position by the ruler [m]";
   output Real forceY = motorY[1].F + motorY[2].F "force of the two Y motors [N]";
-end BoxInBoxMove;
+  output Real velocityY = controlY.v_meas "Y velocity by the motor encoders [m/s]";
+equation
+  cnc.position = {tipX, tipY, tipZ};
+end BoxInBoxProgram;
 
 model BoxInBoxImpact "The hammer test in the time domain: a half-sine impact of peak F0 and duration tau on the tool tip along x"
   extends BoxInBox(Fx = if time < tau then F0 * sin(3.14159265358979 * time / tau) else 0, Fy = 0, Fz = 0);

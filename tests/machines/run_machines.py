@@ -32,7 +32,44 @@ def box_in_box_hammer():
     return line
 
 
-CASES = {"box_in_box_hammer": box_in_box_hammer}
+def box_in_box_move():
+    # Scenario 2 (paper 5.1.2, Figs. 9-10) by examples/BoxInBoxMove/run.py: the G-code 100 mm Y
+    # move through the CNC interpolator and the Y axis control of the flexible machine.
+    # References: (1) the peak following error within +-50 % of the paper's "about 30 microns";
+    # (2) Newton: on the plateaus of constant setpoint acceleration (+-A) the two motors' mean
+    # force over A is the moving mass, the Y box and the ram from their drawings
+    # (models/BoxInBox/bodies: (1.0 x 0.8 - 0.7 x 0.5) x 0.3 m3 and (0.3 x 0.46 - 0.25 x 0.41) x
+    # 1.0 m3 of steel, 7850 kg/m3, 1339 kg), within 3 %; (3) the axis settles: the following error
+    # at the end below 10 um.
+    run = subprocess.run([sys.executable, os.path.join(HERE, "../../examples/BoxInBoxMove/run.py"), VMTC], capture_output=True, text=True,
+                         timeout=1200)
+    if run.returncode != 0:
+        sys.exit(f"examples/BoxInBoxMove/run.py failed:\n{run.stdout}\n{run.stderr}")
+    line = [l for l in run.stdout.split("\n") if l.startswith("box-in-box 100 mm Y move")][0]
+    peak_error_um = float(re.search(r"peak following error ([\d.]+) um", line).group(1))
+    if not 15 <= peak_error_um <= 45:
+        sys.exit(f"peak following error {peak_error_um} um is not within 50 % of the paper's 30 um")
+    import numpy as np
+    with open(os.path.join(HERE, "../../build/BoxInBox/move_y.csv")) as f:
+        names = [name.strip('"') for name in f.readline().strip().split(",")]
+        data = np.loadtxt(f, delimiter=",", ndmin=2)
+    column = {name: data[:, k] for k, name in enumerate(names)}
+    mass_kg = 7850 * ((1.0 * 0.8 - 0.7 * 0.5) * 0.3 + (0.3 * 0.46 - 0.25 * 0.41) * 1.0)
+    masses = []
+    for sign in (1, -1):
+        plateau = np.abs(column["cnc.a[2]"] - sign * 5) < 1e-9 * 5
+        if plateau.sum() < 50:
+            sys.exit(f"the setpoint has no constant-acceleration plateau at {sign * 5} m/s2")
+        moving_kg = np.mean(column["forceY"][plateau]) / (sign * 5)
+        masses.append(f"{moving_kg:.0f}")
+        if abs(moving_kg - mass_kg) > 0.03 * mass_kg:
+            sys.exit(f"mean motor force over A on the {'+' if sign > 0 else '-'}A plateau says {moving_kg:.0f} kg, the drawings {mass_kg:.0f} kg")
+    if abs(column["errorY"][-1]) > 10e-6:
+        sys.exit(f"following error {column['errorY'][-1] * 1e6:.1f} um at the end: the axis does not settle")
+    return f"{line}; moving mass by the force plateaus {' and '.join(masses)} kg, the drawings {mass_kg:.0f} kg"
+
+
+CASES = {"box_in_box_hammer": box_in_box_hammer, "box_in_box_move": box_in_box_move}
 
 if __name__ == "__main__":
     print(CASES[sys.argv[2]]())
