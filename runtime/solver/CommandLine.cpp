@@ -387,7 +387,7 @@ int runLinearAnalysis(const Model& model, const RunSettings& settings, const Ove
     for (std::size_t k = 0; k < modes.size(); ++k)
       std::printf("%6zu %16.6f %14.6g\n", k + 1, modes[k].frequency, modes[k].damping);
   }
-  if (!inputs.empty()) {
+  if (!analysis.frf.empty()) {
     if (!(analysis.from > 0) || !(analysis.to > analysis.from) || analysis.points < 2)
       throw UsageError{"--from, --to, --points: need 0 < from < to and at least 2 points"};
     std::FILE* file = std::fopen(resultPath.c_str(), "w");

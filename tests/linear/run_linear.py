@@ -10,10 +10,11 @@ import tempfile
 
 import numpy as np
 import scipy.sparse
+import scipy.io
 import scipy.sparse.linalg
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-VMTC = sys.argv[1]
+VMTC = os.path.abspath(sys.argv[1])
 M, K = 0.5, 2e4  # tests/linear/Chain.mo
 
 
@@ -111,7 +112,28 @@ def frf(tmp):
     return f"frf: 40 points of a 2000-unknown chain match the independent solve; peak {peak[1]:.4g} m/N at {peak[0]:.4f} Hz"
 
 
-CASES = {"modes": modes, "frf": frf}
+def linearize(tmp):
+    # vmtc linearize of a 20-mass chain: with an input and no output B alone (and no frequency
+    # response written anywhere), with the tip as output the static gain -C A^-1 B + D is the
+    # compliance of 20 springs in series, 20 / k.
+    model, matrices = chain(tmp, 20), os.path.join(tmp, "lin.mat")
+    for outputs in ([], ["--output", "tip"]):
+        result = subprocess.run([VMTC, "linearize", model, "-m", "Chain", "--input", "F", *outputs, "-o", matrices], capture_output=True,
+                                text=True, timeout=600, cwd=tmp)
+        if result.returncode != 0:
+            sys.exit(f"vmtc linearize --input F {' '.join(outputs)} failed ({result.returncode}):\n{result.stdout}\n{result.stderr}")
+        stray = [name for name in os.listdir(tmp) if name.startswith("Chain_res")]
+        if stray:
+            sys.exit(f"vmtc linearize wrote {stray} besides the matrices")
+        m = scipy.io.loadmat(matrices)
+        if m["B"].shape != (40, 1) or m["C"].shape[0] != len(outputs) // 2:
+            sys.exit(f"lin.mat: B is {m['B'].shape}, C is {m['C'].shape}")
+    gain = (-m["C"] @ np.linalg.solve(m["A"].toarray(), m["B"]) + m["D"])[0, 0]
+    check("static tip compliance", gain, 20 / K, 1e-9)
+    return f"linearize: static tip compliance {gain:.6g} m/N (20 / k = {20 / K:.6g})"
+
+
+CASES = {"modes": modes, "frf": frf, "linearize": linearize}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:
