@@ -70,7 +70,7 @@ std::string Generator::call(const Node& n, const std::vector<std::string>& c) co
   switch (n.index) {
     case Builtin::Pre: return c[0];  // of a continuous variable: its left limit, the current value
     case Builtin::Sample:
-      if (context_ == Context::Conditions) return "(context.samplesActive && vmt::runtime::sampleDue(t, " + c[0] + ", " + c[1] + ") ? 1.0 : 0.0)";
+      if (context_ == Context::Conditions) return "(context.samplesActive && (context.everySampleDue || vmt::runtime::sampleDue(t, " + c[0] + ", " + c[1] + ")) ? 1.0 : 0.0)";
       throw Unsupported{"sample() outside when-conditions"};
     case Builtin::Initial:
       if (context_ == Context::Conditions) return "(context.initialActive ? 1.0 : 0.0)";

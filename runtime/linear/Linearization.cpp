@@ -31,6 +31,21 @@ Eigen::VectorXd centralDifference(double& value, Eigen::Index size, Evaluate&& e
   return (plus - minus) / (2 * h);
 }
 
+// The branches of the when-clauses that sample() triggers: those whose condition is true when
+// every sample is due and false when none is (fired[clause] = branch, or -1).
+std::vector<int> sampledBranches(const runtime::Model& model, runtime::ModelData& data, double t, const double* y, const double* yp) {
+  const std::size_t count = model.dataSizes().conditions;
+  std::vector<int> fired(model.whenClauseCount(), -1);
+  if (count == 0) return fired;
+  std::vector<double> due(count), idle(count);
+  model.conditions(data, t, y, yp, {true, false, false, true}, due.data());
+  model.conditions(data, t, y, yp, {false, false, false, false}, idle.data());
+  const runtime::WhenConditionInfo* info = model.whenConditions();
+  for (std::size_t j = 0; j < count; ++j)
+    if (due[j] != 0 && idle[j] == 0 && fired[info[j].clause] < 0) fired[info[j].clause] = static_cast<int>(info[j].branch);
+  return fired;
+}
+
 }  // namespace
 
 LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, double t, const std::vector<double>& x,
@@ -87,6 +102,52 @@ LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, do
     s.D.col(k) = centralDifference(value, m, outputsInto);
   }
   for (Eigen::Index j = 0; j < n; ++j) s.C.col(j) = centralDifference(y[static_cast<std::size_t>(j)], m, outputsInto);
+
+  // Sampled controllers by their continuous equivalent: a discrete variable d that a sampled
+  // clause assigns from the continuous unknowns, d = g(x, x', u), is taken as following g at
+  // once (the zero-order hold's delay of half a period, a phase lag of w Ts / 2, is neglected),
+  // so a sampled position loop is closed in the linearization. A variable that also depends on
+  // previous discrete values (a counter, a discrete integrator: discrete dynamics) keeps its value.
+  const std::vector<int> fired = sampledBranches(model, data, t, x.data(), xp.data());
+  const auto discretes = static_cast<Eigen::Index>(model.dataSizes().discretes);
+  if (discretes == 0 || std::all_of(fired.begin(), fired.end(), [](int branch) { return branch < 0; })) return s;
+  std::vector<double> next(model.dataSizes().discretes), scratch;
+  auto sampledInto = [&](Eigen::VectorXd& out) {
+    std::copy(data.discretes, data.discretes + discretes, next.begin());
+    scratch = y;  // reinit() in a sampled branch does not move the operating point
+    model.fireWhenBranches(data, t, scratch.data(), yp.data(), fired.data(), next.data());
+    out = Eigen::Map<Eigen::VectorXd>(next.data(), discretes);
+  };
+  Eigen::MatrixXd G(discretes, n), Gp(discretes, n), Gu(discretes, u), Gd(discretes, discretes);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    G.col(j) = centralDifference(y[static_cast<std::size_t>(j)], discretes, sampledInto);
+    Gp.col(j) = centralDifference(yp[static_cast<std::size_t>(j)], discretes, sampledInto);
+  }
+  for (Eigen::Index k = 0; k < u; ++k) Gu.col(k) = centralDifference(data.parameters[inputs[static_cast<std::size_t>(k)]], discretes, sampledInto);
+  for (Eigen::Index k = 0; k < discretes; ++k) Gd.col(k) = centralDifference(data.discretes[k], discretes, sampledInto);
+  std::vector<Eigen::Index> followers;
+  for (Eigen::Index k = 0; k < discretes; ++k)
+    if ((G.row(k).cwiseAbs().maxCoeff() > 0 || Gp.row(k).cwiseAbs().maxCoeff() > 0 || (u > 0 && Gu.row(k).cwiseAbs().maxCoeff() > 0)) &&
+        Gd.row(k).cwiseAbs().maxCoeff() == 0)
+      followers.push_back(k);
+  if (followers.empty()) return s;
+  const auto f = static_cast<Eigen::Index>(followers.size());
+  Eigen::MatrixXd Fd(n, f), Cd(m, f), Gf(f, n), Gpf(f, n), Guf(f, u);
+  for (Eigen::Index k = 0; k < f; ++k) {
+    const Eigen::Index d = followers[static_cast<std::size_t>(k)];
+    Fd.col(k) = centralDifference(data.discretes[d], n, residualInto);
+    Cd.col(k) = centralDifference(data.discretes[d], m, outputsInto);
+    Gf.row(k) = G.row(d);
+    Gpf.row(k) = Gp.row(d);
+    Guf.row(k) = Gu.row(d);
+  }
+  // F(x, x', d(x, x', u), u): A = -dF/dx - dF/dd dd/dx, E = dF/dx' + dF/dd dd/dx', and so on.
+  const Eigen::SparseMatrix<double> coupling = Fd.sparseView(), follows = Gf.sparseView(), followsRates = Gpf.sparseView();
+  s.A -= coupling * follows;
+  s.E += coupling * followsRates;
+  s.B -= Fd * Guf;
+  s.C += Cd * Gf;
+  s.D += Cd * Guf;
   return s;
 }
 

@@ -5,10 +5,11 @@
 //   E = dF/dx', A = -dF/dx (from the model's analytic Jacobian J = dF/dx + cj dF/dx' at cj = 0
 //   and 1, or central differences of F without one), B = -dF/du and C, D from the outputs, by
 //   central differences (they are linear in the inputs for the models this serves; the step is
-//   1e-6 of the value's magnitude).
+//   1e-6 of the value's magnitude). Sampled controllers (when sample()) enter by their continuous
+//   equivalent: a discrete variable assigned from the continuous unknowns follows them at once.
 // E and A are sparse, on the pattern of the model's Jacobian. Modes are the finite eigenvalues of
-// the pencil (A, E): up to 600 unknowns by Eigen's dense generalized eigensolver, above by
-// Spectra's Arnoldi iteration on the shift-invert operator (A - sigma E)^-1 E (SparsePencil, KLU);
+// the pencil (A, E), from the shift-invert operator (A - sigma E)^-1 E: up to 600 unknowns dense
+// (Eigen), above by Spectra's Arnoldi iteration (SparsePencil, KLU);
 // the frequency response is C (j w E - A)^-1 B + D by a sparse complex KLU factorization per
 // frequency.
 #pragma once

@@ -68,6 +68,9 @@ struct ConditionContext {
   bool samplesActive;
   bool initialActive;
   bool terminalActive;
+  // Every sample() is due whatever the time: the linearization evaluates the sampled clauses'
+  // bodies at its operating point (linear/Linearization.cpp).
+  bool everySampleDue = false;
 };
 
 // What the branches that fire did besides assigning discrete variables.

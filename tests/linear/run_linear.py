@@ -133,7 +133,30 @@ def linearize(tmp):
     return f"linearize: static tip compliance {gain:.6g} m/N (20 / k = {20 / K:.6g})"
 
 
-CASES = {"modes": modes, "frf": frf, "linearize": linearize}
+def sampled_loop(tmp):
+    # SampledLoop.mo: the position P loop sampled every 1 ms enters the linearization by its
+    # continuous equivalent, so the loop is closed: x / s_set = Kp Kv / (m s^2 + Kp s + Kp Kv),
+    # a mode at sqrt(Kp Kv / m) / 2 pi = 4.501582 Hz with damping ratio Kp / (2 sqrt(Kp Kv m)) =
+    # 0.707107, and the FRF at 20 frequencies to 1e-6 in magnitude and 1e-6 rad in phase.
+    m, Kp, Kv = 10.0, 400.0, 20.0
+    model = os.path.join(HERE, "SampledLoop.mo")
+    out = run("modes", model, "-m", "SampledLoop", "-n", "2")
+    rows = [(float(a), float(b)) for a, b in re.findall(r"^\s+\d+\s+(\S+)\s+(\S+)\s*$", out, re.M)]
+    wn = math.sqrt(Kp * Kv / m)
+    if len(rows) != 1 or abs(rows[0][0] - wn / (2 * math.pi)) > 1e-6 or abs(rows[0][1] - Kp / (2 * math.sqrt(Kp * Kv * m))) > 1e-6:
+        sys.exit(f"sampled loop: modes {rows}, the closed loop has {wn / (2 * math.pi):.6f} Hz, zeta {Kp / (2 * math.sqrt(Kp * Kv * m)):.6f}")
+    result = os.path.join(tmp, "sampled.csv")
+    run("frf", model, "-m", "SampledLoop", "--input", "s_set", "--output", "x", "--from", "0.1", "--to", "100", "--points", "20", "-r", result)
+    for f, magnitude, phase in ([float(x) for x in line.split(",")] for line in open(result).read().split("\n")[1:] if line):
+        s = 2j * math.pi * f
+        h = Kp * Kv / (m * s * s + Kp * s + Kp * Kv)
+        check(f"|x/s_set({f:.4g} Hz)|", magnitude, abs(h), 1e-6)
+        if abs(math.radians(phase) - np.angle(h)) > 1e-6:
+            sys.exit(f"phase of x/s_set at {f:.4g} Hz: {math.radians(phase)} rad, the closed loop {np.angle(h)} rad")
+    return f"sampled_loop: closed by its continuous equivalent, {rows[0][0]:.6f} Hz, zeta {rows[0][1]:.6f}"
+
+
+CASES = {"modes": modes, "frf": frf, "linearize": linearize, "sampled_loop": sampled_loop}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:
