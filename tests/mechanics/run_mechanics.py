@@ -292,7 +292,44 @@ def spindle(tmp):
             f"tool tip {tip['spindle.tip.u[1]'] * 1e6:.4f}, {tip['spindle.tip.u[2]'] * 1e6:.4f} um")
 
 
-CASES = {"moving_track": moving_track, "spindle": spindle, "motor_on_bed": motor_on_bed, "drive_supports": drive_supports, "moving_mass": moving_mass, "carriage": carriage, "energy": energy, "beyond_track": beyond_track}
+
+def hammer_accelerometer(tmp):
+    # VMT.Mechanics.Frames.HammerImpact and Accelerometer on HammerOnMass.mo (m on k, undamped):
+    # the acceleration a = (F - k y) / m with y from Duhamel's integral
+    # y(t) = 1 / (m w) int F(tau) sin(w (t - tau)) dtau (scipy quad), for a rectangular and a
+    # half-sine pulse, within 1e-5 of the peak; the force pulse itself exactly.
+    import scipy.integrate
+    model = os.path.join(HERE, "HammerOnMass.mo")
+    m, k, F0, T, t0 = 2.0, 8e5, 100.0, 1e-3, 0.01
+    w = math.sqrt(k / m)
+    report = []
+    for half_sine in (False, True):
+        pulse = (lambda tau: F0 * math.sin(math.pi * (tau - t0) / T)) if half_sine else (lambda tau: F0)
+        force = lambda t: pulse(t) if t0 <= t < t0 + T else 0.0
+        names, rows = simulate(tmp, model, "HammerOnMass", "--stop-time", "0.03", "--interval", "1e-5", "--tolerance", "1e-10", "-p",
+                               f"halfSine={int(half_sine)}", "--vars", "time|a|F")
+        t, a, F = (rows[:, names.index(n)] for n in ("time", "a", "F"))
+        peak = 0.0
+        errors = []
+        for time, acceleration, f in zip(t, a, F):
+            upper = min(time, t0 + T)
+            y = 0.0 if upper <= t0 else scipy.integrate.quad(lambda tau: pulse(tau) * math.sin(w * (time - tau)), t0, upper, epsabs=1e-14,
+                                                             epsrel=1e-12)[0] / (m * w)
+            reference = (force(time) - k * y) / m
+            peak = max(peak, abs(reference))
+            errors.append(abs(acceleration - reference))
+            if not (time == t0 or time == t0 + T) and abs(f - force(time)) > 1e-9 * F0:
+                sys.exit(f"hammer force at t = {time}: {f} N, the pulse {force(time)} N")
+        # at the pulse's edges the saved rows hold both sides of the jump: compare away from them
+        worst = max(e for e, time in zip(errors, t) if abs(time - t0) > 1e-9 and abs(time - t0 - T) > 1e-9)
+        if worst > 1e-5 * peak:
+            sys.exit(f"{'half-sine' if half_sine else 'rectangular'} pulse: acceleration differs from Duhamel's by {worst} m/s2 "
+                     f"(peak {peak} m/s2)")
+        report.append(f"{'half-sine' if half_sine else 'rectangular'} peak {peak:.2f} m/s2, error {worst / peak:.1e}")
+    return "hammer_accelerometer: " + ", ".join(report)
+
+CASES = {"moving_track": moving_track, "spindle": spindle, "motor_on_bed": motor_on_bed, "drive_supports": drive_supports, "moving_mass": moving_mass, "carriage": carriage, "energy": energy, "beyond_track": beyond_track,
+         "hammer_accelerometer": hammer_accelerometer}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:
