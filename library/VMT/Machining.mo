@@ -58,7 +58,26 @@ package Machining "Cutting forces of the machining engine (libvmtmachining) as e
     output Real value;
   external "C" value = vmt_machining_force(process, component, toolRotationAngle, vx, vy, vz, spindleSpeed)
     annotation(Library = "vmtmachining");
+    annotation(derivative = forceDerivative);
   end force;
+
+  function forceDerivative "The derivative of force (MLS 12.7.1): its change along the arguments' derivatives, by a difference in the engine"
+    input CuttingProcess process;
+    input Integer component;
+    input Real toolRotationAngle "rad";
+    input Real vx "mm/s";
+    input Real vy;
+    input Real vz;
+    input Real spindleSpeed "rad/s";
+    input Real dToolRotationAngle;
+    input Real dvx;
+    input Real dvy;
+    input Real dvz;
+    input Real dSpindleSpeed;
+    output Real dValue;
+  external "C" dValue = vmt_machining_force_derivative(process, component, toolRotationAngle, vx, vy, vz, spindleSpeed,
+    dToolRotationAngle, dvx, dvy, dvz, dSpindleSpeed) annotation(Library = "vmtmachining");
+  end forceDerivative;
 
   model MillingForce "Cutting force on a milling tool moving through a box of stock: tip position, velocity and spindle angle in, force out"
     parameter Units.Position stockMin[3] = {0, -0.02, -0.01} "lower corner of the stock box";

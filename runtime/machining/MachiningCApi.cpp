@@ -2,6 +2,8 @@
 // exception of the engine into vmt_external_error with the function's name in front.
 #include "machining/MachiningCApi.h"
 
+#include <array>
+
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -118,6 +120,27 @@ extern "C" double vmt_machining_force(void* handle, int component, double toolRo
     case VMT_MACHINING_POWER: return forces.power_W;
     default: return forces.force_W[component - VMT_MACHINING_FORCE_X];
   }
+}
+
+extern "C" double vmt_machining_force_derivative(void* handle, int component, double toolRotationAngle_rad, double vx_mmps,
+                                                 double vy_mmps, double vz_mmps, double spindleSpeed_radps, double dAngle, double dvx,
+                                                 double dvy, double dvz, double dSpeed) {
+  const std::array<double, 5> point{toolRotationAngle_rad, vx_mmps, vy_mmps, vz_mmps, spindleSpeed_radps};
+  const std::array<double, 5> direction{dAngle, dvx, dvy, dvz, dSpeed};
+  requireFinite("vmt_machining_force_derivative", {dAngle, dvx, dvy, dvz, dSpeed}, "the derivatives of the arguments");
+  // A step of 1e-7 of each argument's magnitude (at least 1e-7 of its unit) along the direction.
+  double largest = 0;
+  for (std::size_t i = 0; i < point.size(); ++i) largest = std::max(largest, std::fabs(direction[i]) / std::max(1.0, std::fabs(point[i])));
+  if (largest == 0) return 0;
+  const double step = 1e-7 / largest;
+  const auto at = [&](double t) {
+    return vmt_machining_force(handle, component, point[0] + t * direction[0], point[1] + t * direction[1], point[2] + t * direction[2],
+                               point[3] + t * direction[3], point[4] + t * direction[4]);
+  };
+  const double centre = at(0), forward = (at(step) - centre) / step, backward = (centre - at(-step)) / step;
+  // Smooth: both sides agree and their mean is second-order accurate; a jump shows in one side only.
+  if (std::fabs(forward - backward) <= 1e-3 * std::max(std::fabs(forward), std::fabs(backward)) + 1e-9) return (forward + backward) / 2;
+  return std::fabs(forward) < std::fabs(backward) ? forward : backward;
 }
 
 extern "C" double vmt_machining_removed_volume(void* handle) {

@@ -53,6 +53,13 @@ double vmt_machining_update(void* process, double x_mm, double y_mm, double z_mm
 /* Velocity of the tip relative to the workpiece (mm/s) and spindle speed (rad/s) give the chip load. */
 double vmt_machining_force(void* process, int component, double toolRotationAngle_rad, double vx_mmps, double vy_mmps,
                            double vz_mmps, double spindleSpeed_radps);
+/* The directional derivative of vmt_machining_force along (dAngle, dvx, dvy, dvz, dSpeed) (the
+ * Modelica derivative annotation of VMT.Machining.force): a central difference along that
+ * direction; where a tooth enters or leaves the cut within the step (a jump of the force) the
+ * smaller one-sided difference. */
+double vmt_machining_force_derivative(void* process, int component, double toolRotationAngle_rad, double vx_mmps, double vy_mmps,
+                                      double vz_mmps, double spindleSpeed_radps, double dAngle, double dvx, double dvy, double dvz,
+                                      double dSpeed);
 double vmt_machining_removed_volume(void* process);
 void vmt_machining_write_stl(void* process, const char* path);
 

@@ -875,6 +875,36 @@ def external_objects(vmtc, tmp):
     return count
 
 
+def slot_mean_forces():
+    """machining_slot's closed-form mean forces [N] and torque [N m] of MachiningSlot.mo's cut."""
+    N, a, n, feed = 3, 2.0, 100.0, 15.0  # flutes, mm, rev/s, mm/s
+    c = feed / (N * n)  # mm per tooth
+    Ktc, Krc, Kac, Kte, Kre, Kae = 767.01, 168.8, 222.0, 27.7, 26.6, 0.7
+    reference = {"x": -N * a * c * Krc / 4 - N * a * Kre / math.pi,
+                 "y": N * a * c * Ktc / 4 + N * a * Kte / math.pi,
+                 "z": N * a * c * Kac / math.pi + N * a * Kae / 2}
+    D = 10.0  # mm
+    reference["torque"] = D / 2 * 1e-3 * N * a / (2 * math.pi) * (2 * Ktc * c + math.pi * Kte)  # N m
+    return reference
+
+
+def milling_feedback(vmtc, tmp):
+    # MillingFeedback.mo: MachiningSlot's cut on a holder of stiffness k = 2e7 N/m in x and y. Over
+    # whole revolutions of the established slot the holder's mean deflection is the mean cutting
+    # force over k (static equilibrium), the force being machining_slot's closed form (Altintas):
+    # within the 3 % the slot's mean forces are checked to.
+    k = 2e7
+    reference = slot_mean_forces()
+    rows = simulate(vmtc, "MillingFeedback", os.path.join(tmp, "feedback.csv"), cwd=tmp)
+    at = {round(r["time"], 6): r for r in rows}
+    start, stop = at[0.5], at[0.8]
+    for axis in ("x", "y"):
+        mean = (stop["Id" + axis] - start["Id" + axis]) / 0.3
+        print(f"mean deflection {axis}: {mean * 1e6:.4f} um, reference {reference[axis] / k * 1e6:.4f} um")
+        check(f"mean deflection {axis}", mean, reference[axis] / k, 0.03 * abs(reference[axis] / k))
+    return 2
+
+
 def machining_slot(vmtc, tmp):
     # Reference: the mean cutting forces per revolution of the linear edge-force model, Altintas,
     # Manufacturing Automation, 2nd ed., eq. (2.27), with the full axial depth a engaged between
@@ -889,14 +919,7 @@ def machining_slot(vmtc, tmp):
     #   T = (D/2) (N a / (2 pi)) (2 Ktc c + pi Kte) for a slot.
     # Feed along world +x and tool axis +z make the feed frame the world frame. Al7075-T6
     # coefficients as in VMT.Machining.MillingForce (CJME 34 (2021), doi 10.1186/s10033-021-00536-9, Table 5).
-    N, a, n, feed = 3, 2.0, 100.0, 15.0  # flutes, mm, rev/s, mm/s
-    c = feed / (N * n)  # mm per tooth
-    Ktc, Krc, Kac, Kte, Kre, Kae = 767.01, 168.8, 222.0, 27.7, 26.6, 0.7
-    reference = {"x": -N * a * c * Krc / 4 - N * a * Kre / math.pi,
-                 "y": N * a * c * Ktc / 4 + N * a * Kte / math.pi,
-                 "z": N * a * c * Kac / math.pi + N * a * Kae / 2}
-    D = 10.0  # mm
-    reference["torque"] = D / 2 * 1e-3 * N * a / (2 * math.pi) * (2 * Ktc * c + math.pi * Kte)  # N m
+    reference = slot_mean_forces()
     rows = simulate(vmtc, "MachiningSlot", os.path.join(tmp, "slot.csv"), cwd=tmp)
     at = {round(r["time"], 6): r for r in rows}
     # Over 30 whole revolutions in the established slot (the tip is 1.5 .. 6 mm into the block).
@@ -939,7 +962,7 @@ CASES = {"structural_parameter": structural_parameter, "array_lowering": array_l
          "jacobians": jacobians, "dense_matrix": dense_matrix,
          "user_functions": user_functions, "function_derivatives": function_derivatives,
          "torn_loop": torn_loop, "nominal": nominal,
-         "discrete_counters": discrete_counters, "external_objects": external_objects, "machining_slot": machining_slot,
+         "discrete_counters": discrete_counters, "external_objects": external_objects, "machining_slot": machining_slot, "milling_feedback": milling_feedback,
          "awkward_units": awkward_units, "initial_failure": initial_failure,
          "algorithm_loop": algorithm_loop, "algorithm_state_machine": algorithm_state_machine, "algorithm_lever": algorithm_lever,
          "algorithm_initial": algorithm_initial}

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
@@ -64,6 +66,31 @@ TEST(MachiningCApi, ForcesEqualThoseOfCuttingProcess) {
   // in front (Pappus: the swept stadium's area inside the block), up to the dexel resolution.
   const double area = 10.0 * 7.0 + std::numbers::pi * 25 / 2;
   EXPECT_NEAR(vmt_machining_removed_volume(handle), 3.0 * area, 0.03 * 3.0 * area);
+  vmt_machining_process_destroy(handle);
+}
+
+TEST(MachiningCApi, ForceDerivativeFollowsTheForce) {
+  // The chip load c = v 2 pi / (N Omega) enters the force affinely (dF = (K h + K_e) dz, h = c sin phi),
+  // so along the velocity itself dF = F(v) - F(0) and along the spindle speed dF = -(F(v) - F(0)),
+  // exactly; along the rotation angle a central difference of the force at a fine step.
+  void* handle = createSlotProcess();
+  for (int step = 1; step <= 10; ++step) vmt_machining_update(handle, -8 + 1.5 * step, 10, 7);
+  const double omega = 8000 * 2 * std::numbers::pi / 60, vx = 1000.0 / 60;
+  for (double theta : {0.3, 1.7, 4.0}) {
+    for (int component = VMT_MACHINING_FORCE_X; component <= VMT_MACHINING_TORQUE; ++component) {
+      const double shear = vmt_machining_force(handle, component, theta, vx, 0, 0, omega) - vmt_machining_force(handle, component, theta, 0, 0, 0, omega);
+      const double scale = std::max(1.0, std::fabs(shear));
+      EXPECT_NEAR(vmt_machining_force_derivative(handle, component, theta, vx, 0, 0, omega, 0, vx, 0, 0, 0), shear, 1e-5 * scale)
+          << "component " << component << " at " << theta;
+      EXPECT_NEAR(vmt_machining_force_derivative(handle, component, theta, vx, 0, 0, omega, 0, 0, 0, 0, omega), -shear, 1e-5 * scale);
+      const double h = 1e-6;
+      const double byAngle = (vmt_machining_force(handle, component, theta + h, vx, 0, 0, omega) -
+                              vmt_machining_force(handle, component, theta - h, vx, 0, 0, omega)) / (2 * h);
+      EXPECT_NEAR(vmt_machining_force_derivative(handle, component, theta, vx, 0, 0, omega, 1, 0, 0, 0, 0), byAngle,
+                  1e-3 * std::max(1.0, std::fabs(byAngle)));
+    }
+  }
+  EXPECT_EQ(vmt_machining_force_derivative(handle, VMT_MACHINING_FORCE_X, 0.3, vx, 0, 0, omega, 0, 0, 0, 0, 0), 0.0);
   vmt_machining_process_destroy(handle);
 }
 
