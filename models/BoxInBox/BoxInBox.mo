@@ -219,6 +219,37 @@ equation
   cnc.position = {tipX, tipY, tipZ};
 end BoxInBoxProgram;
 
+model BoxInBoxMilling "Scenario 3 (paper 6.1, Figs. 13-16): one milling pass up Y, the cutting force of the machining engine on the tool tip of the flexible machine (cutting = false: the same motion without it)"
+  extends BoxInBoxProgram(programFile = "models/BoxInBox/programs/milling_pass.nc", Fx = if cutting then cut.Fx else 0,
+    Fy = if cutting then -cut.Fy else 0, Fz = if cutting then -cut.Fz else 0);
+  parameter Boolean cutting = true "false: the cutting force is not applied (the paper's comparison)";
+  parameter Real stockLength = 0.1 "length of the stock along y [m]";
+  // The engine's tool axis is its +z, from the tip to the shank; this machine's tool points along
+  // +z: engine coordinates are machine coordinates turned by 180 degrees about x, (x, -y, -z),
+  // relative to the program zero at the tool tip's start.
+  VMT.Machining.MillingForce cut(stockMin = {-0.02, -stockLength, -0.032}, stockMax = {0, 0, -0.002}, resolution = 2e-4,
+    toolShape = 1, toolDiameter = 0.016, flutes = 2, helixAngle = 30, fluteLength = 0.03, tipStart = {0, 0, 0},
+    updateInterval = 5e-4) "Al7075-T6 coefficients (the engine's; Al7050's shear terms are not published, FACTS.md)";
+  Real spindleAngle(start = 0, fixed = true) "tool rotation angle [rad]";
+  output Real cuttingForce[3] = {Fx, Fy, Fz} "cutting force on the tool in machine axes [N]";
+  Real cuttingImpulse[3](each start = 0, each fixed = true) "time integral of cuttingForce, for means over whole revolutions [N.s]";
+  output Real forceX = motorX[1].F + motorX[2].F "force of the two X motors [N]";
+  output Real forceZ = motorZ.F "force of the Z motor [N]";
+  output Real positionErrorY = cnc.s[2] - tipY "Y setpoint minus the tool tip's Y [m]";
+  output Real toolVelocityY = der(tipY) "tool tip velocity along y [m/s]";
+equation
+  der(cuttingImpulse) = cuttingForce;
+  der(spindleAngle) = cnc.spindleSpeed;
+  cut.x = tipX - xPos;
+  cut.y = -(tipY - yPos);
+  cut.z = -(tipZ - zPos);
+  cut.vx = der(tipX);
+  cut.vy = -der(tipY);
+  cut.vz = -der(tipZ);
+  cut.phi = spindleAngle;
+  cut.w = cnc.spindleSpeed;
+end BoxInBoxMilling;
+
 model BoxInBoxImpact "The hammer test in the time domain: a half-sine impact of peak F0 and duration tau on the tool tip along x"
   extends BoxInBox(Fx = if time < tau then F0 * sin(3.14159265358979 * time / tau) else 0, Fy = 0, Fz = 0);
   parameter Real F0 = 500 "peak force [N]";

@@ -69,7 +69,34 @@ def box_in_box_move():
     return f"{line}; moving mass by the force plateaus {' and '.join(masses)} kg, the drawings {mass_kg:.0f} kg"
 
 
-CASES = {"box_in_box_hammer": box_in_box_hammer, "box_in_box_move": box_in_box_move}
+def box_in_box_milling():
+    # Scenario 3 (paper 6.1, Figs. 13-16) by examples/BoxInBoxMilling/run.py, shortened to 1.4 s
+    # (about 50 revolutions of the steady cut): references: (1) the mean cutting force over whole
+    # revolutions against Altintas' closed form for 50 % immersion down milling (the example's
+    # closed_form_mean_force), within 10 % in x and z (the engine's own half-immersion error at
+    # default slicing is up to 12 %, issue #14; the feed component is small: within 3 N);
+    # (2) the paper: the tool tip's X vibration is "no more than a few microns" with the cut, and
+    # the cut is what excites it (more than 10 times the range without).
+    run = subprocess.run([sys.executable, os.path.join(HERE, "../../examples/BoxInBoxMilling/run.py"), VMTC, "--stop-time", "1.4"],
+                         capture_output=True, text=True, timeout=1500)
+    if run.returncode != 0:
+        sys.exit(f"examples/BoxInBoxMilling/run.py failed:\n{run.stdout}\n{run.stderr}")
+    lines = run.stdout.split("\n")
+    line = [l for l in lines if l.startswith("box-in-box milling pass")][0]
+    found = re.search(r"steady cut ([-\d.]+), ([-\d.]+), ([-\d.]+) N \(x, y, z\), closed form ([-\d.]+), ([-\d.]+), ([-\d.]+) N", line)
+    if not found:
+        sys.exit(f"no steady cut in: {line}")
+    mean, reference = [float(x) for x in found.groups()[:3]], [float(x) for x in found.groups()[3:]]
+    for axis, tolerance in ((0, 0.1 * abs(reference[0])), (1, 3.0), (2, 0.1 * abs(reference[2]))):
+        if abs(mean[axis] - reference[axis]) > tolerance:
+            sys.exit(f"mean cutting force {mean} N against the closed form {reference} N")
+    ranges = [float(re.search(r"tool tip X range ([\d.]+) um", l).group(1)) for l in lines if "tool tip X range" in l]
+    if not (len(ranges) == 2 and 1 < ranges[0] < 20 and ranges[0] > 10 * ranges[1]):
+        sys.exit(f"tool tip X range with and without the cut {ranges} um: expected a few microns, excited by the cut")
+    return line + f"; tool tip X range {ranges[0]} um with the cut, {ranges[1]} um without"
+
+
+CASES = {"box_in_box_hammer": box_in_box_hammer, "box_in_box_move": box_in_box_move, "box_in_box_milling": box_in_box_milling}
 
 if __name__ == "__main__":
     print(CASES[sys.argv[2]]())
