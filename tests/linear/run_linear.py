@@ -156,7 +156,23 @@ def sampled_loop(tmp):
     return f"sampled_loop: closed by its continuous equivalent, {rows[0][0]:.6f} Hz, zeta {rows[0][1]:.6f}"
 
 
-CASES = {"modes": modes, "frf": frf, "linearize": linearize, "sampled_loop": sampled_loop}
+def bad_input(tmp):
+    # vmtc frf with an unknown input or output, or without a frequency range: exit code 2, the
+    # problem named, and no result file.
+    model, result = chain(tmp, 3), os.path.join(tmp, "bad.csv")
+    cases = ((["--input", "Fnope", "--output", "tip"], "Chain: error: --frf: unknown parameter 'Fnope'"),
+             (["--input", "F", "--output", "tipp"], "Chain: error: --frf: unknown output 'tipp'"),
+             (["--input", "F", "--output", "tip", "--from", "10", "--to", "1"],
+              "Chain: error: --from, --to, --points: need 0 < from < to and at least 2 points"),
+             (["--input", "F", "--output", "tip", "--points", "1"], "Chain: error: --from, --to, --points: need 0 < from < to and at least 2 points"))
+    for options, message in cases:
+        bad = subprocess.run([VMTC, "frf", model, "-m", "Chain", *options, "-r", result], capture_output=True, text=True, timeout=600)
+        if bad.returncode != 2 or message not in bad.stderr or os.path.exists(result):
+            sys.exit(f"vmtc frf {' '.join(options)}: exit {bad.returncode}, stderr {bad.stderr!r}; expected 2 and {message!r}, no {result}")
+    return f"bad_input: {len(cases)} refusals"
+
+
+CASES = {"modes": modes, "frf": frf, "linearize": linearize, "sampled_loop": sampled_loop, "bad_input": bad_input}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:
