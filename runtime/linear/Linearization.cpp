@@ -89,19 +89,23 @@ LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, do
   // Inputs are parameters: B = -dF/du, D = dy/du; C = dy/dx.
   std::vector<double> all(model.outputCount());
   auto outputsInto = [&](Eigen::VectorXd& out) {
-    model.outputs(data, t, y.data(), xp.data(), all.data());
+    model.outputs(data, t, y.data(), yp.data(), all.data());
     for (std::size_t k = 0; k < outputs.size(); ++k) out[static_cast<Eigen::Index>(k)] = selection.value(outputs[k], all.data());
   };
   const auto m = static_cast<Eigen::Index>(outputs.size()), u = static_cast<Eigen::Index>(inputs.size());
   s.B.resize(n, u);
   s.D.resize(m, u);
   s.C.resize(m, n);
+  s.Cp.resize(m, n);
   for (Eigen::Index k = 0; k < u; ++k) {
     double& value = data.parameters[inputs[static_cast<std::size_t>(k)]];
     s.B.col(k) = -centralDifference(value, n, residualInto);
     s.D.col(k) = centralDifference(value, m, outputsInto);
   }
-  for (Eigen::Index j = 0; j < n; ++j) s.C.col(j) = centralDifference(y[static_cast<std::size_t>(j)], m, outputsInto);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    s.C.col(j) = centralDifference(y[static_cast<std::size_t>(j)], m, outputsInto);
+    s.Cp.col(j) = centralDifference(yp[static_cast<std::size_t>(j)], m, outputsInto);
+  }
 
   // Sampled controllers by their continuous equivalent: a discrete variable d that a sampled
   // clause assigns from the continuous unknowns, d = g(x, x', u), is taken as following g at
@@ -132,11 +136,11 @@ LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, do
       followers.push_back(k);
   if (followers.empty()) return s;
   const auto f = static_cast<Eigen::Index>(followers.size());
-  Eigen::MatrixXd Fd(n, f), Cd(m, f), Gf(f, n), Gpf(f, n), Guf(f, u);
+  Eigen::MatrixXd Fd(n, f), Yd(m, f), Gf(f, n), Gpf(f, n), Guf(f, u);
   for (Eigen::Index k = 0; k < f; ++k) {
     const Eigen::Index d = followers[static_cast<std::size_t>(k)];
     Fd.col(k) = centralDifference(data.discretes[d], n, residualInto);
-    Cd.col(k) = centralDifference(data.discretes[d], m, outputsInto);
+    Yd.col(k) = centralDifference(data.discretes[d], m, outputsInto);
     Gf.row(k) = G.row(d);
     Gpf.row(k) = Gp.row(d);
     Guf.row(k) = Gu.row(d);
@@ -146,8 +150,9 @@ LinearSystem linearize(const runtime::Model& model, runtime::ModelData& data, do
   s.A -= coupling * follows;
   s.E += coupling * followsRates;
   s.B -= Fd * Guf;
-  s.C += Cd * Gf;
-  s.D += Cd * Guf;
+  s.C += Yd * Gf;
+  s.Cp += Yd * Gpf;
+  s.D += Yd * Guf;
   return s;
 }
 
@@ -275,7 +280,7 @@ std::vector<std::complex<double>> frequencyResponse(const LinearSystem& system, 
   SparsePencil pencil(system.E, system.A);
   const auto n = static_cast<std::size_t>(system.A.rows());
   const Eigen::VectorXd b = system.B.col(static_cast<Eigen::Index>(input));
-  const Eigen::RowVectorXd c = system.C.row(static_cast<Eigen::Index>(output));
+  const Eigen::RowVectorXd c = system.C.row(static_cast<Eigen::Index>(output)), cp = system.Cp.row(static_cast<Eigen::Index>(output));
   std::vector<std::complex<double>> x(n), result;
   for (double frequency : frequencies) {
     if (!pencil.factorComplex({0, 2 * kPi * frequency}))
@@ -283,7 +288,8 @@ std::vector<std::complex<double>> frequencyResponse(const LinearSystem& system, 
     for (std::size_t i = 0; i < n; ++i) x[i] = b[static_cast<Eigen::Index>(i)];
     pencil.solveComplex(x.data());
     std::complex<double> h = system.D(static_cast<Eigen::Index>(output), static_cast<Eigen::Index>(input));
-    for (std::size_t i = 0; i < n; ++i) h += c[static_cast<Eigen::Index>(i)] * x[i];
+    const std::complex<double> jw(0, 2 * kPi * frequency);
+    for (std::size_t i = 0; i < n; ++i) h += (c[static_cast<Eigen::Index>(i)] + jw * cp[static_cast<Eigen::Index>(i)]) * x[i];
     result.push_back(h);
   }
   return result;
@@ -339,6 +345,7 @@ void writeMat(const std::string& path, const LinearSystem& system, const std::ve
   writeMatrix(file, "B", system.B, false);
   writeMatrix(file, "C", system.C, false);
   writeMatrix(file, "D", system.D, false);
+  writeMatrix(file, "Cp", system.Cp, false);
   writeMatrix(file, "xNames", textMatrix(unknowns), true);
   writeMatrix(file, "uNames", textMatrix(inputs), true);
   writeMatrix(file, "yNames", textMatrix(outputs), true);

@@ -1,5 +1,5 @@
 // Linear analysis of a simulated model at an operating point (issue #13): the descriptor system
-//   E dx' = A dx + B du,   dy = C dx + D du
+//   E dx' = A dx + B du,   dy = C dx + Cp dx' + D du
 // of the DAE F(t, x, x', p) = 0 around consistent values (x, x'), with the model's top-level
 // inputs u (parameters flagged as inputs) and chosen outputs y:
 //   E = dF/dx', A = -dF/dx (from the model's analytic Jacobian J = dF/dx + cj dF/dx' at cj = 0
@@ -29,6 +29,7 @@ namespace vmt::linear {
 struct LinearSystem {
   Eigen::SparseMatrix<double> E, A;
   Eigen::MatrixXd B, C, D;
+  Eigen::MatrixXd Cp;  // outputs per x': an output that is a derivative (an acceleration), dy = C dx + Cp dx' + D du
 };
 
 // `inputs`: parameter indices; `outputs`: the output variables (an alias reads the output it equals).

@@ -172,7 +172,26 @@ def bad_input(tmp):
     return f"bad_input: {len(cases)} refusals"
 
 
-CASES = {"modes": modes, "frf": frf, "linearize": linearize, "sampled_loop": sampled_loop, "bad_input": bad_input}
+def acceleration_output(tmp):
+    # SpringMass.mo: the FRF of an output that is a derivative (the acceleration a = der(v)) goes
+    # through the outputs' x' part, dy = C dx + Cp dx': a/F = -w^2 / (k - m w^2 + j w d) and
+    # x/F = 1 / (k - m w^2 + j w d), at 20 frequencies through the 100.7 Hz resonance, to 1e-6.
+    m, k, d = 2.0, 8e5, 40.0
+    model = os.path.join(HERE, "SpringMass.mo")
+    for output, numerator in (("a", lambda w: -w * w), ("x", lambda w: 1.0)):
+        result = os.path.join(tmp, f"{output}.csv")
+        run("frf", model, "-m", "SpringMass", "--input", "F", "--output", output, "--from", "10", "--to", "1000", "--points", "20", "-r", result)
+        for f, magnitude, phase in ([float(x) for x in line.split(",")] for line in open(result).read().split("\n")[1:] if line):
+            w = 2 * math.pi * f
+            h = numerator(w) / complex(k - m * w * w, w * d)
+            check(f"|{output}/F({f:.4g} Hz)|", magnitude, abs(h), 1e-6)
+            if abs(math.remainder(math.radians(phase) - np.angle(h), 2 * math.pi)) > 1e-6:
+                sys.exit(f"phase of {output}/F at {f:.4g} Hz: {phase} deg, the closed form {math.degrees(np.angle(h))} deg")
+    return "acceleration_output: a/F and x/F of a spring-mass match the closed forms"
+
+
+CASES = {"modes": modes, "frf": frf, "linearize": linearize, "sampled_loop": sampled_loop, "bad_input": bad_input,
+         "acceleration_output": acceleration_output}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory() as tmp:
