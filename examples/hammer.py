@@ -1,5 +1,6 @@
-"""Shared by the hammer-test examples (VMT paper 5.1.1, Fig. 8): the FRF of an impact simulated in
-the time domain, FFT(response) / FFT(force), and the figure that sets it over the linearized FRF."""
+"""Shared by the examples: reading a vmtc CSV; for the hammer tests (VMT paper 5.1.1, Fig. 8) the FRF
+of an impact simulated in the time domain, FFT(response) / FFT(force), and the figure that sets it
+over the linearized FRF; the stacked time plots of the other scenarios."""
 import csv
 
 import numpy as np
@@ -53,3 +54,25 @@ def main_peaks(frequencies, magnitudes, count, low, high):
     inside = [i for i in range(1, len(magnitudes) - 1)
               if low <= frequencies[i] <= high and magnitudes[i] > magnitudes[i - 1] and magnitudes[i] >= magnitudes[i + 1]]
     return sorted(frequencies[i] for i in sorted(inside, key=lambda i: -magnitudes[i])[:count])
+
+
+def time_figure(panels, height):
+    """(figure, axes) of `panels` stacked plots over one time axis, or None where matplotlib is missing."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    return plt.subplots(panels, 1, figsize=(8, height), sharex=True)
+
+
+def save_time_figure(figure, axes, title, path):
+    """Grids, the title over the first plot, the time label under the last; writes `path`."""
+    for axis in axes:
+        axis.grid(True, alpha=0.3)
+    axes[0].set_title(title)
+    axes[-1].set_xlabel("time [s]")
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    print(f"wrote {path}")

@@ -18,7 +18,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "../..")
 sys.path.insert(0, os.path.join(HERE, ".."))
-import hammer  # noqa: E402  (examples/hammer.py: read_csv)
+import hammer  # noqa: E402  (examples/hammer.py: read_csv, the time figures)
 
 REVOLUTION = 60 / 12250  # s
 VARIABLES = (r"time|forceX|forceY|forceZ|tipX|tipY|tipZ|positionErrorY|toolVelocityY|cuttingForce\[.\]|cuttingImpulse\[.\]|"
@@ -89,13 +89,10 @@ def main():
     for label, run in (("with", cut), ("without", air)):
         print(f"  {label} the cut: peak |Y positioning error| {np.max(np.abs(run['positionErrorY'])) * 1e6:.1f} um, peak |Fx| of the "
               f"X motors {np.max(np.abs(run['forceX'])):.0f} N, tool tip X range {np.ptp(run['tipX']) * 1e6:.2f} um")
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    plots = hammer.time_figure(4, 11)
+    if plots is None:
         return
-    figure, axes = plt.subplots(4, 1, figsize=(8, 11), sharex=True)
+    figure, axes = plots
     for name, label in (("forceX", "X motors"), ("forceY", "Y motors"), ("forceZ", "Z motor")):
         axes[0].plot(cut["time"], cut[name], label=label, linewidth=0.6)
     axes[0].set_ylabel("motor force [N]")
@@ -110,14 +107,8 @@ def main():
     axes[2].set_ylabel("Y positioning error [um]")
     axes[2].legend()
     axes[3].set_ylabel("tool Y velocity [m/min]")
-    axes[3].set_xlabel("time [s]")
     axes[3].legend()
-    for axis in axes:
-        axis.grid(True, alpha=0.3)
-    axes[0].set_title("Box-in-box machine: milling pass (cf. VMT paper, Figs. 13-16)")
-    figure.tight_layout()
-    figure.savefig("build/BoxInBox-fig13-16.png", dpi=120)
-    print("wrote build/BoxInBox-fig13-16.png")
+    hammer.save_time_figure(figure, axes, "Box-in-box machine: milling pass (cf. VMT paper, Figs. 13-16)", "build/BoxInBox-fig13-16.png")
 
 
 if __name__ == "__main__":

@@ -16,7 +16,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "../..")
 sys.path.insert(0, os.path.join(HERE, ".."))
-import hammer  # noqa: E402  (examples/hammer.py: read_csv)
+import hammer  # noqa: E402  (examples/hammer.py: read_csv, the time figures)
 
 
 def main():
@@ -36,13 +36,10 @@ def main():
           f"{column['positionY'][-1] * 1e3:.4f} mm, peak velocity {np.max(column['cnc.v[2]']):.3f} m/s, peak motor force "
           f"{np.max(np.abs(column['forceY'])):.0f} N, tool tip contour error {np.max(column['cnc.contourError']) * 1e6:.1f} um peak, "
           f"{column['cnc.rmsContourError'][-1] * 1e6:.1f} um RMS")
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    plots = hammer.time_figure(4, 9)
+    if plots is None:
         return
-    figure, axes = plt.subplots(4, 1, figsize=(7, 9), sharex=True)
+    figure, axes = plots
     axes[0].plot(t, column["cnc.s[2]"] * 1e3, label="setpoint")
     axes[0].plot(t, column["positionY"] * 1e3, "--", label="ruler")
     axes[0].set_ylabel("Y position [mm]")
@@ -55,13 +52,7 @@ def main():
     axes[2].legend()
     axes[3].plot(t, column["forceY"])
     axes[3].set_ylabel("motor force [N]")
-    axes[3].set_xlabel("time [s]")
-    for axis in axes:
-        axis.grid(True, alpha=0.3)
-    axes[0].set_title("Box-in-box machine: fast 100 mm Y move (cf. VMT paper, Figs. 9-10)")
-    figure.tight_layout()
-    figure.savefig("build/BoxInBox-fig9-10.png", dpi=120)
-    print("wrote build/BoxInBox-fig9-10.png")
+    hammer.save_time_figure(figure, axes, "Box-in-box machine: fast 100 mm Y move (cf. VMT paper, Figs. 9-10)", "build/BoxInBox-fig9-10.png")
 
 
 if __name__ == "__main__":

@@ -283,17 +283,26 @@ MotionPlan planFeed(const std::vector<PathSegment>& path, const PlannerSettings&
       bestScale = scale;
     }
   }
-  double low = std::max(bestScale - 1.0 / kScan, 0.5 / kScan), high = std::min(bestScale + 1.0 / kScan, 1.0);
+  // Golden section around the best scale of the scan: each step plans one new point.
   const double golden = (std::sqrt(5.0) - 1) / 2;
+  double low = std::max(bestScale - 1.0 / kScan, 0.5 / kScan), high = std::min(bestScale + 1.0 / kScan, 1.0);
+  double left = high - golden * (high - low), right = low + golden * (high - low);
+  MotionPlan leftPlan = planScaled(left), rightPlan = planScaled(right);
   for (int iteration = 0; iteration < 60 && high - low > 1e-12; ++iteration) {
-    const double left = high - golden * (high - low), right = low + golden * (high - low);
-    MotionPlan leftPlan = planScaled(left), rightPlan = planScaled(right);
     if (leftPlan.duration_s < rightPlan.duration_s) {
+      if (leftPlan.duration_s < best.duration_s) best = leftPlan;
       high = right;
-      if (leftPlan.duration_s < best.duration_s) best = std::move(leftPlan);
+      right = left;
+      rightPlan = std::move(leftPlan);
+      left = high - golden * (high - low);
+      leftPlan = planScaled(left);
     } else {
+      if (rightPlan.duration_s < best.duration_s) best = rightPlan;
       low = left;
-      if (rightPlan.duration_s < best.duration_s) best = std::move(rightPlan);
+      left = right;
+      leftPlan = std::move(rightPlan);
+      right = low + golden * (high - low);
+      rightPlan = planScaled(right);
     }
   }
   // Blocks held below their caps by their neighbours: filters sized for the speeds actually

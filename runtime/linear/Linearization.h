@@ -10,8 +10,8 @@
 // E and A are sparse, on the pattern of the model's Jacobian. Modes are the finite eigenvalues of
 // the pencil (A, E), from the shift-invert operator (A - sigma E)^-1 E: up to 600 unknowns dense
 // (Eigen), above by Spectra's Arnoldi iteration (SparsePencil, KLU);
-// the frequency response is C (j w E - A)^-1 B + D by a sparse complex KLU factorization per
-// frequency.
+// the frequency response is (C + j w Cp) (j w E - A)^-1 B + D by a sparse complex KLU
+// factorization per frequency.
 #pragma once
 
 #include <Eigen/Dense>

@@ -3,7 +3,6 @@
 #include "machining/MachiningCApi.h"
 
 #include <array>
-
 #include <cmath>
 #include <memory>
 #include <stdexcept>

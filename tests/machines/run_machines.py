@@ -10,6 +10,19 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 VMTC = sys.argv[1]
 
 
+def example_output(example, *arguments):
+    """The printed lines of examples/<example>/run.py run with this vmtc; its failure ends the test."""
+    run = subprocess.run([sys.executable, os.path.join(HERE, "../../examples", example, "run.py"), VMTC, *arguments], capture_output=True,
+                         text=True, timeout=1500)
+    if run.returncode != 0:
+        sys.exit(f"examples/{example}/run.py failed:\n{run.stdout}\n{run.stderr}")
+    return run.stdout.split("\n")
+
+
+def line_starting(lines, prefix):
+    return [l for l in lines if l.startswith(prefix)][0]
+
+
 def box_in_box_hammer():
     # Scenario 1 (paper 5.1.1, Fig. 8) by examples/BoxInBoxHammer/run.py: the tool tip's X FRF of
     # the whole machine with its axis control. References: (1) the two ways of the hammer test
@@ -17,11 +30,7 @@ def box_in_box_hammer():
     # within 2 Hz; (2) the first peak within 10 % of the paper's 110 Hz (its stated agreement
     # with the measurement). The paper's second peak, 260 Hz, is not reached yet: this machine's
     # is near 220 Hz (models/BoxInBox/README.md), so it is reported, not checked.
-    run = subprocess.run([sys.executable, os.path.join(HERE, "../../examples/BoxInBoxHammer/run.py"), VMTC], capture_output=True, text=True,
-                         timeout=1200)
-    if run.returncode != 0:
-        sys.exit(f"examples/BoxInBoxHammer/run.py failed:\n{run.stdout}\n{run.stderr}")
-    line = [l for l in run.stdout.split("\n") if l.startswith("box-in-box hammer test")][0]
+    line = line_starting(example_output("BoxInBoxHammer"), "box-in-box hammer test")
     linear = [float(x) for x in re.search(r"main peaks ([\d.]+), ([\d.]+) Hz by linearization", line).groups()]
     impact = [float(x) for x in re.search(r"([\d.]+), ([\d.]+) Hz by the impact", line).groups()]
     for a, b in zip(linear, impact):
@@ -41,11 +50,7 @@ def box_in_box_move():
     # (models/BoxInBox/bodies: (1.0 x 0.8 - 0.7 x 0.5) x 0.3 m3 and (0.3 x 0.46 - 0.25 x 0.41) x
     # 1.0 m3 of steel, 7850 kg/m3, 1339 kg), within 3 %; (3) the axis settles: the following error
     # at the end below 10 um.
-    run = subprocess.run([sys.executable, os.path.join(HERE, "../../examples/BoxInBoxMove/run.py"), VMTC], capture_output=True, text=True,
-                         timeout=1200)
-    if run.returncode != 0:
-        sys.exit(f"examples/BoxInBoxMove/run.py failed:\n{run.stdout}\n{run.stderr}")
-    line = [l for l in run.stdout.split("\n") if l.startswith("box-in-box 100 mm Y move")][0]
+    line = line_starting(example_output("BoxInBoxMove"), "box-in-box 100 mm Y move")
     peak_error_um = float(re.search(r"peak following error ([\d.]+) um", line).group(1))
     if not 15 <= peak_error_um <= 45:
         sys.exit(f"peak following error {peak_error_um} um is not within 50 % of the paper's 30 um")
@@ -77,12 +82,8 @@ def box_in_box_milling():
     # default slicing is up to 12 %, issue #14; the feed component is small: within 3 N);
     # (2) the paper: the tool tip's X vibration is "no more than a few microns" with the cut, and
     # the cut is what excites it (more than 10 times the range without).
-    run = subprocess.run([sys.executable, os.path.join(HERE, "../../examples/BoxInBoxMilling/run.py"), VMTC, "--stop-time", "1.4"],
-                         capture_output=True, text=True, timeout=1500)
-    if run.returncode != 0:
-        sys.exit(f"examples/BoxInBoxMilling/run.py failed:\n{run.stdout}\n{run.stderr}")
-    lines = run.stdout.split("\n")
-    line = [l for l in lines if l.startswith("box-in-box milling pass")][0]
+    lines = example_output("BoxInBoxMilling", "--stop-time", "1.4")
+    line = line_starting(lines, "box-in-box milling pass")
     found = re.search(r"steady cut ([-\d.]+), ([-\d.]+), ([-\d.]+) N \(x, y, z\), closed form ([-\d.]+), ([-\d.]+), ([-\d.]+) N", line)
     if not found:
         sys.exit(f"no steady cut in: {line}")
